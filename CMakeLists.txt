@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+if(NOT DEAL_II_WITH_TRILINOS OR NOT DEAL_II_WITH_P4EST OR NOT DEAL_II_WITH_MPI)
+  message(FATAL_ERROR "buckle needs deal.II with MPI, p4est and Trilinos (Debian's libdeal.ii-dev has them).")
+endif()
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Debug or Release" FORCE)
+endif()
+deal_ii_initialize_cached_variables()
+project(buckle CXX)
+
+set(BUCKLE_SOURCES
+  source/parameters.cc
+  source/material.cc
+  source/electrode_loads.cc
+  source/scene.cc
+  source/assembler.cc
+  source/problem.cc
+  source/linear_solver.cc
+  source/elasticity_system.cc
+  source/newton_solver.cc
+  source/load_path.cc
+  source/solution_measures.cc
+  source/output_writer.cc
+  source/driver.cc
+  mesh_generators/disc.cc
+  mesh_generators/box.cc
+  )
+
+add_library(buckle_lib STATIC ${BUCKLE_SOURCES})
+target_include_directories(buckle_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(buckle_lib)
+
+add_executable(buckle source/main.cc)
+deal_ii_setup_target(buckle)
+target_link_libraries(buckle buckle_lib)
+
+enable_testing()
+add_subdirectory(tests)

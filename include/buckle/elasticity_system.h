@@ -1,0 +1,51 @@
+#pragma once
+
+#include <buckle/assembler.h>
+#include <buckle/linear_solver.h>
+#include <buckle/nonlinear_system.h>
+
+#include <deal.II/base/timer.h>
+
+namespace buckle
+{
+  /**
+   * The finite element equations of one Problem as a NonlinearSystem: glues
+   * the Assembler (residual, Jacobian into whichever matrix the linear solver
+   * needs) to the LinearSolver, and keeps the statistics the log reports.
+   */
+  class ElasticitySystem : public NonlinearSystem
+  {
+  public:
+    ElasticitySystem(Problem &                    problem,
+                     const MooneyRivlin &         material,
+                     const LinearSolver::Parameters &solver_parameters,
+                     dealii::TimerOutput &        timer);
+
+    /** Call after Problem::setup_system() (and after every refinement). */
+    void
+    setup();
+
+    Evaluation
+    evaluate(const BlockVector &x, double load, bool with_jacobian) override;
+    unsigned int
+    solve_for_update(BlockVector &dx) override;
+    double
+    load_scale(double load) const override;
+
+    const Assembler &
+    assembler() const
+    {
+      return assembly;
+    }
+
+  private:
+    Problem &           problem;
+    Assembler           assembly;
+    LinearSolver        linear_solver;
+    bool                direct;
+    dealii::TimerOutput &timer;
+    BlockVector         residual;
+    double              external_force_norm = 0;
+    bool                jacobian_ready      = false;
+  };
+} // namespace buckle

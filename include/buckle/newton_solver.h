@@ -1,0 +1,55 @@
+#pragma once
+
+#include <buckle/nonlinear_system.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace buckle
+{
+  /** How one Newton solve ended. */
+  struct NewtonResult
+  {
+    bool         converged         = false;
+    unsigned int iterations        = 0;
+    unsigned int linear_iterations = 0;
+    double       residual          = 0;
+    std::string  reason; // why it stopped, if not converged
+  };
+
+  /**
+   * Damped Newton's method with a backtracking line search on the residual
+   * norm. Converged when |R| <= max(absolute tolerance, relative tolerance x
+   * |external force|). A trial state with det F <= 0 somewhere, or with a
+   * non-finite residual, is rejected like one that does not decrease |R|.
+   */
+  class NewtonSolver
+  {
+  public:
+    struct Parameters
+    {
+      double       absolute_tolerance  = 1e-10;
+      double       relative_tolerance  = 1e-8;
+      unsigned int max_iterations      = 30;
+      double       min_step_length     = 1.0 / 64;
+      double       sufficient_decrease = 1e-4;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    NewtonSolver(const Parameters &parameters, const dealii::ConditionalOStream &log);
+
+    /** Solve R(x) = 0 at load factor @p load, starting from and updating @p x. */
+    NewtonResult
+    solve(NonlinearSystem &system, BlockVector &x, double load) const;
+
+  private:
+    const Parameters &               parameters;
+    const dealii::ConditionalOStream &log;
+  };
+} // namespace buckle

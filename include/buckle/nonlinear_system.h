@@ -1,0 +1,38 @@
+#pragma once
+
+#include <buckle/problem.h>
+
+namespace buckle
+{
+  /**
+   * What Newton's method sees of the discrete equations: evaluate the
+   * residual (and Jacobian) at a state and load factor, and solve with the
+   * last Jacobian. The deflation sweep wraps this interface; it must not know
+   * about meshes or finite elements.
+   */
+  class NonlinearSystem
+  {
+  public:
+    struct Evaluation
+    {
+      double residual_norm = 0;
+      double min_J         = 1;
+      /** False if the state is unphysical (det F <= 0) or not finite. */
+      bool admissible = true;
+    };
+
+    virtual ~NonlinearSystem() = default;
+
+    /** Evaluate at @p x, keeping the residual (and Jacobian) for solve(). */
+    virtual Evaluation
+    evaluate(const BlockVector &x, double load, bool with_jacobian) = 0;
+
+    /** Solve J dx = -R for the last evaluation; returns linear iterations. */
+    virtual unsigned int
+    solve_for_update(BlockVector &dx) = 0;
+
+    /** Norm of the external force at load factor @p load. */
+    virtual double
+    load_scale(double load) const = 0;
+  };
+} // namespace buckle

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace buckle
+{
+  /**
+   * An error in the user's input (parameter file or command line). The driver
+   * prints its message as one line and exits with status 2; it must be thrown
+   * before any output is written.
+   */
+  class InputError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /**
+   * An iteration that did not converge (Newton, load path). The driver reports
+   * it and exits with status 1, keeping what was finished.
+   */
+  class ConvergenceFailure : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /**
+   * Top-level entries of a run: which scene, where the output goes. Each
+   * component declares its own subsection beside its code; this struct only
+   * holds what belongs to no component.
+   */
+  struct RunParameters
+  {
+    std::string scene            = "disc";
+    std::string output_directory = "output/disc";
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /**
+   * Helpers for optional numeric entries: an empty string means "not given".
+   */
+  namespace ParameterTools
+  {
+    /** True if the entry holds a value (not empty). */
+    bool
+    is_given(const dealii::ParameterHandler &prm, const std::string &entry);
+
+    /** Parse a given entry as a finite double, or throw InputError naming it. */
+    double
+    get_finite_double(const dealii::ParameterHandler &prm,
+                      const std::string &             entry,
+                      const std::string &             subsection);
+
+    /** Throw InputError "subsection/entry: why" unless @p condition holds. */
+    void
+    require(bool               condition,
+            const std::string &subsection,
+            const std::string &entry,
+            const std::string &why);
+
+    /**
+     * Read a parameter file into @p prm; any parse error (unknown entry, wrong
+     * type, unreadable file) becomes an InputError with one line naming the
+     * file, line and entry.
+     */
+    void
+    parse_input_file(dealii::ParameterHandler &prm, const std::string &filename);
+  } // namespace ParameterTools
+} // namespace buckle

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/base/types.h>
+#include <deal.II/grid/tria.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace buckle
+{
+  class ElectrodeLoads;
+
+  /** Displacement components held at zero on one boundary part. */
+  struct DirichletCondition
+  {
+    dealii::types::boundary_id id;
+    std::array<bool, 3>        fixed_components;
+  };
+
+  /**
+   * What the rest of the program needs to know about a geometry: its coarse
+   * hexahedral mesh with boundary ids, which boundary parts are held and which
+   * are loaded, the loads at full strength, where the electrodes are (for the
+   * region marker), and where the central point and midline lie. A new scene
+   * touches only its own mesh generator and its prm files.
+   */
+  class Scene
+  {
+  public:
+    virtual ~Scene() = default;
+
+    /** Several lines for the log: geometry, mesh sizes, boundary conditions. */
+    virtual std::string
+    description() const = 0;
+
+    /** Build the coarse (level 0) mesh into @p tria, with boundary and manifold ids. */
+    virtual void
+    create_coarse_mesh(dealii::Triangulation<3> &tria) const = 0;
+
+    virtual std::vector<DirichletCondition>
+    dirichlet_conditions() const = 0;
+
+    /** True if surface_traction() may be nonzero on boundary part @p id. */
+    virtual bool
+    is_loaded_boundary(dealii::types::boundary_id id) const = 0;
+
+    /** Body force per unit reference volume at full load. */
+    virtual dealii::Tensor<1, 3>
+    body_force(const dealii::Point<3> &X) const = 0;
+
+    /** Reference traction at full load at point @p X of boundary part @p id. */
+    virtual dealii::Tensor<1, 3>
+    surface_traction(const dealii::Point<3> &X, dealii::types::boundary_id id) const = 0;
+
+    /** Region marker for output: 0 inactive, 1 active, 2 fringe band. */
+    virtual unsigned int
+    region(const dealii::Point<3> &X) const = 0;
+
+    /** The point whose u_z is the "central deflection". */
+    virtual dealii::Point<3>
+    central_point() const = 0;
+
+    /**
+     * If @p X lies on the midline used for profiles, return true and set
+     * @p coordinate to its position along the line.
+     */
+    virtual bool
+    on_midline(const dealii::Point<3> &X, double &coordinate) const = 0;
+
+    /**
+     * Throw InputError if the mesh after @p global_refinements refinements
+     * cannot represent the loads (e.g. a fringe band narrower than two
+     * elements).
+     */
+    virtual void
+    check_resolution(unsigned int global_refinements) const = 0;
+
+    /** Exact (u_x, u_y, u_z, p), if the scene has one; nullptr otherwise. */
+    virtual const dealii::Function<3> *
+    exact_solution() const
+    {
+      return nullptr;
+    }
+
+    /** Declare the subsections of every scene. */
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /** Build the scene called @p name from its subsection of @p prm. */
+    static std::unique_ptr<Scene>
+    create(const std::string &       name,
+           dealii::ParameterHandler &prm,
+           const ElectrodeLoads &    loads);
+  };
+} // namespace buckle

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <buckle/assembler.h>
+#include <buckle/problem.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/point.h>
+
+#include <string>
+#include <vector>
+
+namespace buckle
+{
+  /** A point of the midline profile: position along the line and deformed position. */
+  struct ProfilePoint
+  {
+    double           coordinate;
+    dealii::Point<3> deformed;
+  };
+
+  /** Norms of the error against an exact solution. */
+  struct ErrorNorms
+  {
+    double u_L2 = 0;
+    double u_H1 = 0; // H1 seminorm
+    double p_L2 = 0;
+  };
+
+  /** One equilibrium and what the tables report about it. */
+  struct SolutionRecord
+  {
+    unsigned int id = 0;
+    EnergyParts  energy;
+    double       central_deflection = 0;
+    double       max_deflection     = 0;
+    unsigned int newton_iterations  = 0;
+    double       residual           = 0;
+    std::string  found_by;
+    bool         minimum_energy = false;
+  };
+
+  /**
+   * Scalar measures of a solution that need the mesh: point values, the
+   * extreme deflection, the midline profile and error norms. Each returns the
+   * same value on every rank (the profile only on rank 0).
+   */
+  namespace SolutionMeasures
+  {
+    /** Component @p component of the solution at reference point @p X. */
+    double
+    point_value(const Problem &problem,
+                const BlockVector &ghosted,
+                const dealii::Point<3> &X,
+                unsigned int component);
+
+    /** The nodal u_z of largest magnitude, with its sign. */
+    double
+    max_deflection(const Problem &problem, const BlockVector &owned);
+
+    /** Deformed mid-surface points on the scene's midline, sorted (rank 0 only). */
+    std::vector<ProfilePoint>
+    midline_profile(const Problem &problem, const BlockVector &ghosted);
+
+    ErrorNorms
+    errors(const Problem &problem, const BlockVector &ghosted, const dealii::Function<3> &exact);
+  } // namespace SolutionMeasures
+} // namespace buckle

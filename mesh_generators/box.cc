@@ -1,0 +1,209 @@
+#include <buckle/mesh_generators/box.h>
+#include <buckle/parameters.h>
+
+#include <deal.II/base/utilities.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  namespace
+  {
+    const std::string                section = "Box";
+    const std::array<std::string, 6> face_names = {
+      {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}};
+  } // namespace
+
+  void
+  BoxScene::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection(section);
+    prm.declare_entry("Size",
+                      "1, 1, 1",
+                      Patterns::List(Patterns::Double(0.0), 3, 3),
+                      "Edge lengths Lx, Ly, Lz of the block [0,Lx] x [0,Ly] x [0,Lz].");
+    prm.declare_entry("Subdivisions",
+                      "2, 2, 2",
+                      Patterns::List(Patterns::Integer(1, 1024), 3, 3),
+                      "Coarse cells along x, y and z.");
+    for (unsigned int f = 0; f < 6; ++f)
+      {
+        prm.declare_entry("Face " + face_names[f],
+                          "free",
+                          Patterns::Selection("clamped|symmetry|free|traction"),
+                          "Condition on the face " + face_names[f] +
+                            ": clamped (u = 0), symmetry (normal displacement 0, "
+                            "no shear traction), free, or traction (see the "
+                            "subsection 'Traction on " +
+                            face_names[f] + "').");
+        prm.enter_subsection("Traction on " + face_names[f]);
+        Functions::ParsedFunction<3>::declare_parameters(prm, 3);
+        prm.leave_subsection();
+      }
+    prm.enter_subsection("Body force");
+    Functions::ParsedFunction<3>::declare_parameters(prm, 3);
+    prm.leave_subsection();
+    prm.declare_entry("Compare with exact solution",
+                      "false",
+                      Patterns::Bool(),
+                      "If true, print the L2 and H1 errors of u and the L2 error of p "
+                      "against the subsection 'Exact solution'.");
+    prm.enter_subsection("Exact solution");
+    Functions::ParsedFunction<3>::declare_parameters(prm, 4);
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  BoxScene::BoxScene(ParameterHandler &prm)
+  {
+    prm.enter_subsection(section);
+    const auto l = Utilities::split_string_list(prm.get("Size"));
+    const auto n = Utilities::split_string_list(prm.get("Subdivisions"));
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        size[d]         = Utilities::string_to_double(l[d]);
+        subdivisions[d] = Utilities::string_to_int(n[d]);
+        ParameterTools::require(size[d] > 0, section, "Size", "lengths must be positive");
+      }
+    auto parse = [&](const std::string &name, const unsigned int n_components) {
+      auto f = std::make_unique<Functions::ParsedFunction<3>>(n_components);
+      prm.enter_subsection(name);
+      try
+        {
+          f->parse_parameters(prm);
+        }
+      catch (const ExceptionBase &e)
+        {
+          prm.leave_subsection();
+          std::ostringstream info;
+          e.print_info(info);
+          std::string text = info.str();
+          for (char &c : text)
+            if (c == '\n')
+              c = ' ';
+          throw InputError(section + "/" + name + ": " + text);
+        }
+      prm.leave_subsection();
+      return f;
+    };
+    for (unsigned int f = 0; f < 6; ++f)
+      {
+        condition[f] = prm.get("Face " + face_names[f]);
+        traction[f]  = parse("Traction on " + face_names[f], 3);
+      }
+    body = parse("Body force", 3);
+    if (prm.get_bool("Compare with exact solution"))
+      exact = parse("Exact solution", 4);
+    prm.leave_subsection();
+
+    bool held[3] = {false, false, false};
+    for (unsigned int f = 0; f < 6; ++f)
+      if (condition[f] == "clamped")
+        held[0] = held[1] = held[2] = true;
+      else if (condition[f] == "symmetry")
+        held[f / 2] = true;
+    ParameterTools::require(held[0] && held[1] && held[2],
+                            section,
+                            "Face xmin",
+                            "the face conditions leave a rigid translation free; clamp a "
+                            "face or set symmetry planes in all three directions");
+  }
+
+  std::string
+  BoxScene::description() const
+  {
+    std::ostringstream s;
+    s << "box " << size[0] << " x " << size[1] << " x " << size[2] << ", coarse "
+      << subdivisions[0] << " x " << subdivisions[1] << " x " << subdivisions[2]
+      << " cells; faces:";
+    for (unsigned int f = 0; f < 6; ++f)
+      s << ' ' << face_names[f] << '=' << condition[f];
+    return s.str();
+  }
+
+  void
+  BoxScene::create_coarse_mesh(Triangulation<3> &tria) const
+  {
+    GridGenerator::subdivided_hyper_rectangle(
+      tria,
+      std::vector<unsigned int>(subdivisions.begin(), subdivisions.end()),
+      Point<3>(),
+      size,
+      true);
+  }
+
+  std::vector<DirichletCondition>
+  BoxScene::dirichlet_conditions() const
+  {
+    std::vector<DirichletCondition> d;
+    for (unsigned int f = 0; f < 6; ++f)
+      if (condition[f] == "clamped")
+        d.push_back({types::boundary_id(f), {{true, true, true}}});
+      else if (condition[f] == "symmetry")
+        {
+          std::array<bool, 3> mask = {{false, false, false}};
+          mask[f / 2]              = true;
+          d.push_back({types::boundary_id(f), mask});
+        }
+    return d;
+  }
+
+  bool
+  BoxScene::is_loaded_boundary(const types::boundary_id id) const
+  {
+    return id < 6 && condition[id] == "traction";
+  }
+
+  Tensor<1, 3>
+  BoxScene::body_force(const Point<3> &X) const
+  {
+    Tensor<1, 3> b;
+    for (unsigned int d = 0; d < 3; ++d)
+      b[d] = body->value(X, d);
+    return b;
+  }
+
+  Tensor<1, 3>
+  BoxScene::surface_traction(const Point<3> &X, const types::boundary_id id) const
+  {
+    Tensor<1, 3> t;
+    for (unsigned int d = 0; d < 3; ++d)
+      t[d] = traction[id]->value(X, d);
+    return t;
+  }
+
+  unsigned int
+  BoxScene::region(const Point<3> &) const
+  {
+    return 0;
+  }
+
+  Point<3>
+  BoxScene::central_point() const
+  {
+    return Point<3>(0.5 * size[0], 0.5 * size[1], 0.5 * size[2]);
+  }
+
+  bool
+  BoxScene::on_midline(const Point<3> &X, double &coordinate) const
+  {
+    if (std::abs(X[1]) > 1e-10 * size[1] || std::abs(X[2] - 0.5 * size[2]) > 1e-10 * size[2])
+      return false;
+    coordinate = X[0];
+    return true;
+  }
+
+  void
+  BoxScene::check_resolution(unsigned int) const
+  {}
+
+  const Function<3> *
+  BoxScene::exact_solution() const
+  {
+    return exact.get();
+  }
+} // namespace buckle

@@ -1,0 +1,204 @@
+#include <buckle/driver.h>
+#include <buckle/elasticity_system.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <iomanip>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  void
+  Driver::declare_parameters(ParameterHandler &prm)
+  {
+    RunParameters::declare_parameters(prm);
+    MooneyRivlin::Parameters::declare_parameters(prm);
+    ElectrodeLoads::declare_parameters(prm);
+    Scene::declare_parameters(prm);
+    Problem::Parameters::declare_parameters(prm);
+    NewtonSolver::Parameters::declare_parameters(prm);
+    LoadPath::Parameters::declare_parameters(prm);
+    LinearSolver::Parameters::declare_parameters(prm);
+    OutputWriter::Parameters::declare_parameters(prm);
+  }
+
+  Driver::Driver(MPI_Comm comm, ParameterHandler &prm, std::ostream &log)
+    : comm(comm)
+    , prm(prm)
+    , pcout(log, Utilities::MPI::this_mpi_process(comm) == 0)
+  {
+    run_parameters.parse_parameters(prm);
+    material_parameters.parse_parameters(prm);
+    loads.parse_parameters(prm);
+    discretisation.parse_parameters(prm);
+    newton_parameters.parse_parameters(prm);
+    load_path_parameters.parse_parameters(prm);
+    solver_parameters.parse_parameters(prm);
+    output_parameters.parse_parameters(prm);
+    scene = Scene::create(run_parameters.scene, prm, loads);
+    scene->check_resolution(discretisation.global_refinements);
+  }
+
+  namespace
+  {
+    double
+    peak_memory_mib(MPI_Comm comm)
+    {
+      Utilities::System::MemoryStats stats;
+      Utilities::System::get_memory_stats(stats);
+      return Utilities::MPI::max(stats.VmHWM / 1024.0, comm);
+    }
+  } // namespace
+
+  RunSummary
+  Driver::run()
+  {
+    Timer       wall;
+    TimerOutput timer(pcout, TimerOutput::summary, TimerOutput::wall_times);
+    RunSummary  summary;
+
+    const MooneyRivlin material(material_parameters);
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    pcout << "buckle: scene '" << run_parameters.scene << "' on " << n_ranks << " MPI rank(s)\n"
+          << "  " << scene->description() << "\n"
+          << "  material: c1 = " << material_parameters.c1 << ", c2 = " << material_parameters.c2
+          << " (reference pressure " << material.reference_pressure() << ")\n";
+    if (run_parameters.scene != "box")
+      pcout << "  loads: " << loads.summary() << "\n";
+    pcout << "  linear solver: " << solver_parameters.type
+          << (solver_parameters.is_direct() ? " (" + solver_parameters.direct_solver + ")" :
+                                              std::string(" (FGMRES + AMG/Schur)"))
+          << "\n  output: " << run_parameters.output_directory << std::endl;
+
+    OutputWriter writer(output_parameters, comm, run_parameters.output_directory);
+    writer.start(prm);
+
+    const unsigned int final_level = discretisation.global_refinements;
+    const unsigned int path_level  = discretisation.nested_iteration ? 0 : final_level;
+
+    Problem problem(comm,
+                    *scene,
+                    discretisation.degree,
+                    solver_parameters.is_direct(),
+                    !solver_parameters.is_direct());
+    {
+      TimerOutput::Scope scope(timer, "mesh");
+      problem.make_mesh(path_level);
+      problem.setup_system();
+    }
+    ElasticitySystem system(problem, material, solver_parameters, timer);
+    system.setup();
+
+    auto describe_mesh = [&](const unsigned int level) {
+      pcout << "  mesh level " << level << ": " << problem.triangulation.n_global_active_cells()
+            << " cells, " << problem.n_dofs() << " DoFs (" << problem.dofs_per_block[0]
+            << " u + " << problem.dofs_per_block[1] << " p)" << std::endl;
+    };
+    describe_mesh(path_level);
+
+    const NewtonSolver newton(newton_parameters, pcout);
+    const LoadPath     path(load_path_parameters, newton, pcout);
+    std::vector<LoadStep> steps;
+    BlockVector           state     = problem.reference_state(material.reference_pressure());
+    double                last_load = 0;
+
+    pcout << "Load path on mesh level " << path_level << ":" << std::endl;
+    NewtonResult result;
+    try
+      {
+        result = path.run(system,
+                          problem.reference_state(material.reference_pressure()),
+                          state,
+                          last_load,
+                          [&](const LoadStep &s) {
+                            steps.push_back(s);
+                            writer.write_load_path(steps);
+                          });
+      }
+    catch (const ConvergenceFailure &)
+      {
+        if (last_load > 0)
+          {
+            pcout << "Writing the last converged state (load factor " << last_load
+                  << ") as 'last-converged'." << std::endl;
+            writer.write_solution(problem, problem.make_ghosted(state), "last-converged");
+          }
+        throw;
+      }
+    summary.load_steps        = steps.size();
+    summary.newton_iterations = result.iterations;
+    summary.fine_newton_iterations = result.iterations;
+    pcout << "  reached full load in " << steps.size() << " load steps, " << result.iterations
+          << " Newton iterations" << std::endl;
+
+    for (unsigned int level = path_level + 1; level <= final_level; ++level)
+      {
+        {
+          TimerOutput::Scope scope(timer, "mesh");
+          problem.refine_and_transfer(state);
+        }
+        system.setup();
+        describe_mesh(level);
+        pcout << "  Newton at full load on mesh level " << level << ":" << std::endl;
+        const NewtonResult r = newton.solve(system, state, 1.0);
+        summary.newton_iterations += r.iterations;
+        summary.fine_newton_iterations = r.iterations;
+        result.residual                = r.residual;
+        if (!r.converged)
+          {
+            writer.write_solution(problem, problem.make_ghosted(state), "last-iterate");
+            throw ConvergenceFailure("Newton failed on mesh level " + std::to_string(level) +
+                                     " at full load: " + r.reason);
+          }
+      }
+
+    summary.n_dofs  = problem.n_dofs();
+    summary.n_cells = problem.triangulation.n_global_active_cells();
+
+    TimerOutput::Scope scope(timer, "postprocessing and output");
+    const BlockVector ghosted = problem.make_ghosted(state);
+    SolutionRecord &  record  = summary.solution;
+    record.id                 = 0;
+    record.energy             = system.assembler().energy(ghosted, 1.0);
+    record.central_deflection =
+      SolutionMeasures::point_value(problem, ghosted, scene->central_point(), 2);
+    record.max_deflection    = SolutionMeasures::max_deflection(problem, state);
+    record.newton_iterations = summary.newton_iterations;
+    record.residual          = result.residual;
+    record.found_by          = discretisation.nested_iteration && final_level > 0 ?
+                                 "load path + nested iteration" :
+                                 "load path";
+    record.minimum_energy    = true;
+
+    writer.write_solution(problem, ghosted, "solution-0000");
+    writer.write_profile("profile-0000.csv", SolutionMeasures::midline_profile(problem, ghosted));
+    writer.write_solution_table({record});
+
+    if (const Function<3> *exact = scene->exact_solution())
+      summary.errors = SolutionMeasures::errors(problem, ghosted, *exact);
+
+    pcout << std::setprecision(10) << "Results:\n"
+          << "  energy Pi               = " << record.energy.total() << "\n"
+          << "    strain energy         = " << record.energy.strain << "\n"
+          << "    gravity potential     = " << record.energy.gravity << "\n"
+          << "    traction potential    = " << record.energy.traction << "\n"
+          << "  central deflection      = " << record.central_deflection << "\n"
+          << "  max deflection          = " << record.max_deflection << "\n"
+          << "  Newton iterations       = " << summary.newton_iterations << " (final mesh "
+          << summary.fine_newton_iterations << ")\n"
+          << "  final residual          = " << record.residual << "\n";
+    if (summary.errors)
+      pcout << "  error |u - u_h|_L2      = " << summary.errors->u_L2 << "\n"
+            << "  error |u - u_h|_H1      = " << summary.errors->u_H1 << "\n"
+            << "  error |p - p_h|_L2      = " << summary.errors->p_L2 << "\n";
+    pcout << "  DoFs                    = " << summary.n_dofs << "\n"
+          << "  peak memory per rank    = " << std::setprecision(4) << peak_memory_mib(comm)
+          << " MiB\n"
+          << "  wall time               = " << wall.wall_time() << " s" << std::endl;
+    return summary;
+  }
+} // namespace buckle

@@ -1,0 +1,71 @@
+#include <buckle/elasticity_system.h>
+
+#include <cmath>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  ElasticitySystem::ElasticitySystem(Problem &                       problem,
+                                     const MooneyRivlin &            material,
+                                     const LinearSolver::Parameters &solver_parameters,
+                                     TimerOutput &                   timer)
+    : problem(problem)
+    , assembly(problem, material)
+    , linear_solver(solver_parameters, problem, material.shear_modulus())
+    , direct(solver_parameters.is_direct())
+    , timer(timer)
+  {}
+
+  void
+  ElasticitySystem::setup()
+  {
+    TimerOutput::Scope scope(timer, "setup");
+    linear_solver.reset();
+    residual = problem.make_vector();
+    BlockVector force = problem.make_vector();
+    assembly.assemble_external_force(force);
+    external_force_norm = force.l2_norm();
+    if (!direct)
+      assembly.assemble_pressure_mass(problem.pressure_mass, 1.0);
+    jacobian_ready = false;
+  }
+
+  NonlinearSystem::Evaluation
+  ElasticitySystem::evaluate(const BlockVector &x, const double load, const bool with_jacobian)
+  {
+    TimerOutput::Scope scope(timer, with_jacobian ? "assemble Jacobian" : "assemble residual");
+    const BlockVector  ghosted = problem.make_ghosted(x);
+    AssemblyReport     report;
+    if (!with_jacobian)
+      report = assembly.assemble<LA::SparseMatrix>(ghosted, load, nullptr, residual);
+    else if (direct)
+      report = assembly.assemble(ghosted, load, &problem.monolithic_jacobian, residual);
+    else
+      report = assembly.assemble(ghosted, load, &problem.block_jacobian, residual);
+    jacobian_ready = with_jacobian;
+
+    Evaluation e;
+    e.residual_norm = residual.l2_norm();
+    e.min_J         = report.min_J;
+    e.admissible    = std::isfinite(e.residual_norm) && report.min_J > 0;
+    return e;
+  }
+
+  unsigned int
+  ElasticitySystem::solve_for_update(BlockVector &dx)
+  {
+    Assert(jacobian_ready, ExcMessage("solve_for_update() needs a Jacobian"));
+    TimerOutput::Scope scope(timer, "linear solve");
+    linear_solver.prepare();
+    BlockVector rhs(residual);
+    rhs *= -1.0;
+    return linear_solver.solve(rhs, dx);
+  }
+
+  double
+  ElasticitySystem::load_scale(const double load) const
+  {
+    return load * external_force_norm;
+  }
+} // namespace buckle

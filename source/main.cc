@@ -1,0 +1,82 @@
+#include <buckle/driver.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <iostream>
+
+namespace
+{
+  void
+  usage()
+  {
+    std::cout << "usage: buckle [FILE.prm]        run (default prm/disc.prm)\n"
+                 "       buckle --print-parameters  every entry with documentation and default\n"
+                 "       mpirun -np N buckle FILE.prm\n";
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  using namespace buckle;
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm comm = MPI_COMM_WORLD;
+  const bool     root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+
+  std::string file = "prm/disc.prm";
+  bool        print = false;
+  for (int i = 1; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      if (a == "--print-parameters")
+        print = true;
+      else if (a == "-h" || a == "--help")
+        {
+          if (root)
+            usage();
+          return 0;
+        }
+      else if (!a.empty() && a[0] == '-')
+        {
+          if (root)
+            std::cerr << "buckle: error: unknown option '" << a << "'" << std::endl;
+          return 2;
+        }
+      else
+        file = a;
+    }
+
+  dealii::ParameterHandler prm;
+  Driver::declare_parameters(prm);
+  if (print)
+    {
+      if (root)
+        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+      return 0;
+    }
+
+  try
+    {
+      ParameterTools::parse_input_file(prm, file);
+      Driver driver(comm, prm, std::cout);
+      driver.run();
+    }
+  catch (const InputError &e)
+    {
+      if (root)
+        std::cerr << "buckle: error: " << e.what() << std::endl;
+      return 2;
+    }
+  catch (const ConvergenceFailure &e)
+    {
+      if (root)
+        std::cerr << "buckle: failed: " << e.what() << std::endl;
+      return 1;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "buckle: internal error: " << e.what() << std::endl;
+      return 3;
+    }
+  return 0;
+}

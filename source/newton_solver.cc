@@ -1,0 +1,129 @@
+#include <buckle/newton_solver.h>
+
+#include <deal.II/base/timer.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  void
+  NewtonSolver::Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Newton");
+    prm.declare_entry("Absolute tolerance",
+                      "1e-10",
+                      Patterns::Double(0.0),
+                      "Converged when the residual norm is below this ...");
+    prm.declare_entry("Relative tolerance",
+                      "1e-8",
+                      Patterns::Double(0.0, 1.0),
+                      "... or below this times the norm of the external force at the "
+                      "current load.");
+    prm.declare_entry("Maximum iterations",
+                      "30",
+                      Patterns::Integer(1),
+                      "Iteration limit for one Newton solve (one load step).");
+    prm.declare_entry("Minimum step length",
+                      "0.015625",
+                      Patterns::Double(0.0, 1.0),
+                      "The line search halves the step until the residual decreases; "
+                      "below this length the solve fails.");
+    prm.declare_entry("Sufficient decrease",
+                      "1e-4",
+                      Patterns::Double(0.0, 1.0),
+                      "Armijo constant c: accept step s if |R_new| <= (1 - c s) |R|.");
+    prm.leave_subsection();
+  }
+
+  void
+  NewtonSolver::Parameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Newton");
+    absolute_tolerance  = prm.get_double("Absolute tolerance");
+    relative_tolerance  = prm.get_double("Relative tolerance");
+    max_iterations      = prm.get_integer("Maximum iterations");
+    min_step_length     = prm.get_double("Minimum step length");
+    sufficient_decrease = prm.get_double("Sufficient decrease");
+    prm.leave_subsection();
+  }
+
+  NewtonSolver::NewtonSolver(const Parameters &parameters, const ConditionalOStream &log)
+    : parameters(parameters)
+    , log(log)
+  {}
+
+  NewtonResult
+  NewtonSolver::solve(NonlinearSystem &system, BlockVector &x, const double load) const
+  {
+    NewtonResult result;
+    const double tolerance =
+      std::max(parameters.absolute_tolerance,
+               parameters.relative_tolerance * system.load_scale(load));
+
+    NonlinearSystem::Evaluation current = system.evaluate(x, load, true);
+    result.residual                     = current.residual_norm;
+    if (!current.admissible)
+      {
+        result.reason = "the initial state is not admissible (det F <= 0 or not finite)";
+        return result;
+      }
+
+    BlockVector dx(x);
+    BlockVector trial(x);
+    Timer       timer;
+    while (true)
+      {
+        if (current.residual_norm <= tolerance)
+          {
+            result.converged = true;
+            return result;
+          }
+        if (result.iterations == parameters.max_iterations)
+          {
+            result.reason = "iteration limit reached";
+            return result;
+          }
+
+        timer.restart();
+        const unsigned int linear = system.solve_for_update(dx);
+        result.linear_iterations += linear;
+
+        double                      step = 1.0;
+        NonlinearSystem::Evaluation next;
+        while (true)
+          {
+            trial = x;
+            trial.add(step, dx);
+            next = system.evaluate(trial, load, true);
+            if (next.admissible &&
+                next.residual_norm <=
+                  (1.0 - parameters.sufficient_decrease * step) * current.residual_norm)
+              break;
+            step *= 0.5;
+            if (step < parameters.min_step_length)
+              {
+                std::ostringstream why;
+                why << "line search failed at iteration " << result.iterations + 1
+                    << (next.admissible ? " (residual does not decrease)" :
+                                          " (det F <= 0 or non-finite residual)");
+                result.reason = why.str();
+                return result;
+              }
+          }
+        x       = trial;
+        current = next;
+        ++result.iterations;
+        result.residual = current.residual_norm;
+        log << "      Newton " << std::setw(3) << result.iterations << "  |R| "
+            << std::scientific << std::setprecision(3) << current.residual_norm
+            << "  step " << std::fixed << std::setprecision(3) << step << "  linear its "
+            << std::setw(4) << linear << "  min J " << std::setprecision(4) << current.min_J
+            << "  " << std::setprecision(2) << timer.wall_time() << " s" << std::endl;
+        log << std::defaultfloat;
+      }
+  }
+} // namespace buckle

@@ -1,0 +1,178 @@
+#include <buckle/output_writer.h>
+#include <buckle/scene.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/data_postprocessor.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** det(I + Grad u) at every output point. */
+    class JacobianDeterminant : public DataPostprocessorScalar<3>
+    {
+    public:
+      JacobianDeterminant()
+        : DataPostprocessorScalar<3>("J", update_gradients)
+      {}
+
+      void
+      evaluate_vector_field(const DataPostprocessorInputs::Vector<3> &inputs,
+                            std::vector<Vector<double>> &computed) const override
+      {
+        for (unsigned int q = 0; q < inputs.solution_gradients.size(); ++q)
+          {
+            Tensor<2, 3> F = unit_symmetric_tensor<3>();
+            for (unsigned int d = 0; d < 3; ++d)
+              F[d] += inputs.solution_gradients[q][d];
+            computed[q](0) = determinant(F);
+          }
+      }
+    };
+  } // namespace
+
+  void
+  OutputWriter::Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Write VTU",
+                      "true",
+                      Patterns::Bool(),
+                      "Write each solution as PVTU/VTU (one file per rank) listed in "
+                      "solutions.pvd, for ParaView.");
+    prm.leave_subsection();
+  }
+
+  void
+  OutputWriter::Parameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    write_vtu = prm.get_bool("Write VTU");
+    prm.leave_subsection();
+  }
+
+  OutputWriter::OutputWriter(const Parameters &parameters,
+                             MPI_Comm          comm,
+                             const std::string &directory)
+    : parameters(parameters)
+    , comm(comm)
+    , dir(directory)
+  {}
+
+  void
+  OutputWriter::write_file(const std::string &filename, const std::string &content) const
+  {
+    if (Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    const std::string path = dir + "/" + filename;
+    const std::string tmp  = path + ".tmp";
+    {
+      std::ofstream out(tmp);
+      out << content;
+      out.flush();
+      AssertThrow(out, ExcMessage("cannot write " + tmp));
+    }
+    std::filesystem::rename(tmp, path);
+  }
+
+  void
+  OutputWriter::start(const ParameterHandler &prm) const
+  {
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      std::filesystem::create_directories(dir);
+    MPI_Barrier(comm);
+    std::ostringstream s;
+    prm.print_parameters(s, ParameterHandler::PRM);
+    write_file("parameters.prm", s.str());
+  }
+
+  void
+  OutputWriter::write_load_path(const std::vector<LoadStep> &steps) const
+  {
+    std::ostringstream s;
+    s << "step,load_factor,converged,newton_iterations,residual\n" << std::setprecision(10);
+    for (const auto &st : steps)
+      s << st.step << ',' << st.load << ',' << (st.converged ? 1 : 0) << ','
+        << st.newton_iterations << ',' << st.residual << '\n';
+    write_file("load_path.csv", s.str());
+  }
+
+  void
+  OutputWriter::write_solution(const Problem &    problem,
+                               const BlockVector &ghosted,
+                               const std::string &name)
+  {
+    if (!parameters.write_vtu)
+      return;
+    std::vector<std::string> names = {"displacement", "displacement", "displacement", "pressure"};
+    std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
+      3, DataComponentInterpretation::component_is_part_of_vector);
+    kinds.push_back(DataComponentInterpretation::component_is_scalar);
+
+    Vector<float> region(problem.triangulation.n_active_cells());
+    Vector<float> rank(problem.triangulation.n_active_cells());
+    for (const auto &cell : problem.triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          Point<3> c = cell->center();
+          region[cell->active_cell_index()] = problem.scene.region(c);
+          rank[cell->active_cell_index()]   = cell->subdomain_id();
+        }
+
+    const JacobianDeterminant J;
+    DataOut<3>                data_out;
+    DataOutBase::VtkFlags     flags;
+    flags.write_higher_order_cells = true;
+    data_out.set_flags(flags);
+    data_out.attach_dof_handler(problem.dof_handler);
+    data_out.add_data_vector(ghosted, names, DataOut<3>::type_dof_data, kinds);
+    data_out.add_data_vector(ghosted, J);
+    data_out.add_data_vector(region, "region", DataOut<3>::type_cell_data);
+    data_out.add_data_vector(rank, "rank", DataOut<3>::type_cell_data);
+    data_out.build_patches(problem.mapping, problem.fe.degree);
+
+    const std::string pvtu = data_out.write_vtu_with_pvtu_record(dir + "/", name, 0, comm, 0, 0);
+    pvd_records.emplace_back(pvd_records.size(), pvtu);
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        std::ostringstream s;
+        DataOutBase::write_pvd_record(s, pvd_records);
+        write_file("solutions.pvd", s.str());
+      }
+  }
+
+  void
+  OutputWriter::write_profile(const std::string &name, const std::vector<ProfilePoint> &profile) const
+  {
+    std::ostringstream s;
+    s << "reference_coordinate,x,y,z\n" << std::setprecision(12);
+    for (const auto &p : profile)
+      s << p.coordinate << ',' << p.deformed[0] << ',' << p.deformed[1] << ',' << p.deformed[2]
+        << '\n';
+    write_file(name, s.str());
+  }
+
+  void
+  OutputWriter::write_solution_table(const std::vector<SolutionRecord> &records) const
+  {
+    std::ostringstream s;
+    s << "id,energy,strain_energy,gravity_potential,traction_potential,central_deflection,"
+         "max_deflection,newton_iterations,residual,found_by,minimum_energy\n"
+      << std::setprecision(12);
+    for (const auto &r : records)
+      s << r.id << ',' << r.energy.total() << ',' << r.energy.strain << ',' << r.energy.gravity
+        << ',' << r.energy.traction << ',' << r.central_deflection << ',' << r.max_deflection
+        << ',' << r.newton_iterations << ',' << r.residual << ',' << r.found_by << ','
+        << (r.minimum_energy ? 1 : 0) << '\n';
+    write_file("solutions.csv", s.str());
+  }
+} // namespace buckle

@@ -1,0 +1,126 @@
+#include <buckle/parameters.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace buckle
+{
+  void
+  RunParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.declare_entry("Scene",
+                      "disc",
+                      dealii::Patterns::Selection("disc|box"),
+                      "Which geometry to simulate: 'disc' (circular electrode on a "
+                      "clamped disc) or 'box' (verification block with expression "
+                      "loads and an optional exact solution).");
+    prm.declare_entry("Output directory",
+                      "output/disc",
+                      dealii::Patterns::Anything(),
+                      "Folder (created if missing) that receives the parameters used, "
+                      "the solution table, VTU/PVD files and profiles.");
+  }
+
+  void
+  RunParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    scene            = prm.get("Scene");
+    output_directory = prm.get("Output directory");
+    ParameterTools::require(!output_directory.empty(),
+                            "",
+                            "Output directory",
+                            "must not be empty");
+  }
+
+  namespace ParameterTools
+  {
+    bool
+    is_given(const dealii::ParameterHandler &prm, const std::string &entry)
+    {
+      const std::string value = prm.get(entry);
+      return value.find_first_not_of(" \t") != std::string::npos;
+    }
+
+    double
+    get_finite_double(const dealii::ParameterHandler &prm,
+                      const std::string &             entry,
+                      const std::string &             subsection)
+    {
+      const std::string value = prm.get(entry);
+      std::size_t       used  = 0;
+      double            x     = 0;
+      try
+        {
+          x = std::stod(value, &used);
+        }
+      catch (...)
+        {
+          used = 0;
+        }
+      if (used == 0 || value.find_first_not_of(" \t", used) != std::string::npos)
+        throw InputError(subsection + "/" + entry + ": '" + value + "' is not a number");
+      if (!std::isfinite(x))
+        throw InputError(subsection + "/" + entry + ": '" + value + "' is not finite");
+      return x;
+    }
+
+    void
+    require(bool               condition,
+            const std::string &subsection,
+            const std::string &entry,
+            const std::string &why)
+    {
+      if (!condition)
+        throw InputError((subsection.empty() ? "" : subsection + "/") + entry + ": " +
+                         why);
+    }
+
+    namespace
+    {
+      // deal.II exception texts span several lines; keep the informative part
+      // on one line.
+      std::string
+      one_line(const std::string &text)
+      {
+        std::string out;
+        bool        space = false;
+        for (const char c : text)
+          {
+            if (c == '\n' || c == '\t' || c == ' ')
+              space = !out.empty();
+            else
+              {
+                if (space)
+                  out += ' ';
+                out += c;
+                space = false;
+              }
+          }
+        return out;
+      }
+    } // namespace
+
+    void
+    parse_input_file(dealii::ParameterHandler &prm, const std::string &filename)
+    {
+      std::ifstream in(filename);
+      if (!in)
+        throw InputError("cannot open parameter file '" + filename + "'");
+      try
+        {
+          prm.parse_input(in, filename, "", false);
+        }
+      catch (const dealii::ExceptionBase &e)
+        {
+          std::ostringstream info;
+          e.print_info(info);
+          throw InputError(one_line(info.str()));
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(one_line(e.what()));
+        }
+    }
+  } // namespace ParameterTools
+} // namespace buckle

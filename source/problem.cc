@@ -1,0 +1,185 @@
+#include <buckle/problem.h>
+#include <buckle/scene.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/numerics/vector_tools.h>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  void
+  Problem::Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Discretisation");
+    prm.declare_entry("Polynomial degree",
+                      "2",
+                      Patterns::Integer(2, 4),
+                      "Degree k of the displacement (Qk); the pressure is Q(k-1) "
+                      "(Taylor-Hood).");
+    prm.declare_entry("Global refinements",
+                      "1",
+                      Patterns::Integer(0, 6),
+                      "Global refinements of the scene's coarse mesh; each one halves "
+                      "every element edge (8x the elements).");
+    prm.declare_entry("Nested iteration",
+                      "true",
+                      Patterns::Bool(),
+                      "If true, the load path is followed on the coarse mesh and the "
+                      "converged state interpolated to each finer mesh, where Newton "
+                      "finishes at full load; if false, the whole path is followed on "
+                      "the final mesh.");
+    prm.leave_subsection();
+  }
+
+  void
+  Problem::Parameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Discretisation");
+    degree             = prm.get_integer("Polynomial degree");
+    global_refinements = prm.get_integer("Global refinements");
+    nested_iteration   = prm.get_bool("Nested iteration");
+    prm.leave_subsection();
+  }
+
+  Problem::Problem(MPI_Comm           comm,
+                   const Scene &      scene,
+                   const unsigned int degree,
+                   const bool         monolithic_matrix,
+                   const bool         block_matrix)
+    : comm(comm)
+    , scene(scene)
+    , triangulation(comm)
+    , fe(FE_Q<3>(degree), 3, FE_Q<3>(degree - 1), 1)
+    , mapping(1)
+    , dof_handler(triangulation)
+    , use_monolithic_matrix(monolithic_matrix)
+    , use_block_matrix(block_matrix)
+  {}
+
+  void
+  Problem::make_mesh(const unsigned int refinements)
+  {
+    triangulation.clear();
+    scene.create_coarse_mesh(triangulation);
+    if (refinements > 0)
+      triangulation.refine_global(refinements);
+  }
+
+  void
+  Problem::setup_system()
+  {
+    dof_handler.distribute_dofs(fe);
+    const std::vector<unsigned int> block_component = {0, 0, 0, 1};
+    DoFRenumbering::component_wise(dof_handler, block_component);
+    dofs_per_block = DoFTools::count_dofs_per_fe_block(dof_handler, block_component);
+    const types::global_dof_index n_u = dofs_per_block[0];
+    const types::global_dof_index n_p = dofs_per_block[1];
+
+    owned_dofs = dof_handler.locally_owned_dofs();
+    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant_dofs);
+    owned_partitioning    = {owned_dofs.get_view(0, n_u), owned_dofs.get_view(n_u, n_u + n_p)};
+    relevant_partitioning = {relevant_dofs.get_view(0, n_u),
+                             relevant_dofs.get_view(n_u, n_u + n_p)};
+
+    constraints.clear();
+    constraints.reinit(relevant_dofs);
+    DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+    for (const auto &condition : scene.dirichlet_conditions())
+      {
+        ComponentMask mask(4, false);
+        for (unsigned int d = 0; d < 3; ++d)
+          mask.set(d, condition.fixed_components[d]);
+        VectorTools::interpolate_boundary_values(mapping,
+                                                 dof_handler,
+                                                 condition.id,
+                                                 Functions::ZeroFunction<3>(4),
+                                                 constraints,
+                                                 mask);
+      }
+    constraints.close();
+
+    const unsigned int this_rank = Utilities::MPI::this_mpi_process(comm);
+    Table<2, DoFTools::Coupling> coupling(4, 4);
+    for (unsigned int c = 0; c < 4; ++c)
+      for (unsigned int d = 0; d < 4; ++d)
+        coupling[c][d] = (c == 3 && d == 3) ? DoFTools::none : DoFTools::always;
+
+    monolithic_jacobian.clear();
+    block_jacobian.clear();
+    pressure_mass.clear();
+    if (use_monolithic_matrix)
+      {
+        LA::SparsityPattern sp(owned_dofs, owned_dofs, relevant_dofs, comm);
+        DoFTools::make_sparsity_pattern(dof_handler, coupling, sp, constraints, false, this_rank);
+        sp.compress();
+        monolithic_jacobian.reinit(sp);
+      }
+    if (use_block_matrix)
+      {
+        LA::BlockSparsityPattern sp(owned_partitioning,
+                                    owned_partitioning,
+                                    relevant_partitioning,
+                                    comm);
+        DoFTools::make_sparsity_pattern(dof_handler, coupling, sp, constraints, false, this_rank);
+        sp.compress();
+        block_jacobian.reinit(sp);
+
+        Table<2, DoFTools::Coupling> mass_coupling(4, 4);
+        for (unsigned int c = 0; c < 4; ++c)
+          for (unsigned int d = 0; d < 4; ++d)
+            mass_coupling[c][d] = (c == 3 && d == 3) ? DoFTools::always : DoFTools::none;
+        LA::BlockSparsityPattern msp(owned_partitioning,
+                                     owned_partitioning,
+                                     relevant_partitioning,
+                                     comm);
+        DoFTools::make_sparsity_pattern(
+          dof_handler, mass_coupling, msp, constraints, false, this_rank);
+        msp.compress();
+        pressure_mass.reinit(msp);
+      }
+  }
+
+  void
+  Problem::refine_and_transfer(BlockVector &state)
+  {
+    const BlockVector ghosted = make_ghosted(state);
+    parallel::distributed::SolutionTransfer<3, BlockVector> transfer(dof_handler);
+    triangulation.set_all_refine_flags();
+    triangulation.prepare_coarsening_and_refinement();
+    transfer.prepare_for_coarsening_and_refinement(ghosted);
+    triangulation.execute_coarsening_and_refinement();
+    setup_system();
+    state = make_vector();
+    transfer.interpolate(state);
+    constraints.distribute(state);
+  }
+
+  BlockVector
+  Problem::reference_state(const double p0) const
+  {
+    BlockVector x = make_vector();
+    x.block(p_block) = p0;
+    return x;
+  }
+
+  BlockVector
+  Problem::make_vector() const
+  {
+    return BlockVector(owned_partitioning, comm);
+  }
+
+  BlockVector
+  Problem::make_ghosted(const BlockVector &owned) const
+  {
+    BlockVector g(owned_partitioning, relevant_partitioning, comm);
+    g = owned;
+    return g;
+  }
+} // namespace buckle
