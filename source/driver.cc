@@ -139,6 +139,7 @@ namespace buckle
       {
         {
           TimerOutput::Scope scope(timer, "mesh");
+          system.release();
           problem.refine_and_transfer(state);
         }
         system.setup();

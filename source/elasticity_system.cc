@@ -31,6 +31,12 @@ namespace buckle
     jacobian_ready = false;
   }
 
+  void
+  ElasticitySystem::release()
+  {
+    linear_solver.reset();
+  }
+
   NonlinearSystem::Evaluation
   ElasticitySystem::evaluate(const BlockVector &x, const double load, const bool with_jacobian)
   {

@@ -72,7 +72,10 @@ namespace buckle
                             "must not be negative");
     ParameterTools::require(!has_width || fringe_width > 0, sec, "Fringe width",
                             "must be positive");
-    ParameterTools::require(int(has_tau_t) + int(has_kappa) + int(has_width) >= 2,
+    const int n_given = int(has_tau_t) + int(has_kappa) + int(has_width);
+    if (n_given == 0 && tau_n == 0)
+      return; // no electric field, no fringing
+    ParameterTools::require(n_given >= 2,
                             sec,
                             "Tangential traction",
                             "give two of 'Tangential traction', 'Fringing strength' and "

@@ -221,6 +221,7 @@ namespace buckle
           rhs[i] = b(i);
         rhs.compress(VectorOperation::insert);
         direct->solve(solution, rhs);
+        direct.reset(); // the next Jacobian needs a new factorisation anyway
         for (const auto i : problem.owned_dofs)
           x(i) = solution[i];
         x.compress(VectorOperation::insert);

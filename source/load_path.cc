@@ -88,8 +88,9 @@ namespace buckle
   {
     // Converged history: (load, state - reference), newest last.
     std::vector<std::pair<double, BlockVector>> history;
-    double       growth = parameters.initial_growth;
-    double       load   = std::min(1.0, parameters.first_load);
+    double growth = parameters.initial_growth;
+    // Without external loads the path is trivial: solve at full load.
+    double load = (system.load_scale(1.0) == 0) ? 1.0 : std::min(1.0, parameters.first_load);
     NewtonResult total;
     last_load = 0;
     x         = reference;

@@ -1,8 +1,11 @@
 #include <buckle/parameters.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
+#include <cstdlib>
 
 namespace buckle
 {
@@ -99,14 +102,50 @@ namespace buckle
           }
         return out;
       }
+
+      // The subsection path ("A/B") in effect at line @p line of a prm file.
+      std::string
+      subsection_at_line(const std::string &filename, const unsigned int line)
+      {
+        std::ifstream            in(filename);
+        std::vector<std::string> stack;
+        std::string              text;
+        for (unsigned int n = 1; n < line && std::getline(in, text); ++n)
+          {
+            const auto first = text.find_first_not_of(" \t");
+            if (first == std::string::npos || text[first] == '#')
+              continue;
+            std::istringstream words(text.substr(first));
+            std::string        word;
+            words >> word;
+            if (word == "subsection")
+              {
+                std::string name;
+                std::getline(words, name);
+                const auto b = name.find_first_not_of(" \t");
+                const auto e = name.find_last_not_of(" \t");
+                stack.push_back(b == std::string::npos ? "" : name.substr(b, e - b + 1));
+              }
+            else if (word == "end" && !stack.empty())
+              stack.pop_back();
+          }
+        std::string path;
+        for (const auto &s : stack)
+          path += (path.empty() ? "" : "/") + s;
+        return path;
+      }
     } // namespace
 
     void
     parse_input_file(dealii::ParameterHandler &prm, const std::string &filename)
     {
+      if (!std::filesystem::exists(filename))
+        throw InputError("parameter file '" + filename + "' does not exist");
+      if (!std::filesystem::is_regular_file(filename))
+        throw InputError("parameter file '" + filename + "' is not a regular file");
       std::ifstream in(filename);
       if (!in)
-        throw InputError("cannot open parameter file '" + filename + "'");
+        throw InputError("cannot read parameter file '" + filename + "'");
       try
         {
           prm.parse_input(in, filename, "", false);
@@ -115,7 +154,17 @@ namespace buckle
         {
           std::ostringstream info;
           e.print_info(info);
-          throw InputError(one_line(info.str()));
+          std::string message = one_line(info.str());
+          // deal.II names the line but not the subsection: add it.
+          const auto at = message.find("Line <");
+          if (at != std::string::npos)
+            {
+              const unsigned int line = std::atoi(message.c_str() + at + 6);
+              const std::string  path = subsection_at_line(filename, line);
+              if (!path.empty())
+                message += " (in subsection '" + path + "')";
+            }
+          throw InputError(message);
         }
       catch (const std::exception &e)
         {

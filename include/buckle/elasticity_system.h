@@ -25,6 +25,13 @@ namespace buckle
     void
     setup();
 
+    /**
+     * Drop everything built on the current matrices (factorisation, AMG
+     * hierarchy). Call before the problem's matrices are rebuilt.
+     */
+    void
+    release();
+
     Evaluation
     evaluate(const BlockVector &x, double load, bool with_jacobian) override;
     unsigned int

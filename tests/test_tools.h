@@ -1,0 +1,80 @@
+// Helpers shared by the tests: run the program on parameter text, print
+// rounded numbers. Tests write their deterministic results to the file
+// "output" (rank 0), which the deal.II harness compares.
+#pragma once
+
+#include <buckle/driver.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <string>
+
+namespace buckle_test
+{
+  /** Run a full simulation described by @p prm_text; the log goes nowhere. */
+  inline buckle::RunSummary
+  run(const std::string &prm_text, MPI_Comm comm = MPI_COMM_WORLD)
+  {
+    dealii::ParameterHandler prm;
+    buckle::Driver::declare_parameters(prm);
+    prm.parse_input_from_string(prm_text);
+    std::ostringstream log;
+    buckle::Driver     driver(comm, prm, log);
+    return driver.run();
+  }
+
+  /** @p x rounded to @p digits significant digits, as text. */
+  inline std::string
+  round(const double x, const int digits)
+  {
+    std::ostringstream s;
+    s << std::setprecision(digits) << (std::abs(x) < 1e-300 ? 0.0 : x);
+    return s.str();
+  }
+
+  /** The output stream of the test (only rank 0 writes). */
+  inline std::ostream &
+  output()
+  {
+    static std::ofstream file;
+    static std::ostringstream sink;
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+      return sink;
+    if (!file.is_open())
+      file.open("output");
+    return file;
+  }
+
+  /** A small disc that solves in seconds: diameter 60, electrode 24, thickness 1. */
+  inline std::string
+  small_disc(const std::string &extra = "")
+  {
+    return R"(
+set Scene = disc
+set Output directory = out
+subsection Loads
+  set Gravity             = 0.01
+  set Normal traction     = 0.1
+  set Fringing strength   = 0.6
+  set Fringe width        = 4
+end
+subsection Disc
+  set Diameter                      = 60
+  set Electrode diameter            = 24
+  set Element size in active region = 4
+  set Element size at clamp         = 8
+  set Elements across fringe band   = 2
+end
+subsection Discretisation
+  set Global refinements = 0
+end
+subsection Output
+  set Write VTU = false
+end
+)" + extra;
+  }
+} // namespace buckle_test
