@@ -177,11 +177,60 @@ namespace buckle
   void
   Assembler::assemble_external_force(BlockVector &force) const
   {
-    // R(reference state) at load 1 is exactly minus the external force.
-    BlockVector x =
-      problem.make_ghosted(problem.reference_state(material.reference_pressure()));
-    assemble<LA::SparseMatrix>(x, 1.0, nullptr, force);
-    force *= -1.0;
+    const FESystem<3> &fe = problem.fe;
+    const QGauss<3>    quadrature(fe.degree + 1);
+    const QGauss<2>    face_quadrature(fe.degree + 1);
+    FEValues<3>        fe_values(problem.mapping,
+                          fe,
+                          quadrature,
+                          update_values | update_quadrature_points | update_JxW_values);
+    FEFaceValues<3>    fe_face_values(problem.mapping,
+                                   fe,
+                                   face_quadrature,
+                                   update_values | update_quadrature_points |
+                                     update_JxW_values);
+    const unsigned int                   n_dofs = fe.n_dofs_per_cell();
+    Vector<double>                       cell_force(n_dofs);
+    std::vector<types::global_dof_index> dof_indices(n_dofs);
+
+    force = 0;
+    for (const auto &cell : problem.dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          cell_force = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const Tensor<1, 3> b = problem.scene.body_force(fe_values.quadrature_point(q));
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                {
+                  const unsigned int c = fe.system_to_component_index(i).first;
+                  if (c < 3)
+                    cell_force(i) += b[c] * fe_values.shape_value(i, q) * fe_values.JxW(q);
+                }
+            }
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                problem.scene.is_loaded_boundary(cell->face(f)->boundary_id()))
+              {
+                fe_face_values.reinit(cell, f);
+                for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                  {
+                    const Tensor<1, 3> t = problem.scene.surface_traction(
+                      fe_face_values.quadrature_point(q), cell->face(f)->boundary_id());
+                    for (unsigned int i = 0; i < n_dofs; ++i)
+                      {
+                        const unsigned int c = fe.system_to_component_index(i).first;
+                        if (c < 3)
+                          cell_force(i) +=
+                            t[c] * fe_face_values.shape_value(i, q) * fe_face_values.JxW(q);
+                      }
+                  }
+              }
+          cell->get_dof_indices(dof_indices);
+          problem.constraints.distribute_local_to_global(cell_force, dof_indices, force);
+        }
+    force.compress(VectorOperation::add);
   }
 
   void

@@ -8,6 +8,9 @@
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <Amesos.h>
+#include <Amesos_BaseSolver.h>
+#include <Epetra_LinearProblem.h>
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
 
@@ -32,6 +35,15 @@ namespace buckle
                       "Amesos_Mumps",
                       Patterns::Selection("Amesos_Mumps|Amesos_Klu|Amesos_Lapack"),
                       "Trilinos Amesos package used by the direct solver.");
+    prm.declare_entry("MUMPS ordering",
+                      "metis",
+                      Patterns::Selection("auto|metis|scotch|amd|pord"),
+                      "Fill-reducing ordering of MUMPS (its ICNTL(7)).");
+    prm.declare_entry("Symmetric factorisation",
+                      "true",
+                      Patterns::Bool(),
+                      "Direct solver: factorise the (symmetric indefinite) Jacobian as "
+                      "symmetric, LDL^T, which halves the work of a general LU.");
     prm.declare_entry("Relative tolerance",
                       "1e-8",
                       Patterns::Double(0.0, 1.0),
@@ -61,6 +73,8 @@ namespace buckle
     prm.enter_subsection("Linear solver");
     type                  = prm.get("Type");
     direct_solver         = prm.get("Direct solver");
+    mumps_ordering        = prm.get("MUMPS ordering");
+    symmetric             = prm.get_bool("Symmetric factorisation");
     relative_tolerance    = prm.get_double("Relative tolerance");
     max_iterations        = prm.get_integer("Maximum iterations");
     krylov_restart        = prm.get_integer("Krylov restart");
@@ -75,7 +89,6 @@ namespace buckle
     : parameters(parameters)
     , problem(problem)
     , shear_modulus(shear_modulus)
-    , direct_control(1, 0)
   {}
 
   LinearSolver::~LinearSolver() = default;
@@ -84,6 +97,7 @@ namespace buckle
   LinearSolver::reset()
   {
     direct.reset();
+    direct_problem.reset();
     amg.reset();
     mass_jacobi.reset();
     rigid_body_modes.reset();
@@ -123,9 +137,26 @@ namespace buckle
   {
     if (parameters.is_direct())
       {
-        direct = std::make_unique<LA::SolverDirect>(
-          direct_control, LA::SolverDirect::AdditionalData(false, parameters.direct_solver));
-        direct->initialize(problem.monolithic_jacobian);
+        if (!direct)
+          {
+            auto &matrix = const_cast<Epetra_CrsMatrix &>(
+              problem.monolithic_jacobian.trilinos_matrix());
+            direct_problem = std::make_unique<Epetra_LinearProblem>();
+            direct_problem->SetOperator(&matrix);
+            Amesos factory;
+            direct.reset(factory.Create(parameters.direct_solver, *direct_problem));
+            AssertThrow(direct, ExcMessage(parameters.direct_solver + " is not available"));
+            Teuchos::ParameterList list;
+            list.set("MatrixProperty", parameters.symmetric ? "symmetric" : "general");
+            const std::map<std::string, int> ordering = {
+              {"auto", 7}, {"metis", 5}, {"scotch", 3}, {"amd", 0}, {"pord", 4}};
+            list.sublist("mumps").set("ICNTL(7)", ordering.at(parameters.mumps_ordering));
+            direct->SetParameters(list);
+            AssertThrow(direct->SymbolicFactorization() == 0,
+                        ExcMessage("symbolic factorisation failed"));
+          }
+        AssertThrow(direct->NumericFactorization() == 0,
+                    ExcMessage("numeric factorisation failed (singular Jacobian?)"));
         return;
       }
 
@@ -220,8 +251,9 @@ namespace buckle
         for (const auto i : problem.owned_dofs)
           rhs[i] = b(i);
         rhs.compress(VectorOperation::insert);
-        direct->solve(solution, rhs);
-        direct.reset(); // the next Jacobian needs a new factorisation anyway
+        direct_problem->SetLHS(&solution.trilinos_vector());
+        direct_problem->SetRHS(const_cast<Epetra_FEVector *>(&rhs.trilinos_vector()));
+        AssertThrow(direct->Solve() == 0, ExcMessage("direct solve failed"));
         for (const auto i : problem.owned_dofs)
           x(i) = solution[i];
         x.compress(VectorOperation::insert);

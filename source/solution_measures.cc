@@ -32,7 +32,7 @@ namespace buckle
         {
           const auto hit =
             GridTools::find_active_cell_around_point(problem.mapping, problem.dof_handler, X);
-          if (hit.first->is_locally_owned())
+          if (hit.first.state() == IteratorState::valid && hit.first->is_locally_owned())
             {
               const Quadrature<3> q(GeometryInfo<3>::project_to_unit_cell(hit.second));
               FEValues<3>         fe_values(problem.mapping, problem.fe, q, update_values);

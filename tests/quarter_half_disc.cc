@@ -19,6 +19,5 @@ main(int argc, char **argv)
       << std::endl;
   out << "energy ratio half/quarter = "
       << buckle_test::round(h.solution.energy.total() / q.solution.energy.total(), 6)
-      << ", DoF ratio about 2: "
-      << (std::abs(double(h.n_dofs) / q.n_dofs - 2) < 0.05 ? "yes" : "no") << std::endl;
+      << " (DoFs " << q.n_dofs << " and " << h.n_dofs << ")" << std::endl;
 }

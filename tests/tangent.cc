@@ -97,20 +97,20 @@ end
   problem.setup_system();
   const Assembler assembler(problem, material);
 
-  BlockVector x = problem.reference_state(material.reference_pressure());
+  buckle::BlockVector x = problem.reference_state(material.reference_pressure());
   for (const auto i : problem.owned_dofs)
     x(i) += (i < problem.dofs_per_block[0] ? 0.05 : 0.3) * uniform(rng);
   x.compress(VectorOperation::insert);
   problem.constraints.distribute(x);
 
-  BlockVector residual = problem.make_vector();
+  buckle::BlockVector residual = problem.make_vector();
   assembler.assemble(problem.make_ghosted(x), 0.8, &problem.monolithic_jacobian, residual);
   LA::MPI::Vector v(problem.owned_dofs, MPI_COMM_WORLD), Jv(v);
 
   double worst = 0;
   for (unsigned int trial = 0; trial < 3; ++trial)
     {
-      BlockVector direction = problem.make_vector();
+      buckle::BlockVector direction = problem.make_vector();
       for (const auto i : problem.owned_dofs)
         direction(i) = uniform(rng);
       direction.compress(VectorOperation::insert);
@@ -121,7 +121,7 @@ end
       problem.monolithic_jacobian.vmult(Jv, v);
 
       const double h  = 1e-6;
-      BlockVector  xp = x, xm = x, rp = residual, rm = residual;
+      buckle::BlockVector xp = x, xm = x, rp = residual, rm = residual;
       xp.add(h, direction);
       xm.add(-h, direction);
       assembler.assemble<LA::SparseMatrix>(problem.make_ghosted(xp), 0.8, nullptr, rp);

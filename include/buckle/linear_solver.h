@@ -10,6 +10,8 @@
 #include <string>
 
 class Epetra_MultiVector;
+class Epetra_LinearProblem;
+class Amesos_BaseSolver;
 
 namespace buckle
 {
@@ -27,6 +29,8 @@ namespace buckle
     {
       std::string  type               = "direct";
       std::string  direct_solver      = "Amesos_Mumps";
+      std::string  mumps_ordering     = "metis";
+      bool         symmetric          = true;
       double       relative_tolerance = 1e-8;
       unsigned int max_iterations     = 1000;
       unsigned int krylov_restart     = 200;
@@ -59,7 +63,7 @@ namespace buckle
     unsigned int
     solve(const BlockVector &b, BlockVector &x);
 
-    /** Forget everything that depends on the mesh (after refinement). */
+    /** Forget everything that depends on the mesh (call before it changes). */
     void
     reset();
 
@@ -71,8 +75,10 @@ namespace buckle
     Problem &         problem;
     double            shear_modulus;
 
-    dealii::SolverControl                               direct_control;
-    std::unique_ptr<LA::SolverDirect>                   direct;
+    // Direct solver: the analysis (ordering, symbolic factorisation) is kept
+    // while the sparsity pattern stays; each Jacobian is factorised anew.
+    std::unique_ptr<Epetra_LinearProblem>               direct_problem;
+    std::unique_ptr<Amesos_BaseSolver>                  direct;
     std::unique_ptr<LA::PreconditionAMG>                amg;
     std::unique_ptr<LA::PreconditionJacobi>             mass_jacobi;
     std::unique_ptr<Epetra_MultiVector>                 rigid_body_modes;
