@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Install what buckle needs from Debian 12's own packages, if missing.
 set -euo pipefail
-packages=(libdeal.ii-dev numdiff cmake g++ make)
+# libopenblas0-serial: an optimised BLAS (Debian's own) for the direct solver, ~3x faster
+# factorisations than the reference BLAS libdeal.ii-dev pulls in.
+packages=(libdeal.ii-dev numdiff cmake g++ make libopenblas0-serial)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" > /dev/null 2>&1 || missing+=("$p")

@@ -125,7 +125,7 @@ namespace buckle
           {
             pcout << "Writing the last converged state (load factor " << last_load
                   << ") as 'last-converged'." << std::endl;
-            writer.write_solution(problem, problem.make_ghosted(state), "last-converged");
+            writer.write_solution(problem, problem.make_ghosted(state), "last-converged", 0);
           }
         throw;
       }
@@ -151,7 +151,7 @@ namespace buckle
         result.residual                = r.residual;
         if (!r.converged)
           {
-            writer.write_solution(problem, problem.make_ghosted(state), "last-iterate");
+            writer.write_solution(problem, problem.make_ghosted(state), "last-iterate", 0);
             throw ConvergenceFailure("Newton failed on mesh level " + std::to_string(level) +
                                      " at full load: " + r.reason);
           }
@@ -175,7 +175,7 @@ namespace buckle
                                  "load path";
     record.minimum_energy    = true;
 
-    writer.write_solution(problem, ghosted, "solution-0000");
+    writer.write_solution(problem, ghosted, "solution", 0);
     writer.write_profile("profile-0000.csv", SolutionMeasures::midline_profile(problem, ghosted));
     writer.write_solution_table({record});
 

@@ -109,7 +109,8 @@ namespace buckle
   void
   OutputWriter::write_solution(const Problem &    problem,
                                const BlockVector &ghosted,
-                               const std::string &name)
+                               const std::string &name,
+                               const unsigned int number)
   {
     if (!parameters.write_vtu)
       return;
@@ -140,7 +141,7 @@ namespace buckle
     data_out.add_data_vector(rank, "rank", DataOut<3>::type_cell_data);
     data_out.build_patches(problem.mapping, problem.fe.degree);
 
-    const std::string pvtu = data_out.write_vtu_with_pvtu_record(dir + "/", name, 0, comm, 0, 0);
+    const std::string pvtu = data_out.write_vtu_with_pvtu_record(dir + "/", name, number, comm, 4, 0);
     pvd_records.emplace_back(pvd_records.size(), pvtu);
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       {

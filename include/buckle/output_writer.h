@@ -42,11 +42,15 @@ namespace buckle
     write_load_path(const std::vector<LoadStep> &steps) const;
 
     /**
-     * Write solution @p name (displacement, pressure, region marker, J) as
-     * PVTU + one VTU per rank, and list it in solutions.pvd.
+     * Write a solution (displacement, pressure, region marker, J, rank) as
+     * NAME_NNNN.pvtu + NAME_NNNN.R.vtu for each rank R, and list it in
+     * solutions.pvd.
      */
     void
-    write_solution(const Problem &problem, const BlockVector &ghosted, const std::string &name);
+    write_solution(const Problem &     problem,
+                   const BlockVector & ghosted,
+                   const std::string & name,
+                   unsigned int        number);
 
     void
     write_profile(const std::string &name, const std::vector<ProfilePoint> &profile) const;
