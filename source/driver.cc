@@ -80,17 +80,17 @@ namespace buckle
     const unsigned int final_level = discretisation.global_refinements;
     const unsigned int path_level  = discretisation.nested_iteration ? 0 : final_level;
 
-    Problem problem(comm,
-                    *scene,
-                    discretisation.degree,
-                    solver_parameters.is_direct(),
-                    !solver_parameters.is_direct());
+    Problem          problem(comm, *scene, discretisation.degree);
+    ElasticitySystem system(problem, material, timer);
+    LinearSolver::Parameters path_solver = solver_parameters;
+    if (path_level < final_level && solver_parameters.direct_on_coarse_meshes)
+      path_solver.type = "direct";
+    system.use_linear_solver(path_solver);
     {
       TimerOutput::Scope scope(timer, "mesh");
       problem.make_mesh(path_level);
       problem.setup_system();
     }
-    ElasticitySystem system(problem, material, solver_parameters, timer);
     system.setup();
 
     auto describe_mesh = [&](const unsigned int level) {
@@ -106,7 +106,8 @@ namespace buckle
     BlockVector           state     = problem.reference_state(material.reference_pressure());
     double                last_load = 0;
 
-    pcout << "Load path on mesh level " << path_level << ":" << std::endl;
+    pcout << "Load path on mesh level " << path_level << " (" << path_solver.type
+          << " solver):" << std::endl;
     NewtonResult result;
     try
       {
@@ -140,6 +141,7 @@ namespace buckle
         {
           TimerOutput::Scope scope(timer, "mesh");
           system.release();
+          system.use_linear_solver(solver_parameters);
           problem.refine_and_transfer(state);
         }
         system.setup();

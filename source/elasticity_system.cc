@@ -6,22 +6,30 @@ namespace buckle
 {
   using namespace dealii;
 
-  ElasticitySystem::ElasticitySystem(Problem &                       problem,
-                                     const MooneyRivlin &            material,
-                                     const LinearSolver::Parameters &solver_parameters,
-                                     TimerOutput &                   timer)
+  ElasticitySystem::ElasticitySystem(Problem &           problem,
+                                     const MooneyRivlin &material,
+                                     TimerOutput &       timer)
     : problem(problem)
+    , material(material)
     , assembly(problem, material)
-    , linear_solver(solver_parameters, problem, material.shear_modulus())
-    , direct(solver_parameters.is_direct())
     , timer(timer)
   {}
+
+  void
+  ElasticitySystem::use_linear_solver(const LinearSolver::Parameters &parameters)
+  {
+    linear_solver =
+      std::make_unique<LinearSolver>(parameters, problem, material.shear_modulus());
+    direct                        = parameters.is_direct();
+    problem.use_monolithic_matrix = direct;
+    problem.use_block_matrix      = !direct;
+  }
 
   void
   ElasticitySystem::setup()
   {
     TimerOutput::Scope scope(timer, "setup");
-    linear_solver.reset();
+    linear_solver->reset();
     residual = problem.make_vector();
     BlockVector force = problem.make_vector();
     assembly.assemble_external_force(force);
@@ -34,7 +42,7 @@ namespace buckle
   void
   ElasticitySystem::release()
   {
-    linear_solver.reset();
+    linear_solver->reset();
   }
 
   NonlinearSystem::Evaluation
@@ -63,10 +71,10 @@ namespace buckle
   {
     Assert(jacobian_ready, ExcMessage("solve_for_update() needs a Jacobian"));
     TimerOutput::Scope scope(timer, "linear solve");
-    linear_solver.prepare();
+    linear_solver->prepare();
     BlockVector rhs(residual);
     rhs *= -1.0;
-    return linear_solver.solve(rhs, dx);
+    return linear_solver->solve(rhs, dx);
   }
 
   double

@@ -44,6 +44,13 @@ namespace buckle
                       Patterns::Bool(),
                       "Direct solver: factorise the (symmetric indefinite) Jacobian as "
                       "symmetric, LDL^T, which halves the work of a general LU.");
+    prm.declare_entry("Direct solver on coarse meshes",
+                      "true",
+                      Patterns::Bool(),
+                      "With nested iteration, follow the load path on the coarse mesh "
+                      "with the direct solver whatever 'Type' says (the flat, thin sheet "
+                      "is too ill-conditioned for the iterative solver there); 'Type' "
+                      "applies on the finer meshes.");
     prm.declare_entry("Relative tolerance",
                       "1e-8",
                       Patterns::Double(0.0, 1.0),
@@ -80,6 +87,7 @@ namespace buckle
     krylov_restart        = prm.get_integer("Krylov restart");
     smoother_sweeps       = prm.get_integer("AMG smoother sweeps");
     aggregation_threshold = prm.get_double("AMG aggregation threshold");
+    direct_on_coarse_meshes = prm.get_bool("Direct solver on coarse meshes");
     prm.leave_subsection();
   }
 

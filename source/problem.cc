@@ -48,19 +48,13 @@ namespace buckle
     prm.leave_subsection();
   }
 
-  Problem::Problem(MPI_Comm           comm,
-                   const Scene &      scene,
-                   const unsigned int degree,
-                   const bool         monolithic_matrix,
-                   const bool         block_matrix)
+  Problem::Problem(MPI_Comm comm, const Scene &scene, const unsigned int degree)
     : comm(comm)
     , scene(scene)
     , triangulation(comm)
     , fe(FE_Q<3>(degree), 3, FE_Q<3>(degree - 1), 1)
     , mapping(1)
     , dof_handler(triangulation)
-    , use_monolithic_matrix(monolithic_matrix)
-    , use_block_matrix(block_matrix)
   {}
 
   void

@@ -92,7 +92,7 @@ end
   MooneyRivlin::Parameters mp;
   mp.parse_parameters(prm);
   const MooneyRivlin material(mp);
-  Problem            problem(MPI_COMM_WORLD, scene, 2, true, false);
+  Problem            problem(MPI_COMM_WORLD, scene, 2);
   problem.make_mesh(0);
   problem.setup_system();
   const Assembler assembler(problem, material);

@@ -6,6 +6,8 @@
 
 #include <deal.II/base/timer.h>
 
+#include <memory>
+
 namespace buckle
 {
   /**
@@ -16,10 +18,14 @@ namespace buckle
   class ElasticitySystem : public NonlinearSystem
   {
   public:
-    ElasticitySystem(Problem &                    problem,
-                     const MooneyRivlin &         material,
-                     const LinearSolver::Parameters &solver_parameters,
-                     dealii::TimerOutput &        timer);
+    ElasticitySystem(Problem &problem, const MooneyRivlin &material, dealii::TimerOutput &timer);
+
+    /**
+     * Solve with @p parameters from now on. Call before Problem::setup_system()
+     * (it chooses which matrices the problem builds).
+     */
+    void
+    use_linear_solver(const LinearSolver::Parameters &parameters);
 
     /** Call after Problem::setup_system() (and after every refinement). */
     void
@@ -46,10 +52,11 @@ namespace buckle
     }
 
   private:
-    Problem &           problem;
-    Assembler           assembly;
-    LinearSolver        linear_solver;
-    bool                direct;
+    Problem &                     problem;
+    const MooneyRivlin &          material;
+    Assembler                     assembly;
+    std::unique_ptr<LinearSolver> linear_solver;
+    bool                          direct = true;
     dealii::TimerOutput &timer;
     BlockVector         residual;
     double              external_force_norm = 0;

@@ -36,6 +36,7 @@ namespace buckle
       unsigned int krylov_restart     = 200;
       unsigned int smoother_sweeps    = 2;
       double       aggregation_threshold = 1e-4;
+      bool         direct_on_coarse_meshes = true;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -71,7 +72,7 @@ namespace buckle
     void
     build_rigid_body_modes();
 
-    const Parameters &parameters;
+    const Parameters  parameters;
     Problem &         problem;
     double            shear_modulus;
 

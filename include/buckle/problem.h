@@ -43,16 +43,7 @@ namespace buckle
       parse_parameters(dealii::ParameterHandler &prm);
     };
 
-    /**
-     * @p monolithic_matrix: also build one non-block Jacobian (for direct
-     * solvers); @p block_matrix: build the block Jacobian and the pressure
-     * mass matrix (for the block preconditioner).
-     */
-    Problem(MPI_Comm      comm,
-            const Scene & scene,
-            unsigned int  degree,
-            bool          monolithic_matrix,
-            bool          block_matrix);
+    Problem(MPI_Comm comm, const Scene &scene, unsigned int degree);
 
     /** Build the scene's coarse mesh, refined @p refinements times. */
     void
@@ -98,8 +89,13 @@ namespace buckle
     dealii::IndexSet                             relevant_dofs;
     dealii::AffineConstraints<double>            constraints;
 
-    const bool                 use_monolithic_matrix;
-    const bool                 use_block_matrix;
+    /**
+     * Which matrices setup_system() builds: the monolithic Jacobian (direct
+     * solvers) and/or the block Jacobian with the pressure mass matrix (block
+     * preconditioner).
+     */
+    bool                       use_monolithic_matrix = true;
+    bool                       use_block_matrix      = false;
     LA::SparseMatrix           monolithic_jacobian;
     LA::BlockSparseMatrix      block_jacobian;
     LA::BlockSparseMatrix      pressure_mass;
