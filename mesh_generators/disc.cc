@@ -86,13 +86,9 @@ namespace buckle
     ParameterTools::require(clamp_size >= active_size, section, "Element size at clamp",
                             "must be at least the element size in the active region");
 
-    const double s0 = loads.fringe_width;
-    const double inward =
-      (loads.placement == ElectrodeLoads::FringePlacement::outside) ? 0.0 :
-      (loads.placement == ElectrodeLoads::FringePlacement::inside)  ? s0 :
-                                                                      0.5 * s0;
-    const double outward = s0 - inward;
-    if (loads.tau_t > 0 || s0 > 0)
+    const double inward  = loads.band_inward_extent();
+    const double outward = loads.fringe_width - inward;
+    if (loads.fringe_width > 0)
       {
         ParameterTools::require(inward < electrode_radius, "Loads", "Fringe width",
                                 "the fringe band is wider than the electrode");
@@ -105,13 +101,9 @@ namespace buckle
   void
   DiscScene::plan_rings()
   {
-    const double s0 = loads.fringe_width;
-    const double inward =
-      (loads.placement == ElectrodeLoads::FringePlacement::outside) ? 0.0 :
-      (loads.placement == ElectrodeLoads::FringePlacement::inside)  ? s0 :
-                                                                      0.5 * s0;
-    const double band_lo = electrode_radius - inward;
-    const double band_hi = electrode_radius + (s0 - inward);
+    const double s0      = loads.fringe_width;
+    const double band_lo = electrode_radius - loads.band_inward_extent();
+    const double band_hi = band_lo + s0;
 
     // Cells along the quarter arc, even so the square core splits in two.
     n_angular = 2 * static_cast<unsigned int>(

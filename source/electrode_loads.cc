@@ -115,18 +115,25 @@ namespace buckle
     return b;
   }
 
-  bool
-  ElectrodeLoads::in_fringe_band(const double d) const
+  double
+  ElectrodeLoads::band_inward_extent() const
   {
     switch (placement)
       {
         case FringePlacement::inside:
-          return d >= -fringe_width && d <= 0;
+          return fringe_width;
         case FringePlacement::outside:
-          return d >= 0 && d <= fringe_width;
+          return 0;
         default:
-          return std::abs(d) <= 0.5 * fringe_width;
+          return 0.5 * fringe_width;
       }
+  }
+
+  bool
+  ElectrodeLoads::in_fringe_band(const double d) const
+  {
+    const double inward = band_inward_extent();
+    return d >= -inward && d <= fringe_width - inward;
   }
 
   dealii::Tensor<1, 3>

@@ -52,9 +52,10 @@ namespace buckle
                       "is too ill-conditioned for the iterative solver there); 'Type' "
                       "applies on the finer meshes.");
     prm.declare_entry("Relative tolerance",
-                      "1e-8",
+                      "1e-3",
                       Patterns::Double(0.0, 1.0),
-                      "Iterative solver: stop when the residual has dropped by this factor.");
+                      "Iterative solver: stop when the residual has dropped by this factor "
+                      "(an inexact Newton step; Newton's own tolerance decides convergence).");
     prm.declare_entry("Maximum iterations",
                       "1000",
                       Patterns::Integer(1),

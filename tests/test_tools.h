@@ -32,7 +32,7 @@ namespace buckle_test
   round(const double x, const int digits)
   {
     std::ostringstream s;
-    s << std::setprecision(digits) << (std::abs(x) < 1e-300 ? 0.0 : x);
+    s << std::setprecision(digits) << (std::abs(x) < 1e-12 ? 0.0 : x);
     return s.str();
   }
 

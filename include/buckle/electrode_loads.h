@@ -48,6 +48,10 @@ namespace buckle
                      const dealii::Tensor<1, 3> &outward_normal,
                      bool                        top_face) const;
 
+    /** How far the fringe band reaches into the active region from its edge. */
+    double
+    band_inward_extent() const;
+
     /** True if a point at signed distance @p distance lies in the fringe band. */
     bool
     in_fringe_band(double distance) const;
