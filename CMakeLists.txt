@@ -25,7 +25,9 @@ set(BUCKLE_SOURCES
   source/solution_measures.cc
   source/output_writer.cc
   source/driver.cc
+  mesh_generators/polar_sheet.cc
   mesh_generators/disc.cc
+  mesh_generators/annulus.cc
   mesh_generators/box.cc
   )
 

@@ -14,9 +14,9 @@ namespace buckle
   {
     prm.declare_entry("Scene",
                       "disc",
-                      dealii::Patterns::Selection("disc|box"),
+                      dealii::Patterns::Selection("disc|annulus|box"),
                       "Which geometry to simulate: 'disc' (circular electrode on a "
-                      "clamped disc) or 'box' (verification block with expression "
+                      "clamped disc), 'annulus' (annular electrode) or 'box' (verification block with expression "
                       "loads and an optional exact solution).");
     prm.declare_entry("Output directory",
                       "output/disc",

@@ -1,4 +1,5 @@
 #include <buckle/electrode_loads.h>
+#include <buckle/mesh_generators/annulus.h>
 #include <buckle/mesh_generators/box.h>
 #include <buckle/mesh_generators/disc.h>
 #include <buckle/parameters.h>
@@ -10,6 +11,7 @@ namespace buckle
   Scene::declare_parameters(dealii::ParameterHandler &prm)
   {
     DiscScene::declare_parameters(prm);
+    AnnulusScene::declare_parameters(prm);
     BoxScene::declare_parameters(prm);
   }
 
@@ -20,6 +22,8 @@ namespace buckle
   {
     if (name == "disc")
       return std::make_unique<DiscScene>(prm, loads);
+    if (name == "annulus")
+      return std::make_unique<AnnulusScene>(prm, loads);
     if (name == "box")
       return std::make_unique<BoxScene>(prm);
     throw InputError("Scene: unknown scene '" + name + "'");

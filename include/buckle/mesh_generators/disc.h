@@ -1,8 +1,10 @@
 #pragma once
 
 #include <buckle/electrode_loads.h>
+#include <buckle/mesh_generators/polar_sheet.h>
 #include <buckle/scene.h>
 
+#include <memory>
 #include <vector>
 
 namespace buckle
@@ -19,15 +21,6 @@ namespace buckle
   class DiscScene : public Scene
   {
   public:
-    enum BoundaryId : dealii::types::boundary_id
-    {
-      clamp      = 0,
-      symmetry_x = 1,
-      symmetry_y = 2,
-      bottom     = 3,
-      top        = 4
-    };
-
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
@@ -54,13 +47,6 @@ namespace buckle
     void
     check_resolution(unsigned int global_refinements) const override;
 
-    /** Radii of the ring nodes outside the square core, innermost first. */
-    const std::vector<double> &
-    ring_radii() const
-    {
-      return radii;
-    }
-
   private:
     void
     plan_rings();
@@ -75,11 +61,7 @@ namespace buckle
     unsigned int          fringe_elements;
     unsigned int          layers;
 
-    // The mesh plan, fixed by the constructor.
-    unsigned int        n_angular;       // cells along the quarter arc
-    double              core_side;       // side of the square core
-    unsigned int        n_transition;    // rings from the square to the first circle
-    std::vector<double> radii;           // polar ring radii
-    unsigned int        band_elements;   // radial elements across the fringe band
+    std::unique_ptr<PolarSheet> sheet;         // the mesh plan, fixed by the constructor
+    unsigned int                band_elements; // radial elements across the fringe band
   };
 } // namespace buckle

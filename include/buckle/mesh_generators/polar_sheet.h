@@ -1,0 +1,86 @@
+#pragma once
+
+#include <deal.II/base/types.h>
+#include <deal.II/grid/tria.h>
+
+#include <string>
+#include <vector>
+
+namespace buckle
+{
+  /**
+   * The coarse mesh shared by the circular scenes (disc, annulus): a thin
+   * sheet 0 <= z <= D0 over a quarter, half or full disc, with a square core
+   * of n x n cells (n = half the cells along a quarter arc), rings that blend
+   * the square into the first circle, then polar rings at prescribed radii.
+   * Each ring radius is an element face, so electrode edges and fringe bands
+   * can be mesh-aligned. Polar cells carry manifold id 1 (a cylinder about
+   * the z axis). Boundary ids: 0 clamp (outer cylinder), 1 plane x = 0,
+   * 2 plane y = 0, 3 bottom, 4 top.
+   */
+  class PolarSheet
+  {
+  public:
+    enum BoundaryId : dealii::types::boundary_id
+    {
+      clamp      = 0,
+      symmetry_x = 1,
+      symmetry_y = 2,
+      bottom     = 3,
+      top        = 4
+    };
+
+    /**
+     * @p domain is quarter, half or full; @p arc_cells the cells along a
+     * quarter arc (rounded up to even); the core blends into the circle of
+     * radius @p first_circle with transition rings of radial size about
+     * @p core_size.
+     */
+    PolarSheet(double             outer_radius,
+               const std::string &domain,
+               unsigned int       layers,
+               unsigned int       arc_cells,
+               double             first_circle,
+               double             core_size);
+
+    /** Add rings up to radius @p to in @p n equal steps. */
+    void
+    add_uniform(double to, unsigned int n);
+
+    /** Add rings of about size @p h up to @p to. */
+    void
+    add_sized(double to, double h);
+
+    /**
+     * Add rings to the clamp, growing from @p h_first by @p ratio up to
+     * @p h_max, scaled so that the last ring is the clamp.
+     */
+    void
+    grow_to_clamp(double h_first, double ratio, double h_max);
+
+    /** Radial size of the last ring added. */
+    double
+    last_size() const;
+
+    const std::vector<double> &
+    radii() const
+    {
+      return ring_radii;
+    }
+
+    void
+    create(dealii::Triangulation<3> &tria) const;
+
+    std::string
+    description() const;
+
+  private:
+    double              outer_radius;
+    std::string         domain;
+    unsigned int        layers;
+    unsigned int        n_angular;
+    double              core_side;
+    unsigned int        n_transition;
+    std::vector<double> ring_radii;
+  };
+} // namespace buckle

@@ -1,0 +1,253 @@
+#include <buckle/mesh_generators/annulus.h>
+#include <buckle/parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  namespace
+  {
+    const std::string section = "Annulus";
+  }
+
+  void
+  AnnulusScene::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection(section);
+    prm.declare_entry("Diameter",
+                      "666.6666666666667",
+                      Patterns::Double(0.0),
+                      "Diameter of the clamped disc, in units of the thickness D0.");
+    prm.declare_entry("Electrode outer radius",
+                      "166.6666666666667",
+                      Patterns::Double(0.0),
+                      "Outer radius R0 of the annular electrode.");
+    prm.declare_entry("Electrode width",
+                      "53.33333333333333",
+                      Patterns::Double(0.0),
+                      "Width l0 = R0 - r0 of the annular electrode.");
+    prm.declare_entry("Domain",
+                      "quarter",
+                      Patterns::Selection("quarter|half|full"),
+                      "Part of the disc simulated; 'half' admits longer ripple wavelengths.");
+    prm.declare_entry("Element size in active region",
+                      "8",
+                      Patterns::Double(0.0),
+                      "Coarse in-plane element size over the electrode (along the arc at "
+                      "R0 and across the annulus); set it from the expected ripple "
+                      "wavelength (at least 6-8 elements per wavelength after refinement).");
+    prm.declare_entry("Element size inside",
+                      "16",
+                      Patterns::Double(0.0),
+                      "Coarse radial element size inside the inner edge.");
+    prm.declare_entry("Element size at clamp",
+                      "40",
+                      Patterns::Double(0.0),
+                      "Largest radial size of coarse elements towards the clamp.");
+    prm.declare_entry("Radial growth ratio",
+                      "1.25",
+                      Patterns::Double(1.0),
+                      "Ratio of neighbouring radial element sizes outside the electrode.");
+    prm.declare_entry("Elements across fringe band",
+                      "2",
+                      Patterns::Integer(1),
+                      "Coarse elements across each fringe band.");
+    prm.declare_entry("Layers through thickness",
+                      "1",
+                      Patterns::Integer(1, 16),
+                      "Coarse element layers through the thickness.");
+    prm.leave_subsection();
+  }
+
+  AnnulusScene::AnnulusScene(ParameterHandler &prm, const ElectrodeLoads &loads)
+    : loads(loads)
+  {
+    prm.enter_subsection(section);
+    outer_radius           = 0.5 * prm.get_double("Diameter");
+    outer_electrode_radius = prm.get_double("Electrode outer radius");
+    inner_radius           = outer_electrode_radius - prm.get_double("Electrode width");
+    domain                 = prm.get("Domain");
+    active_size            = prm.get_double("Element size in active region");
+    inner_size             = prm.get_double("Element size inside");
+    clamp_size             = prm.get_double("Element size at clamp");
+    growth_ratio           = prm.get_double("Radial growth ratio");
+    fringe_elements        = prm.get_integer("Elements across fringe band");
+    layers                 = prm.get_integer("Layers through thickness");
+    prm.leave_subsection();
+
+    ParameterTools::require(outer_electrode_radius < outer_radius, section,
+                            "Electrode outer radius", "the electrode is larger than the disc");
+    ParameterTools::require(inner_radius > 0, section, "Electrode width",
+                            "must be less than the electrode outer radius");
+    ParameterTools::require(active_size > 0 && inner_size > 0 && clamp_size > 0, section,
+                            "Element size in active region", "sizes must be positive");
+
+    const double s0      = loads.fringe_width;
+    const double inward  = loads.band_inward_extent();
+    const double outward = s0 - inward;
+    // At the inner edge the band's "inward" side points to larger radii.
+    ParameterTools::require(inward + inward < outer_electrode_radius - inner_radius, "Loads",
+                            "Fringe width", "the fringe bands are wider than the electrode");
+    ParameterTools::require(inner_radius - outward > 0.2 * inner_radius, "Loads", "Fringe width",
+                            "the inner fringe band reaches the centre");
+    ParameterTools::require(outer_electrode_radius + outward < outer_radius, "Loads",
+                            "Fringe width", "the outer fringe band reaches the clamp");
+
+    // Radial plan: core, inside region, inner band, electrode, outer band, clamp.
+    const double inner_lo = (s0 > 0) ? inner_radius - outward : inner_radius;
+    const double inner_hi = inner_radius + inward;
+    const double outer_lo = outer_electrode_radius - inward;
+    const double outer_hi = outer_electrode_radius + outward;
+    const auto   arc_cells =
+      static_cast<unsigned int>(std::ceil(0.5 * M_PI * outer_electrode_radius / active_size));
+    sheet = std::make_unique<PolarSheet>(
+      outer_radius, domain, layers, arc_cells, 0.5 * inner_lo, inner_size);
+    sheet->add_sized(inner_lo, inner_size);
+
+    band_elements = std::numeric_limits<unsigned int>::max();
+    auto add_band = [&](const double edge, const double hi) {
+      unsigned int total = 0;
+      for (const double stop : {edge, hi})
+        if (stop > sheet->radii().back() + 1e-12)
+          {
+            const unsigned int n = std::max(
+              1u,
+              static_cast<unsigned int>(
+                std::round(fringe_elements * (stop - sheet->radii().back()) / s0)));
+            sheet->add_uniform(stop, n);
+            total += n;
+          }
+      band_elements = std::min(band_elements, total);
+    };
+    if (s0 > 0)
+      {
+        add_band(inner_radius, inner_hi);
+        sheet->add_sized(outer_lo, active_size);
+        add_band(outer_electrode_radius, outer_hi);
+      }
+    else
+      {
+        sheet->add_sized(inner_radius, active_size);
+        sheet->add_sized(outer_electrode_radius, active_size);
+        band_elements = 0;
+      }
+    sheet->grow_to_clamp(std::min(active_size, sheet->last_size()), growth_ratio, clamp_size);
+  }
+
+  double
+  AnnulusScene::sector_angle() const
+  {
+    return domain == "quarter" ? 0.5 * M_PI : domain == "half" ? M_PI : 2 * M_PI;
+  }
+
+  std::string
+  AnnulusScene::description() const
+  {
+    std::ostringstream s;
+    s << "annulus (" << domain << "): diameter " << 2 * outer_radius << ", electrode "
+      << inner_radius << " <= r <= " << outer_electrode_radius << " (l0 = "
+      << outer_electrode_radius - inner_radius << "), thickness 1\n"
+      << "  coarse mesh: " << sheet->description() << ", " << band_elements
+      << " across each fringe band";
+    return s.str();
+  }
+
+  void
+  AnnulusScene::create_coarse_mesh(Triangulation<3> &tria) const
+  {
+    sheet->create(tria);
+  }
+
+  std::vector<DirichletCondition>
+  AnnulusScene::dirichlet_conditions() const
+  {
+    std::vector<DirichletCondition> d = {{PolarSheet::clamp, {{true, true, true}}}};
+    if (domain == "quarter")
+      d.push_back({PolarSheet::symmetry_x, {{true, false, false}}});
+    if (domain != "full")
+      d.push_back({PolarSheet::symmetry_y, {{false, true, false}}});
+    return d;
+  }
+
+  bool
+  AnnulusScene::is_loaded_boundary(const types::boundary_id id) const
+  {
+    return id == PolarSheet::top || id == PolarSheet::bottom;
+  }
+
+  Tensor<1, 3>
+  AnnulusScene::body_force(const Point<3> &) const
+  {
+    return loads.body_force();
+  }
+
+  double
+  AnnulusScene::edge_distance(const Point<3> &X, Tensor<1, 3> &normal) const
+  {
+    const double r = std::hypot(X[0], X[1]);
+    normal         = Tensor<1, 3>();
+    if (r > 0)
+      {
+        normal[0] = X[0] / r;
+        normal[1] = X[1] / r;
+      }
+    if (r < ripple_radius())
+      {
+        normal *= -1.0; // the inner edge's outward normal points to the centre
+        return inner_radius - r;
+      }
+    return r - outer_electrode_radius;
+  }
+
+  Tensor<1, 3>
+  AnnulusScene::surface_traction(const Point<3> &X, const types::boundary_id id) const
+  {
+    Tensor<1, 3> normal;
+    const double d = edge_distance(X, normal);
+    return loads.surface_traction(d, normal, id == PolarSheet::top);
+  }
+
+  unsigned int
+  AnnulusScene::region(const Point<3> &X) const
+  {
+    Tensor<1, 3> normal;
+    const double d = edge_distance(X, normal);
+    if (loads.fringe_width > 0 && loads.in_fringe_band(d))
+      return 2;
+    return d < 0 ? 1 : 0;
+  }
+
+  Point<3>
+  AnnulusScene::central_point() const
+  {
+    return Point<3>(0, 0, 0.5 * ElectrodeLoads::thickness);
+  }
+
+  bool
+  AnnulusScene::on_midline(const Point<3> &X, double &coordinate) const
+  {
+    if (std::abs(X[1]) > 1e-8 * outer_radius ||
+        std::abs(X[2] - 0.5 * ElectrodeLoads::thickness) > 1e-8)
+      return false;
+    coordinate = X[0];
+    return true;
+  }
+
+  void
+  AnnulusScene::check_resolution(const unsigned int global_refinements) const
+  {
+    if (loads.tau_t == 0)
+      return;
+    const unsigned int across = band_elements << global_refinements;
+    ParameterTools::require(across >= 2,
+                            "Loads",
+                            "Fringe width",
+                            "a fringe band holds " + std::to_string(across) +
+                              " element(s) at the final resolution; it needs at least two");
+  }
+} // namespace buckle

@@ -1,0 +1,219 @@
+#include <buckle/electrode_loads.h>
+#include <buckle/mesh_generators/polar_sheet.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/manifold_lib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  PolarSheet::PolarSheet(const double       outer_radius,
+                         const std::string &domain,
+                         const unsigned int layers,
+                         const unsigned int arc_cells,
+                         const double       first_circle,
+                         const double       core_size)
+    : outer_radius(outer_radius)
+    , domain(domain)
+    , layers(layers)
+    , n_angular(std::max(2u, 2 * ((arc_cells + 1) / 2)))
+    , core_side(0.6 * first_circle)
+    , n_transition(std::max(
+        1u, static_cast<unsigned int>(std::round((first_circle - core_side) / core_size))))
+    , ring_radii{first_circle}
+  {}
+
+  void
+  PolarSheet::add_uniform(const double to, const unsigned int n)
+  {
+    const double from = ring_radii.back();
+    for (unsigned int k = 1; k <= n; ++k)
+      ring_radii.push_back(from + (to - from) * k / n);
+  }
+
+  void
+  PolarSheet::add_sized(const double to, const double h)
+  {
+    add_uniform(to,
+                std::max(1u, static_cast<unsigned int>(std::ceil((to - ring_radii.back()) / h - 1e-9))));
+  }
+
+  double
+  PolarSheet::last_size() const
+  {
+    return ring_radii.size() > 1 ? ring_radii.back() - ring_radii[ring_radii.size() - 2] :
+                                   ring_radii.back();
+  }
+
+  void
+  PolarSheet::grow_to_clamp(const double h_first, const double ratio, const double h_max)
+  {
+    const double        start = ring_radii.back();
+    double              h     = h_first;
+    std::vector<double> sizes;
+    double              r = start;
+    while (r < outer_radius - 1e-9 * outer_radius)
+      {
+        h = std::min(h * ratio, h_max);
+        sizes.push_back(h);
+        r += h;
+      }
+    if (sizes.size() > 1 && r - outer_radius > 0.5 * sizes.back())
+      {
+        r -= sizes.back();
+        sizes.pop_back();
+      }
+    const double scale = (outer_radius - start) / (r - start);
+    double       acc   = start;
+    for (const double s : sizes)
+      {
+        acc += s * scale;
+        ring_radii.push_back(acc);
+      }
+    ring_radii.back() = outer_radius;
+  }
+
+  std::string
+  PolarSheet::description() const
+  {
+    std::ostringstream s;
+    s << n_angular << " cells per quarter arc, " << n_angular / 2 << "^2 core cells, "
+      << n_transition << " transition rings, " << ring_radii.size() - 1 << " polar rings, "
+      << layers << " layer(s) through the thickness";
+    return s.str();
+  }
+
+  void
+  PolarSheet::create(Triangulation<3> &tria) const
+  {
+    const unsigned int       n = n_angular / 2;
+    std::vector<Point<2>>    vertices;
+    std::vector<CellData<2>> cells;
+
+    // Square core [0, a]^2 with n x n cells.
+    const double a = core_side;
+    for (unsigned int j = 0; j <= n; ++j)
+      for (unsigned int i = 0; i <= n; ++i)
+        vertices.emplace_back(i * a / n, j * a / n);
+    auto core_vertex = [n](unsigned int i, unsigned int j) { return i + (n + 1) * j; };
+    for (unsigned int j = 0; j < n; ++j)
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          CellData<2> c;
+          c.vertices = {core_vertex(i, j),
+                        core_vertex(i + 1, j),
+                        core_vertex(i, j + 1),
+                        core_vertex(i + 1, j + 1)};
+          cells.push_back(c);
+        }
+
+    // Ring 0 is the core's outer boundary, ordered by angle.
+    std::vector<unsigned int> previous(n_angular + 1);
+    std::vector<Point<2>>     square_point(n_angular + 1);
+    for (unsigned int m = 0; m <= n_angular; ++m)
+      {
+        previous[m]     = (m <= n) ? core_vertex(n, m) : core_vertex(2 * n - m, n);
+        square_point[m] = vertices[previous[m]];
+      }
+    auto add_ring = [&](auto &&position) {
+      std::vector<unsigned int> ring(n_angular + 1);
+      for (unsigned int m = 0; m <= n_angular; ++m)
+        {
+          ring[m] = vertices.size();
+          vertices.push_back(position(m));
+        }
+      for (unsigned int m = 0; m < n_angular; ++m)
+        {
+          CellData<2> c;
+          c.vertices = {previous[m], ring[m], previous[m + 1], ring[m + 1]};
+          cells.push_back(c);
+        }
+      previous = ring;
+    };
+    auto circle_point = [&](const double r, const unsigned int m) {
+      const double theta = 0.5 * M_PI * m / n_angular;
+      return Point<2>(r * std::cos(theta), r * std::sin(theta));
+    };
+    for (unsigned int k = 1; k <= n_transition; ++k)
+      {
+        const double t = double(k) / n_transition;
+        add_ring([&](unsigned int m) {
+          return Point<2>((1 - t) * square_point[m] + t * circle_point(ring_radii[0], m));
+        });
+      }
+    for (unsigned int k = 1; k < ring_radii.size(); ++k)
+      add_ring([&](unsigned int m) { return circle_point(ring_radii[k], m); });
+
+    // Mirror copies for the half and full disc. A reflection reverses the
+    // orientation, which swapping the cell's two vertex rows restores.
+    auto reflect = [&](const unsigned int axis) {
+      const unsigned int nv = vertices.size();
+      const unsigned int nc = cells.size();
+      for (unsigned int v = 0; v < nv; ++v)
+        {
+          Point<2> p = vertices[v];
+          p[axis]    = -p[axis];
+          vertices.push_back(p);
+        }
+      for (unsigned int c = 0; c < nc; ++c)
+        {
+          const auto &v = cells[c].vertices;
+          CellData<2> m;
+          m.vertices = {v[2] + nv, v[3] + nv, v[0] + nv, v[1] + nv};
+          cells.push_back(m);
+        }
+    };
+    if (domain != "quarter")
+      reflect(0);
+    if (domain == "full")
+      reflect(1);
+
+    SubCellData               no_subcells;
+    std::vector<unsigned int> considered;
+    GridTools::delete_duplicated_vertices(
+      vertices, cells, no_subcells, considered, 1e-9 * outer_radius);
+    GridTools::consistently_order_cells(cells);
+    Triangulation<2> plane;
+    plane.create_triangulation(vertices, cells, no_subcells);
+
+    Triangulation<3> sheet;
+    GridGenerator::extrude_triangulation(plane, layers + 1, ElectrodeLoads::thickness, sheet);
+
+    const double tol = 1e-8 * outer_radius;
+    for (const auto &cell : sheet.active_cell_iterators())
+      {
+        bool polar = true;
+        for (const unsigned int v : cell->vertex_indices())
+          if (std::hypot(cell->vertex(v)[0], cell->vertex(v)[1]) < ring_radii[0] - tol)
+            polar = false;
+        if (polar)
+          cell->set_all_manifold_ids(1);
+
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              const Point<3>     c = cell->face(f)->center();
+              types::boundary_id id;
+              if (std::abs(c[2]) < tol)
+                id = bottom;
+              else if (std::abs(c[2] - ElectrodeLoads::thickness) < tol)
+                id = top;
+              else if (std::abs(c[0]) < tol && domain != "full")
+                id = symmetry_x;
+              else if (std::abs(c[1]) < tol && domain != "full")
+                id = symmetry_y;
+              else
+                id = clamp;
+              cell->face(f)->set_boundary_id(id);
+            }
+      }
+    tria.copy_triangulation(sheet);
+    tria.set_manifold(1, CylindricalManifold<3>(2));
+  }
+} // namespace buckle
