@@ -22,6 +22,7 @@ set(BUCKLE_SOURCES
   source/elasticity_system.cc
   source/newton_solver.cc
   source/load_path.cc
+  source/deflation_sweep.cc
   source/solution_measures.cc
   source/output_writer.cc
   source/driver.cc

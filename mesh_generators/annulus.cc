@@ -139,10 +139,12 @@ namespace buckle
     sheet->grow_to_clamp(std::min(active_size, sheet->last_size()), growth_ratio, clamp_size);
   }
 
-  double
-  AnnulusScene::sector_angle() const
+  bool
+  AnnulusScene::ripple_circle(double &radius, double &sector_angle) const
   {
-    return domain == "quarter" ? 0.5 * M_PI : domain == "half" ? M_PI : 2 * M_PI;
+    radius       = ripple_radius();
+    sector_angle = domain == "quarter" ? 0.5 * M_PI : domain == "half" ? M_PI : 2 * M_PI;
+    return true;
   }
 
   std::string

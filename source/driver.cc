@@ -1,10 +1,12 @@
 #include <buckle/driver.h>
+#include <buckle/deflation_sweep.h>
 #include <buckle/elasticity_system.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -24,6 +26,14 @@ namespace buckle
     LoadPath::Parameters::declare_parameters(prm);
     LinearSolver::Parameters::declare_parameters(prm);
     OutputWriter::Parameters::declare_parameters(prm);
+    DeflationSweep::Parameters::declare_parameters(prm);
+    prm.enter_subsection("Deflation");
+    prm.declare_entry("Distinct tolerance",
+                      "1e-3",
+                      Patterns::Double(0.0),
+                      "A converged state is a known solution if |u - u_i| <= this times "
+                      "max(|u|, |u_i|) (Euclidean norms of the displacement).");
+    prm.leave_subsection();
   }
 
   Driver::Driver(MPI_Comm comm, ParameterHandler &prm, std::ostream &log)
@@ -39,12 +49,23 @@ namespace buckle
     load_path_parameters.parse_parameters(prm);
     solver_parameters.parse_parameters(prm);
     output_parameters.parse_parameters(prm);
+    deflation_parameters.parse_parameters(prm);
+    prm.enter_subsection("Deflation");
+    distinct_tolerance = prm.get_double("Distinct tolerance");
+    prm.leave_subsection();
     scene = Scene::create(run_parameters.scene, prm, loads);
     scene->check_resolution(discretisation.global_refinements);
   }
 
   namespace
   {
+    // Samples along the ripple circle: enough for several points per element.
+    unsigned int
+    ripple_samples(const Problem &)
+    {
+      return 720;
+    }
+
     double
     peak_memory_mib(MPI_Comm comm)
     {
@@ -162,24 +183,92 @@ namespace buckle
     summary.n_dofs  = problem.n_dofs();
     summary.n_cells = problem.triangulation.n_global_active_cells();
 
-    TimerOutput::Scope scope(timer, "postprocessing and output");
-    const BlockVector ghosted = problem.make_ghosted(state);
-    SolutionRecord &  record  = summary.solution;
-    record.id                 = 0;
-    record.energy             = system.assembler().energy(ghosted, 1.0);
-    record.central_deflection =
-      SolutionMeasures::point_value(problem, ghosted, scene->central_point(), 2);
-    record.max_deflection    = SolutionMeasures::max_deflection(problem, state);
-    record.newton_iterations = summary.newton_iterations;
-    record.residual          = result.residual;
-    record.found_by          = discretisation.nested_iteration && final_level > 0 ?
-                                 "load path + nested iteration" :
-                                 "load path";
-    record.minimum_energy    = true;
+    // Measure, write and list one solution; the table is rewritten each time,
+    // so a run stopped half way keeps every solution it had.
+    std::vector<SolutionRecord> records;
+    auto record_solution = [&](const BlockVector &x, SolutionRecord r) {
+      TimerOutput::Scope scope(timer, "postprocessing and output");
+      const BlockVector  g = problem.make_ghosted(x);
+      r.id                 = records.size();
+      r.energy             = system.assembler().energy(g, 1.0);
+      r.central_deflection = SolutionMeasures::point_value(problem, g, scene->central_point(), 2);
+      r.max_deflection     = SolutionMeasures::max_deflection(problem, x);
+      double radius, sector;
+      if (scene->ripple_circle(radius, sector))
+        r.ripples = SolutionMeasures::ripple_count(
+          problem, g, radius, sector, ripple_samples(problem), r.wavelength);
+      std::ostringstream number;
+      number << std::setw(4) << std::setfill('0') << r.id;
+      writer.write_solution(problem, g, "solution", r.id);
+      writer.write_profile("profile-" + number.str() + ".csv",
+                           SolutionMeasures::midline_profile(problem, g));
+      records.push_back(r);
+      unsigned int best = 0;
+      for (unsigned int i = 0; i < records.size(); ++i)
+        {
+          records[i].minimum_energy = false;
+          if (records[i].energy.total() < records[best].energy.total())
+            best = i;
+        }
+      records[best].minimum_energy = true;
+      writer.write_solution_table(records);
+      return r;
+    };
 
-    writer.write_solution(problem, ghosted, "solution", 0);
-    writer.write_profile("profile-0000.csv", SolutionMeasures::midline_profile(problem, ghosted));
-    writer.write_solution_table({record});
+    SolutionRecord first;
+    first.newton_iterations = summary.newton_iterations;
+    first.residual          = result.residual;
+    first.found_by          = discretisation.nested_iteration && final_level > 0 ?
+                                "load path + nested iteration" :
+                                "load path";
+    record_solution(state, first);
+    const BlockVector ghosted = problem.make_ghosted(state);
+
+    if (deflation_parameters.enabled)
+      {
+        pcout << "Deflation sweep (alpha from " << deflation_parameters.initial_shift << " by "
+              << deflation_parameters.shift_ratio << " down to "
+              << deflation_parameters.minimum_shift << "):" << std::endl;
+        std::vector<BlockVector> kept = {state};
+        const DeflationSweep     sweep(deflation_parameters,
+                                   newton_parameters.absolute_tolerance,
+                                   newton_parameters.relative_tolerance,
+                                   pcout);
+        sweep.run(system,
+                  problem,
+                  state,
+                  [&](const BlockVector &x, const DeflationSweep::Found &found) {
+                    for (unsigned int i = 0; i < kept.size(); ++i)
+                      {
+                        BlockVector d = x;
+                        d -= kept[i];
+                        const double scale = std::max(x.block(0).l2_norm(), kept[i].block(0).l2_norm());
+                        if (d.block(0).l2_norm() <= distinct_tolerance * scale)
+                          {
+                            pcout << "    the same as solution " << i << std::endl;
+                            return DeflationSweep::Verdict::known;
+                          }
+                      }
+                    SolutionRecord r;
+                    r.newton_iterations = found.iterations;
+                    r.residual          = found.residual;
+                    r.found_by          = "deflation";
+                    r.shift             = found.shift;
+                    r                   = record_solution(x, r);
+                    kept.push_back(x);
+                    pcout << "    new solution " << r.id << ": Pi = " << std::setprecision(8)
+                          << r.energy.total() << ", central deflection "
+                          << r.central_deflection;
+                    if (r.ripples >= 0)
+                      pcout << ", ripples " << r.ripples << ", wavelength " << std::setprecision(4)
+                            << r.wavelength;
+                    pcout << std::endl;
+                    return DeflationSweep::Verdict::new_solution;
+                  });
+      }
+    summary.solutions = records;
+    summary.solution  = records.front();
+    const SolutionRecord &record = summary.solution;
 
     if (const Function<3> *exact = scene->exact_solution())
       summary.errors = SolutionMeasures::errors(problem, ghosted, *exact);
@@ -198,6 +287,22 @@ namespace buckle
       pcout << "  error |u - u_h|_L2      = " << summary.errors->u_L2 << "\n"
             << "  error |u - u_h|_H1      = " << summary.errors->u_H1 << "\n"
             << "  error |p - p_h|_L2      = " << summary.errors->p_L2 << "\n";
+    if (records.size() > 1 || record.ripples >= 0)
+      {
+        std::vector<SolutionRecord> ranked = records;
+        std::sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) {
+          return a.energy.total() < b.energy.total();
+        });
+        pcout << "  solutions by energy:\n"
+              << "     id           Pi  central defl.  ripples  wavelength   alpha  found by\n";
+        for (const auto &r : ranked)
+          pcout << "  " << (r.minimum_energy ? '*' : ' ') << std::setw(4) << r.id << std::fixed
+                << std::setprecision(4) << std::setw(13) << r.energy.total() << std::setw(15)
+                << r.central_deflection << std::setw(9) << std::setprecision(1) << r.ripples
+                << std::setw(12) << std::setprecision(2) << r.wavelength << std::setw(8)
+                << std::setprecision(4) << r.shift << "  " << r.found_by << std::defaultfloat
+                << "\n";
+      }
     pcout << "  DoFs                    = " << summary.n_dofs << "\n"
           << "  peak memory per rank    = " << std::setprecision(4) << peak_memory_mib(comm)
           << " MiB\n"

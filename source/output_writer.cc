@@ -167,12 +167,15 @@ namespace buckle
   {
     std::ostringstream s;
     s << "id,energy,strain_energy,gravity_potential,traction_potential,central_deflection,"
-         "max_deflection,newton_iterations,residual,found_by,minimum_energy\n"
+         "max_deflection,newton_iterations,residual,found_by,alpha,ripples,wavelength,"
+         "minimum_energy\n"
       << std::setprecision(12);
     for (const auto &r : records)
       s << r.id << ',' << r.energy.total() << ',' << r.energy.strain << ',' << r.energy.gravity
         << ',' << r.energy.traction << ',' << r.central_deflection << ',' << r.max_deflection
         << ',' << r.newton_iterations << ',' << r.residual << ',' << r.found_by << ','
+        << r.shift << ',' << (r.ripples < 0 ? std::string() : std::to_string(r.ripples))
+        << ',' << (r.ripples < 0 ? std::string() : std::to_string(r.wavelength)) << ','
         << (r.minimum_energy ? 1 : 0) << '\n';
     write_file("solutions.csv", s.str());
   }

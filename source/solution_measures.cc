@@ -113,6 +113,45 @@ namespace buckle
       return profile;
     }
 
+    double
+    ripple_count(const Problem &    problem,
+                 const BlockVector &ghosted,
+                 const double       radius,
+                 const double       sector,
+                 const unsigned int samples,
+                 double &           wavelength)
+    {
+      std::vector<double> uz(samples + 1);
+      double              mean = 0;
+      for (unsigned int k = 0; k <= samples; ++k)
+        {
+          const double theta = sector * k / samples;
+          uz[k]              = point_value(problem,
+                                  ghosted,
+                                  Point<3>(radius * std::cos(theta), radius * std::sin(theta), 0.5),
+                                  2);
+          mean += uz[k] / (samples + 1);
+        }
+      const double amplitude =
+        *std::max_element(uz.begin(), uz.end()) - *std::min_element(uz.begin(), uz.end());
+      unsigned int changes = 0;
+      int          sign    = 0;
+      for (const double v : uz)
+        {
+          const double d = v - mean;
+          if (std::abs(d) < 1e-3 * amplitude || amplitude < 1e-8)
+            continue;
+          const int s = d > 0 ? 1 : -1;
+          if (sign != 0 && s != sign)
+            ++changes;
+          sign = s;
+        }
+      // A ripple is a crest and a trough: half ripples occur at the sector ends.
+      const double n = 0.5 * changes;
+      wavelength     = (n > 0) ? sector * radius / n : 0.0;
+      return n;
+    }
+
     ErrorNorms
     errors(const Problem &problem, const BlockVector &ghosted, const Function<3> &exact)
     {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <buckle/deflation_sweep.h>
 #include <buckle/electrode_loads.h>
 #include <buckle/linear_solver.h>
 #include <buckle/load_path.h>
@@ -28,7 +29,8 @@ namespace buckle
     unsigned int                    load_steps        = 0;
     unsigned int                    newton_iterations = 0; // all meshes, all steps
     unsigned int                    fine_newton_iterations = 0; // on the final mesh
-    SolutionRecord                  solution;
+    SolutionRecord                  solution;  // the first one found
+    std::vector<SolutionRecord>     solutions; // all, in the order found
     std::optional<ErrorNorms>       errors;
   };
 
@@ -63,6 +65,8 @@ namespace buckle
     LoadPath::Parameters         load_path_parameters;
     LinearSolver::Parameters     solver_parameters;
     OutputWriter::Parameters     output_parameters;
+    DeflationSweep::Parameters   deflation_parameters;
+    double                       distinct_tolerance = 1e-3;
     std::unique_ptr<Scene>       scene;
   };
 } // namespace buckle

@@ -81,6 +81,18 @@ namespace buckle
     virtual void
     check_resolution(unsigned int global_refinements) const = 0;
 
+    /**
+     * If the scene has ripples to count along a circle of the mid-surface,
+     * return true with its radius and the simulated sector's angle.
+     */
+    virtual bool
+    ripple_circle(double &radius, double &sector_angle) const
+    {
+      (void)radius;
+      (void)sector_angle;
+      return false;
+    }
+
     /** Exact (u_x, u_y, u_z, p), if the scene has one; nullptr otherwise. */
     virtual const dealii::Function<3> *
     exact_solution() const

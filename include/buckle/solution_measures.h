@@ -36,6 +36,9 @@ namespace buckle
     unsigned int newton_iterations  = 0;
     double       residual           = 0;
     std::string  found_by;
+    double       shift          = 0; // deflation alpha that found it (0: not deflation)
+    double       ripples        = -1; // ripples in the simulated sector (-1: not counted)
+    double       wavelength     = 0;
     bool         minimum_energy = false;
   };
 
@@ -60,6 +63,21 @@ namespace buckle
     /** Deformed mid-surface points on the scene's midline, sorted (rank 0 only). */
     std::vector<ProfilePoint>
     midline_profile(const Problem &problem, const BlockVector &ghosted);
+
+    /**
+     * Ripples of u_z along the mid-surface circle of radius @p radius over a
+     * sector of angle @p sector: half the number of sign changes of u_z minus
+     * its mean, sampled at @p samples points (so 1.5 is a crest, a trough and
+     * a crest). @p wavelength is the sector's arc length over the count, i.e.
+     * the paper's circumference over the wavenumber (0 if flat).
+     */
+    double
+    ripple_count(const Problem &    problem,
+                 const BlockVector &ghosted,
+                 double             radius,
+                 double             sector,
+                 unsigned int       samples,
+                 double &           wavelength);
 
     ErrorNorms
     errors(const Problem &problem, const BlockVector &ghosted, const dealii::Function<3> &exact);

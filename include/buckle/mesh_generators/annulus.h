@@ -45,16 +45,15 @@ namespace buckle
     void
     check_resolution(unsigned int global_refinements) const override;
 
-    /** Radius r0 + l0/2 of the circle along which ripples are counted. */
+    /** Ripples are counted along r = r0 + l0/2 over the simulated sector. */
+    bool
+    ripple_circle(double &radius, double &sector_angle) const override;
+
     double
     ripple_radius() const
     {
       return 0.5 * (inner_radius + outer_electrode_radius);
     }
-
-    /** Angle of the simulated sector (pi/2 quarter, pi half, 2 pi full). */
-    double
-    sector_angle() const;
 
   private:
     /** Signed distance to the nearest electrode edge and the outward normal there. */

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <buckle/deflation.h>
+#include <buckle/nonlinear_system.h>
+#include <buckle/problem.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <functional>
+#include <string>
+
+namespace buckle
+{
+  /**
+   * The paper's search for many equilibria: starting from a known solution,
+   * solve the deflated system G = m F by Newton's method (the deflated step is
+   * the undeflated one scaled), restart from every new solution plus a small
+   * perturbation, and when the solver fails (iteration limit, or the
+   * undeflated residual above a cap, which also resets the guess to the first
+   * solution) lower the shift alpha by a fixed ratio until it falls below a
+   * minimum. Decides nothing about what a solution means: the caller's
+   * callback says whether a converged state is new.
+   */
+  class DeflationSweep
+  {
+  public:
+    struct Parameters
+    {
+      bool         enabled            = false;
+      double       power              = 1.5;
+      double       initial_shift      = 1.0;
+      double       shift_ratio        = 2.0 / 3.0;
+      double       minimum_shift      = 5e-3;
+      unsigned int max_iterations     = 300;
+      double       residual_cap       = 10;
+      double       perturbation       = 1e-3;
+      double       minimum_step       = 1.0 / 16;
+      unsigned int max_solutions      = 50;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** What the caller says of a converged state. */
+    enum class Verdict
+    {
+      new_solution, // keep it and deflate it
+      known         // a known solution or its image: deflate it, do not report it
+    };
+
+    /** How a deflated solve found a state. */
+    struct Found
+    {
+      double       shift;
+      unsigned int iterations;
+      double       residual;
+    };
+
+    DeflationSweep(const Parameters &               parameters,
+                   double                           absolute_tolerance,
+                   double                           relative_tolerance,
+                   const dealii::ConditionalOStream &log);
+
+    /**
+     * Sweep from @p first (a converged solution at full load). @p classify is
+     * called with every converged state.
+     */
+    void
+    run(NonlinearSystem &                                                 system,
+        const Problem &                                                   problem,
+        const BlockVector &                                               first,
+        const std::function<Verdict(const BlockVector &, const Found &)> &classify) const;
+
+  private:
+    /** Deflated Newton from @p x; returns true if |F| converged. */
+    bool
+    solve(NonlinearSystem &          system,
+          const Deflation<BlockVector> &deflation,
+          BlockVector &              x,
+          Found &                    found,
+          bool &                     capped) const;
+
+    /** x + a pseudo-random displacement, the same on any number of ranks. */
+    BlockVector
+    perturbed(const Problem &problem, const BlockVector &x, unsigned int seed) const;
+
+    const Parameters &               parameters;
+    double                           absolute_tolerance;
+    double                           relative_tolerance;
+    const dealii::ConditionalOStream &log;
+  };
+} // namespace buckle
