@@ -1,3 +1,4 @@
+#include <buckle/electrode_loads.h>
 #include <buckle/scene.h>
 #include <buckle/solution_measures.h>
 
@@ -134,12 +135,21 @@ namespace buckle
         }
       const double amplitude =
         *std::max_element(uz.begin(), uz.end()) - *std::min_element(uz.begin(), uz.end());
+      // A sheet whose u_z varies along the circle by less than 1 % of the
+      // thickness (or 0.1 % of its deflection) is not rippled: such variation
+      // is the discretisation's, not a buckling mode's. Crossings count with a
+      // hysteresis of 10 % of the amplitude.
       unsigned int changes = 0;
       int          sign    = 0;
+      if (amplitude < std::max(1e-2 * ElectrodeLoads::thickness, 1e-3 * std::abs(mean)))
+        {
+          wavelength = 0;
+          return 0;
+        }
       for (const double v : uz)
         {
           const double d = v - mean;
-          if (std::abs(d) < 1e-3 * amplitude || amplitude < 1e-8)
+          if (std::abs(d) < 0.1 * amplitude)
             continue;
           const int s = d > 0 ? 1 : -1;
           if (sign != 0 && s != sign)
