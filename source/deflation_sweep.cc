@@ -1,8 +1,13 @@
 #include <buckle/deflation_sweep.h>
 #include <buckle/parameters.h>
 
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/base/function.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iomanip>
@@ -44,17 +49,24 @@ namespace buckle
                       "solution, when the undeflated residual exceeds this times the "
                       "norm of the external force.");
     prm.declare_entry("Perturbation",
-                      "1e-3",
+                      "0.1",
                       Patterns::Double(0.0),
-                      "Restart perturbation, in units of the thickness D0: this times a "
-                      "pseudo-random number in [-1, 1] added to every displacement "
-                      "coefficient (nodal noise of size e strains the sheet by about "
-                      "e / element thickness, so keep it small).");
+                      "Size (in D0) of the restart perturbation: a smooth out-of-plane "
+                      "field, constant through the thickness, made of the 8 x 8 lowest "
+                      "Fourier modes over the mesh's bounding box with pseudo-random "
+                      "amplitudes (decaying with the mode number) and phases; a new one "
+                      "for every restart, the same on any number of ranks.");
     prm.declare_entry("Minimum step length",
                       "0.0625",
                       Patterns::Double(0.0, 1.0),
                       "Damping: the deflated step is halved while it makes det F <= 0 or "
                       "|G| grow, down to this length, and then taken anyway if admissible.");
+    prm.declare_entry("Log iterations",
+                      "false",
+                      Patterns::Bool(),
+                      "Log every deflated Newton iteration: |F|, the deflation factor m, "
+                      "the step scaling 1/(1 - grad m . du / m), |du| and the distance to "
+                      "the nearest known solution.");
     prm.declare_entry("Maximum solutions",
                       "50",
                       Patterns::Integer(1),
@@ -76,6 +88,7 @@ namespace buckle
     perturbation   = prm.get_double("Perturbation");
     minimum_step   = prm.get_double("Minimum step length");
     max_solutions  = prm.get_integer("Maximum solutions");
+    log_iterations = prm.get_bool("Log iterations");
     prm.leave_subsection();
     ParameterTools::require(power > 0, "Deflation", "Power", "must be positive");
     ParameterTools::require(initial_shift > 0, "Deflation", "Initial shift", "must be positive");
@@ -93,23 +106,76 @@ namespace buckle
     , log(log)
   {}
 
+  namespace
+  {
+    // splitmix64: a deterministic pseudo-random number in [-1, 1) from a key.
+    double
+    random_number(std::uint64_t key)
+    {
+      std::uint64_t z = key * 0x9e3779b97f4a7c15ULL;
+      z               = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z               = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      z ^= z >> 31;
+      return double(z >> 11) / double(1ULL << 53) * 2.0 - 1.0;
+    }
+
+    /**
+     * A smooth out-of-plane field, constant through the thickness: a
+     * pseudo-random sum of low Fourier modes over the mesh's bounding box, so
+     * that it bends the sheet instead of straining it.
+     */
+    class SmoothPerturbation : public Function<3>
+    {
+    public:
+      SmoothPerturbation(const BoundingBox<3> &box, const unsigned int seed, const double size)
+        : Function<3>(4)
+        , box(box)
+      {
+        for (unsigned int m = 0; m < n_modes; ++m)
+          for (unsigned int n = 0; n < n_modes; ++n)
+            {
+              const std::uint64_t key = (std::uint64_t(seed) << 16) + 64 * m + n;
+              amplitude[m][n]         = size * random_number(key) / (1.0 + m + n);
+              phase[m][n]             = M_PI * random_number(key + 0x5555);
+            }
+      }
+
+      double
+      value(const Point<3> &X, const unsigned int component) const override
+      {
+        if (component != 2)
+          return 0;
+        const auto  &corners = box.get_boundary_points();
+        const double sx      = (X[0] - corners.first[0]) / (corners.second[0] - corners.first[0]);
+        const double sy      = (X[1] - corners.first[1]) / (corners.second[1] - corners.first[1]);
+        double       v       = 0;
+        for (unsigned int m = 0; m < n_modes; ++m)
+          for (unsigned int n = 0; n < n_modes; ++n)
+            v += amplitude[m][n] * std::cos(M_PI * (m + 1) * sx + phase[m][n]) *
+                 std::cos(M_PI * (n + 1) * sy);
+        return v;
+      }
+
+    private:
+      static constexpr unsigned int n_modes = 8;
+      BoundingBox<3>                box;
+      double                        amplitude[n_modes][n_modes];
+      double                        phase[n_modes][n_modes];
+    };
+  } // namespace
+
   BlockVector
   DeflationSweep::perturbed(const Problem &problem, const BlockVector &x, const unsigned int seed) const
   {
-    BlockVector  y         = x;
-    const double amplitude = parameters.perturbation;
-    for (const auto i : problem.owned_partitioning[Problem::u_block])
-      {
-        // splitmix64 of (index, seed): deterministic, independent of the partition
-        std::uint64_t z = (std::uint64_t(i) << 20) ^ (std::uint64_t(seed) * 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        z ^= z >> 31;
-        const double r = double(z >> 11) / double(1ULL << 53) * 2.0 - 1.0;
-        y.block(Problem::u_block)(i) += amplitude * r;
-      }
-    y.compress(VectorOperation::insert);
-    problem.constraints.set_zero(y); // keep the Dirichlet values; p is not perturbed
+    const BoundingBox<3> box = GridTools::compute_bounding_box(problem.triangulation);
+    BlockVector          field(x);
+    VectorTools::interpolate(problem.mapping,
+                             problem.dof_handler,
+                             SmoothPerturbation(box, seed, parameters.perturbation),
+                             field);
+    problem.constraints.set_zero(field); // keep the Dirichlet values
+    BlockVector y = x;
+    y.add(1.0, field);
     return y;
   }
 
@@ -140,7 +206,17 @@ namespace buckle
             return false;
           }
         system.solve_for_update(dx);
-        dx *= deflation.step_scaling(x, dx);
+        const double tau = deflation.step_scaling(x, dx);
+        dx *= tau;
+        if (parameters.log_iterations)
+          {
+            const auto d = deflation.distances(x);
+            log << "      deflated Newton " << std::setw(3) << found.iterations + 1 << "  |F| "
+                << std::scientific << std::setprecision(3) << current.residual_norm << "  m "
+                << deflation.factor(x) << "  step scaling " << tau << "  |du| "
+                << dx.block(0).l2_norm() << "  nearest known "
+                << *std::min_element(d.begin(), d.end()) << std::defaultfloat << std::endl;
+          }
 
         // Halve while |G| grows or det F <= 0; take the shortest admissible
         // step if none decreases |G|. The system keeps the Jacobian of the

@@ -34,9 +34,10 @@ namespace buckle
       double       minimum_shift      = 5e-3;
       unsigned int max_iterations     = 300;
       double       residual_cap       = 10;
-      double       perturbation       = 1e-3;
+      double       perturbation       = 0.1;
       double       minimum_step       = 1.0 / 16;
       unsigned int max_solutions      = 50;
+      bool         log_iterations     = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -83,7 +84,7 @@ namespace buckle
           Found &                    found,
           bool &                     capped) const;
 
-    /** x + a pseudo-random displacement, the same on any number of ranks. */
+    /** x + a smooth pseudo-random bending field, the same on any number of ranks. */
     BlockVector
     perturbed(const Problem &problem, const BlockVector &x, unsigned int seed) const;
 
