@@ -200,8 +200,11 @@ namespace buckle
       std::ostringstream number;
       number << std::setw(4) << std::setfill('0') << r.id;
       writer.write_solution(problem, g, "solution", r.id);
-      writer.write_profile("profile-" + number.str() + ".csv",
-                           SolutionMeasures::midline_profile(problem, g));
+      const auto profile = SolutionMeasures::midline_profile(problem, g);
+      if (profile.empty())
+        pcout << "  warning: no displacement node lies on the midline (z = D0/2); "
+                 "profile-" << number.str() << ".csv is empty" << std::endl;
+      writer.write_profile("profile-" + number.str() + ".csv", profile);
       records.push_back(r);
       unsigned int best = 0;
       for (unsigned int i = 0; i < records.size(); ++i)

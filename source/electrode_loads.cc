@@ -82,6 +82,17 @@ namespace buckle
                             "'Fringe width'");
 
     const double D0 = thickness;
+    if (tau_n == 0)
+      {
+        // No field (the 0 kV case): no fringing traction whatever kappa says;
+        // a given width still shapes the mesh, so that voltages share it.
+        ParameterTools::require(tau_t == 0, sec, "Tangential traction",
+                                "must be 0 when the normal traction is 0");
+        tau_t = 0;
+        if (!has_width)
+          fringe_width = 0;
+        return;
+      }
     if (!has_tau_t)
       tau_t = kappa * D0 * tau_n / fringe_width;
     else if (!has_width)

@@ -38,12 +38,8 @@ namespace buckle
     prm.declare_entry("MUMPS ordering",
                       "metis",
                       Patterns::Selection("auto|metis|scotch|amd|pord"),
-                      "Fill-reducing ordering of MUMPS (its ICNTL(7)).");
-    prm.declare_entry("Symmetric factorisation",
-                      "true",
-                      Patterns::Bool(),
-                      "Direct solver: factorise the (symmetric indefinite) Jacobian as "
-                      "symmetric, LDL^T, which halves the work of a general LU.");
+                      "Fill-reducing ordering of MUMPS (its ICNTL(7)); the other Amesos "
+                      "solvers ignore it.");
     prm.declare_entry("Direct solver on coarse meshes",
                       "true",
                       Patterns::Bool(),
@@ -82,7 +78,6 @@ namespace buckle
     type                  = prm.get("Type");
     direct_solver         = prm.get("Direct solver");
     mumps_ordering        = prm.get("MUMPS ordering");
-    symmetric             = prm.get_bool("Symmetric factorisation");
     relative_tolerance    = prm.get_double("Relative tolerance");
     max_iterations        = prm.get_integer("Maximum iterations");
     krylov_restart        = prm.get_integer("Krylov restart");
@@ -156,7 +151,6 @@ namespace buckle
             direct.reset(factory.Create(parameters.direct_solver, *direct_problem));
             AssertThrow(direct, ExcMessage(parameters.direct_solver + " is not available"));
             Teuchos::ParameterList list;
-            list.set("MatrixProperty", parameters.symmetric ? "symmetric" : "general");
             const std::map<std::string, int> ordering = {
               {"auto", 7}, {"metis", 5}, {"scotch", 3}, {"amd", 0}, {"pord", 4}};
             list.sublist("mumps").set("ICNTL(7)", ordering.at(parameters.mumps_ordering));

@@ -75,7 +75,10 @@ main(int argc, char **argv)
     }
   catch (const std::exception &e)
     {
+      // Possibly thrown on some ranks only: stop them all rather than hang.
       std::cerr << "buckle: internal error: " << e.what() << std::endl;
+      if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+        MPI_Abort(comm, 3);
       return 3;
     }
   return 0;

@@ -29,20 +29,24 @@ namespace buckle
     {
       double value = 0;
       int    found = 0;
+      // A point on a face between ranks lies in cells of both; take any
+      // locally owned one (the field is continuous).
       try
         {
-          const auto hit =
-            GridTools::find_active_cell_around_point(problem.mapping, problem.dof_handler, X);
-          if (hit.first.state() == IteratorState::valid && hit.first->is_locally_owned())
-            {
-              const Quadrature<3> q(GeometryInfo<3>::project_to_unit_cell(hit.second));
-              FEValues<3>         fe_values(problem.mapping, problem.fe, q, update_values);
-              fe_values.reinit(hit.first);
-              std::vector<Vector<double>> v(1, Vector<double>(4));
-              fe_values.get_function_values(ghosted, v);
-              value = v[0][component];
-              found = 1;
-            }
+          const auto hits = GridTools::find_all_active_cells_around_point(
+            problem.mapping, problem.dof_handler, X, 1e-10);
+          for (const auto &hit : hits)
+            if (hit.first.state() == IteratorState::valid && hit.first->is_locally_owned())
+              {
+                const Quadrature<3> q(GeometryInfo<3>::project_to_unit_cell(hit.second));
+                FEValues<3>         fe_values(problem.mapping, problem.fe, q, update_values);
+                fe_values.reinit(hit.first);
+                std::vector<Vector<double>> v(1, Vector<double>(4));
+                fe_values.get_function_values(ghosted, v);
+                value = v[0][component];
+                found = 1;
+                break;
+              }
         }
       catch (...)
         {

@@ -84,6 +84,15 @@ main(int argc, char **argv)
     out << "unknown option: status " << u.status << "\n  " << u.first_line << std::endl;
   }
 
+  // The 0 kV case of the paper: tau_n = tau_t = 0 with kappa given is valid.
+  write("zero_kv.prm",
+        base + "subsection Loads\n set Normal traction = 0\n set Tangential traction = 0\n"
+               " set Fringing strength = 0.6\n set Fringe width =\nend\n");
+  std::filesystem::remove_all("out");
+  const Outcome z = run_program("zero_kv.prm");
+  out << "0 kV (tau_n = tau_t = 0, kappa 0.6): status " << z.status << ", table written "
+      << std::filesystem::exists("out/solutions.csv") << std::endl;
+
   // A load far beyond what Newton can reach from the flat state.
   write("too_large.prm",
         base + "subsection Loads\n set Normal traction = 40\nend\n"

@@ -30,7 +30,6 @@ namespace buckle
       std::string  type               = "direct";
       std::string  direct_solver      = "Amesos_Mumps";
       std::string  mumps_ordering     = "metis";
-      bool         symmetric          = true;
       double       relative_tolerance = 1e-3;
       unsigned int max_iterations     = 1000;
       unsigned int krylov_restart     = 200;
