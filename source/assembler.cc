@@ -20,25 +20,17 @@ namespace buckle
 
   template <typename MatrixType>
   AssemblyReport
-  Assembler::assemble(const BlockVector &x,
-                      const double       load,
-                      MatrixType *       jacobian,
-                      BlockVector &      residual) const
+  Assembler::assemble_internal(const BlockVector &x,
+                               MatrixType *       jacobian,
+                               BlockVector &      residual) const
   {
     const FESystem<3> &fe     = problem.fe;
     const unsigned int degree = fe.degree;
     const QGauss<3>    quadrature(degree + 1);
-    const QGauss<2>    face_quadrature(degree + 1);
     FEValues<3>        fe_values(problem.mapping,
                           fe,
                           quadrature,
-                          update_values | update_gradients | update_quadrature_points |
-                            update_JxW_values);
-    FEFaceValues<3>    fe_face_values(problem.mapping,
-                                   fe,
-                                   face_quadrature,
-                                   update_values | update_quadrature_points |
-                                     update_JxW_values);
+                          update_values | update_gradients | update_JxW_values);
 
     const unsigned int n_dofs = fe.n_dofs_per_cell();
     const unsigned int n_q    = quadrature.size();
@@ -84,9 +76,7 @@ namespace buckle
               report.min_J          = std::min(report.min_J, J);
               const double       p  = p_values[q];
               const Tensor<2, 3> P  = material.first_piola_kirchhoff(F, p);
-              const Tensor<2, 3> JH = J * transpose(invert(F));
-              const Tensor<1, 3> b  = load * problem.scene.body_force(
-                                               fe_values.quadrature_point(q));
+              const Tensor<2, 3> JH  = J * transpose(invert(F));
               const double       JxW = fe_values.JxW(q);
 
               for (unsigned int i = 0; i < n_dofs; ++i)
@@ -97,7 +87,7 @@ namespace buckle
                       grad_phi[i] = fe_values.shape_grad(i, q);
                       const unsigned int c = component[i];
                       pressure_coupling[i] = JH[c] * grad_phi[i];
-                      cell_residual(i) += (P[c] * grad_phi[i] - b[c] * phi[i]) * JxW;
+                      cell_residual(i) += (P[c] * grad_phi[i]) * JxW;
                     }
                   else
                     cell_residual(i) -= (J - 1.0) * phi[i] * JxW;
@@ -133,26 +123,6 @@ namespace buckle
                     }
                 }
             }
-
-          // Surface loads.
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() &&
-                problem.scene.is_loaded_boundary(cell->face(f)->boundary_id()))
-              {
-                fe_face_values.reinit(cell, f);
-                const types::boundary_id id = cell->face(f)->boundary_id();
-                for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-                  {
-                    const Tensor<1, 3> t =
-                      load * problem.scene.surface_traction(fe_face_values.quadrature_point(q), id);
-                    if (t.norm_square() == 0)
-                      continue;
-                    for (unsigned int i = 0; i < n_dofs; ++i)
-                      if (component[i] < 3)
-                        cell_residual(i) -= t[component[i]] * fe_face_values.shape_value(i, q) *
-                                            fe_face_values.JxW(q);
-                  }
-              }
 
           if (jacobian)
             for (unsigned int i = 0; i < n_dofs; ++i)
@@ -320,13 +290,11 @@ namespace buckle
   }
 
   template AssemblyReport
-  Assembler::assemble<LA::SparseMatrix>(const BlockVector &,
-                                        double,
-                                        LA::SparseMatrix *,
-                                        BlockVector &) const;
+  Assembler::assemble_internal<LA::SparseMatrix>(const BlockVector &,
+                                                 LA::SparseMatrix *,
+                                                 BlockVector &) const;
   template AssemblyReport
-  Assembler::assemble<LA::BlockSparseMatrix>(const BlockVector &,
-                                             double,
-                                             LA::BlockSparseMatrix *,
-                                             BlockVector &) const;
+  Assembler::assemble_internal<LA::BlockSparseMatrix>(const BlockVector &,
+                                                      LA::BlockSparseMatrix *,
+                                                      BlockVector &) const;
 } // namespace buckle

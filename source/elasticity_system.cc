@@ -30,10 +30,10 @@ namespace buckle
   {
     TimerOutput::Scope scope(timer, "setup");
     linear_solver->reset();
-    residual = problem.make_vector();
-    BlockVector force = problem.make_vector();
-    assembly.assemble_external_force(force);
-    external_force_norm = force.l2_norm();
+    residual       = problem.make_vector();
+    external_force = problem.make_vector();
+    assembly.assemble_external_force(external_force);
+    external_force_norm = external_force.l2_norm();
     if (!direct)
       assembly.assemble_pressure_mass(problem.pressure_mass, 1.0);
     jacobian_ready = false;
@@ -52,11 +52,12 @@ namespace buckle
     const BlockVector  ghosted = problem.make_ghosted(x);
     AssemblyReport     report;
     if (!with_jacobian)
-      report = assembly.assemble<LA::SparseMatrix>(ghosted, load, nullptr, residual);
+      report = assembly.assemble_internal<LA::SparseMatrix>(ghosted, nullptr, residual);
     else if (direct)
-      report = assembly.assemble(ghosted, load, &problem.monolithic_jacobian, residual);
+      report = assembly.assemble_internal(ghosted, &problem.monolithic_jacobian, residual);
     else
-      report = assembly.assemble(ghosted, load, &problem.block_jacobian, residual);
+      report = assembly.assemble_internal(ghosted, &problem.block_jacobian, residual);
+    residual.add(-load, external_force);
     jacobian_ready = with_jacobian;
 
     Evaluation e;

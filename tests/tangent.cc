@@ -104,7 +104,7 @@ end
   problem.constraints.distribute(x);
 
   buckle::BlockVector residual = problem.make_vector();
-  assembler.assemble(problem.make_ghosted(x), 0.8, &problem.monolithic_jacobian, residual);
+  assembler.assemble_internal(problem.make_ghosted(x), &problem.monolithic_jacobian, residual);
   LA::MPI::Vector v(problem.owned_dofs, MPI_COMM_WORLD), Jv(v);
 
   double worst = 0;
@@ -124,8 +124,8 @@ end
       buckle::BlockVector xp = x, xm = x, rp = residual, rm = residual;
       xp.add(h, direction);
       xm.add(-h, direction);
-      assembler.assemble<LA::SparseMatrix>(problem.make_ghosted(xp), 0.8, nullptr, rp);
-      assembler.assemble<LA::SparseMatrix>(problem.make_ghosted(xm), 0.8, nullptr, rm);
+      assembler.assemble_internal<LA::SparseMatrix>(problem.make_ghosted(xp), nullptr, rp);
+      assembler.assemble_internal<LA::SparseMatrix>(problem.make_ghosted(xm), nullptr, rm);
       double diff = 0, norm = 0;
       for (const auto i : problem.owned_dofs)
         if (!problem.constraints.is_constrained(i))

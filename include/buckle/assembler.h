@@ -28,12 +28,13 @@ namespace buckle
   };
 
   /**
-   * Integrates the weak form on the problem's mesh: the residual
-   *   R_u = int P : Grad v - int b0 . v - int tau0 . v,
-   *   R_p = -int (J - 1) q
-   * (the constraint row negated so that the Jacobian is symmetric), its
-   * Jacobian, the potential energy and the pressure mass matrix for the
-   * preconditioner. All loads are scaled by the load factor.
+   * Integrates the weak form on the problem's mesh. The residual at load
+   * factor lambda is R = F_int(x) - lambda F_ext with
+   *   F_int: (int P : Grad v, -int (J - 1) q)
+   * (the constraint row negated so that the Jacobian is symmetric) and the
+   * dead load F_ext = int b0 . v + int tau0 . v, assembled once per mesh.
+   * Also the potential energy and the pressure mass matrix for the
+   * preconditioner.
    */
   class Assembler
   {
@@ -41,17 +42,17 @@ namespace buckle
     Assembler(const Problem &problem, const MooneyRivlin &material);
 
     /**
-     * Assemble R(x) into @p residual and, if @p jacobian is not null, dR/dx.
-     * @p ghosted_state must hold the locally relevant entries.
+     * Assemble F_int(x) into @p internal_force and, if @p jacobian is not
+     * null, its derivative (the Jacobian of R). @p ghosted_state must hold the
+     * locally relevant entries.
      */
     template <typename MatrixType>
     AssemblyReport
-    assemble(const BlockVector &ghosted_state,
-             double             load,
-             MatrixType *       jacobian,
-             BlockVector &      residual) const;
+    assemble_internal(const BlockVector &ghosted_state,
+                      MatrixType *       jacobian,
+                      BlockVector &      internal_force) const;
 
-    /** The external force vector at full load (for relative tolerances). */
+    /** The external (dead) force vector F_ext at full load. */
     void
     assemble_external_force(BlockVector &force) const;
 

@@ -59,6 +59,7 @@ namespace buckle
     bool                          direct = true;
     dealii::TimerOutput &timer;
     BlockVector         residual;
+    BlockVector         external_force; // F_ext at full load, once per mesh
     double              external_force_norm = 0;
     bool                jacobian_ready      = false;
   };
