@@ -32,6 +32,11 @@ namespace buckle
                       Patterns::Double(0.0, 1.0),
                       "The line search halves the step until the residual decreases; "
                       "below this length the solve fails.");
+    prm.declare_entry("Step tolerance",
+                      "1e-10",
+                      Patterns::Double(0.0, 1.0),
+                      "Also converged when an accepted update of the displacement is below "
+                      "this times |u| (Euclidean norms); 0 turns the test off.");
     prm.declare_entry("Sufficient decrease",
                       "1e-4",
                       Patterns::Double(0.0, 1.0),
@@ -48,6 +53,7 @@ namespace buckle
     max_iterations      = prm.get_integer("Maximum iterations");
     min_step_length     = prm.get_double("Minimum step length");
     sufficient_decrease = prm.get_double("Sufficient decrease");
+    step_tolerance      = prm.get_double("Step tolerance");
     prm.leave_subsection();
   }
 
@@ -124,6 +130,15 @@ namespace buckle
             << std::setw(4) << linear << "  min J " << std::setprecision(4) << current.min_J
             << "  " << std::setprecision(2) << timer.wall_time() << " s" << std::endl;
         log << std::defaultfloat;
+
+        const double update = step * dx.block(Problem::u_block).l2_norm();
+        if (parameters.step_tolerance > 0 && update > 0 &&
+            update <= parameters.step_tolerance * x.block(Problem::u_block).l2_norm())
+          {
+            log << "      converged: the update is below the step tolerance" << std::endl;
+            result.converged = true;
+            return result;
+          }
       }
   }
 } // namespace buckle

@@ -22,7 +22,8 @@ namespace buckle
   /**
    * Damped Newton's method with a backtracking line search on the residual
    * norm. Converged when |R| <= max(absolute tolerance, relative tolerance x
-   * |external force|). A trial state with det F <= 0 somewhere, or with a
+   * |external force|), or when an accepted displacement update is below the
+   * step tolerance times |u| (stagnation at round-off). A trial state with det F <= 0 somewhere, or with a
    * non-finite residual, is rejected like one that does not decrease |R|.
    */
   class NewtonSolver
@@ -35,6 +36,7 @@ namespace buckle
       unsigned int max_iterations      = 30;
       double       min_step_length     = 1.0 / 64;
       double       sufficient_decrease = 1e-4;
+      double       step_tolerance      = 1e-10;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
