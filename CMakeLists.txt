@@ -27,6 +27,7 @@ set(BUCKLE_SOURCES
   source/output_writer.cc
   source/driver.cc
   mesh_generators/polar_sheet.cc
+  mesh_generators/circular_scene.cc
   mesh_generators/disc.cc
   mesh_generators/annulus.cc
   mesh_generators/box.cc

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 namespace buckle
@@ -65,7 +64,7 @@ namespace buckle
   }
 
   AnnulusScene::AnnulusScene(ParameterHandler &prm, const ElectrodeLoads &loads)
-    : loads(loads)
+    : CircularScene(loads, section)
   {
     prm.enter_subsection(section);
     outer_radius           = 0.5 * prm.get_double("Diameter");
@@ -109,32 +108,16 @@ namespace buckle
       outer_radius, domain, layers, arc_cells, 0.5 * inner_lo, inner_size);
     sheet->add_sized(inner_lo, inner_size);
 
-    band_elements = std::numeric_limits<unsigned int>::max();
-    auto add_band = [&](const double edge, const double hi) {
-      unsigned int total = 0;
-      for (const double stop : {edge, hi})
-        if (stop > sheet->radii().back() + 1e-12)
-          {
-            const unsigned int n = std::max(
-              1u,
-              static_cast<unsigned int>(
-                std::round(fringe_elements * (stop - sheet->radii().back()) / s0)));
-            sheet->add_uniform(stop, n);
-            total += n;
-          }
-      band_elements = std::min(band_elements, total);
-    };
     if (s0 > 0)
       {
-        add_band(inner_radius, inner_hi);
+        add_fringe_band(inner_radius, inner_hi, fringe_elements);
         sheet->add_sized(outer_lo, active_size);
-        add_band(outer_electrode_radius, outer_hi);
+        add_fringe_band(outer_electrode_radius, outer_hi, fringe_elements);
       }
     else
       {
         sheet->add_sized(inner_radius, active_size);
         sheet->add_sized(outer_electrode_radius, active_size);
-        band_elements = 0;
       }
     sheet->grow_to_clamp(std::min(active_size, sheet->last_size()), growth_ratio, clamp_size);
   }
@@ -154,50 +137,21 @@ namespace buckle
     s << "annulus (" << domain << "): diameter " << 2 * outer_radius << ", electrode "
       << inner_radius << " <= r <= " << outer_electrode_radius << " (l0 = "
       << outer_electrode_radius - inner_radius << "), thickness 1\n"
-      << "  coarse mesh: " << sheet->description() << ", " << band_elements
-      << " across each fringe band";
+      << "  coarse mesh: " << sheet->description();
+    if (loads.fringe_width > 0)
+      s << ", at least " << band_elements << " across each fringe band";
     return s.str();
   }
 
-  void
-  AnnulusScene::create_coarse_mesh(Triangulation<3> &tria) const
-  {
-    sheet->create(tria);
-  }
 
-  std::vector<DirichletCondition>
-  AnnulusScene::dirichlet_conditions() const
-  {
-    std::vector<DirichletCondition> d = {{PolarSheet::clamp, {{true, true, true}}}};
-    if (domain == "quarter")
-      d.push_back({PolarSheet::symmetry_x, {{true, false, false}}});
-    if (domain != "full")
-      d.push_back({PolarSheet::symmetry_y, {{false, true, false}}});
-    return d;
-  }
 
-  bool
-  AnnulusScene::is_loaded_boundary(const types::boundary_id id) const
-  {
-    return id == PolarSheet::top || id == PolarSheet::bottom;
-  }
 
-  Tensor<1, 3>
-  AnnulusScene::body_force(const Point<3> &) const
-  {
-    return loads.body_force();
-  }
 
   double
   AnnulusScene::edge_distance(const Point<3> &X, Tensor<1, 3> &normal) const
   {
     const double r = std::hypot(X[0], X[1]);
-    normal         = Tensor<1, 3>();
-    if (r > 0)
-      {
-        normal[0] = X[0] / r;
-        normal[1] = X[1] / r;
-      }
+    normal         = radial_direction(X);
     if (r < ripple_radius())
       {
         normal *= -1.0; // the inner edge's outward normal points to the centre
@@ -206,50 +160,8 @@ namespace buckle
     return r - outer_electrode_radius;
   }
 
-  Tensor<1, 3>
-  AnnulusScene::surface_traction(const Point<3> &X, const types::boundary_id id) const
-  {
-    Tensor<1, 3> normal;
-    const double d = edge_distance(X, normal);
-    return loads.surface_traction(d, normal, id == PolarSheet::top);
-  }
 
-  unsigned int
-  AnnulusScene::region(const Point<3> &X) const
-  {
-    Tensor<1, 3> normal;
-    const double d = edge_distance(X, normal);
-    if (loads.fringe_width > 0 && loads.in_fringe_band(d))
-      return 2;
-    return d < 0 ? 1 : 0;
-  }
 
-  Point<3>
-  AnnulusScene::central_point() const
-  {
-    return Point<3>(0, 0, 0.5 * ElectrodeLoads::thickness);
-  }
 
-  bool
-  AnnulusScene::on_midline(const Point<3> &X, double &coordinate) const
-  {
-    if (std::abs(X[1]) > 1e-8 * outer_radius ||
-        std::abs(X[2] - 0.5 * ElectrodeLoads::thickness) > 1e-8)
-      return false;
-    coordinate = X[0];
-    return true;
-  }
 
-  void
-  AnnulusScene::check_resolution(const unsigned int global_refinements) const
-  {
-    if (loads.tau_t == 0)
-      return;
-    const unsigned int across = band_elements << global_refinements;
-    ParameterTools::require(across >= 2,
-                            "Loads",
-                            "Fringe width",
-                            "a fringe band holds " + std::to_string(across) +
-                              " element(s) at the final resolution; it needs at least two");
-  }
 } // namespace buckle

@@ -58,7 +58,7 @@ namespace buckle
   }
 
   DiscScene::DiscScene(ParameterHandler &prm, const ElectrodeLoads &loads)
-    : loads(loads)
+    : CircularScene(loads, section)
   {
     prm.enter_subsection(section);
     outer_radius     = 0.5 * prm.get_double("Diameter");
@@ -110,23 +110,8 @@ namespace buckle
     sheet = std::make_unique<PolarSheet>(
       outer_radius, domain, layers, arc_cells, first_circle, active_size);
 
-    band_elements = 0;
     if (s0 > 0)
-      {
-        // Split the band at the electrode edge if it lies inside the band.
-        std::vector<double> stops = {band_hi};
-        if (electrode_radius > band_lo + 1e-12 && electrode_radius < band_hi - 1e-12)
-          stops = {electrode_radius, band_hi};
-        for (const double stop : stops)
-          {
-            const unsigned int n = std::max(
-              1u,
-              static_cast<unsigned int>(
-                std::round(fringe_elements * (stop - sheet->radii().back()) / s0)));
-            sheet->add_uniform(stop, n);
-            band_elements += n;
-          }
-      }
+      add_fringe_band(electrode_radius, band_hi, fringe_elements);
     else
       sheet->add_sized(electrode_radius, active_size);
 
@@ -139,90 +124,16 @@ namespace buckle
     std::ostringstream s;
     s << "disc (" << domain << "): diameter " << 2 * outer_radius << ", electrode diameter "
       << 2 * electrode_radius << ", thickness 1\n"
-      << "  coarse mesh: " << sheet->description() << ", " << band_elements
-      << " across the fringe band";
+      << "  coarse mesh: " << sheet->description();
+    if (loads.fringe_width > 0)
+      s << ", " << band_elements << " across the fringe band";
     return s.str();
   }
 
-  void
-  DiscScene::create_coarse_mesh(Triangulation<3> &tria) const
+  double
+  DiscScene::edge_distance(const Point<3> &X, Tensor<1, 3> &normal) const
   {
-    sheet->create(tria);
-  }
-
-  std::vector<DirichletCondition>
-  DiscScene::dirichlet_conditions() const
-  {
-    std::vector<DirichletCondition> d = {{PolarSheet::clamp, {{true, true, true}}}};
-    if (domain == "quarter")
-      d.push_back({PolarSheet::symmetry_x, {{true, false, false}}});
-    if (domain != "full")
-      d.push_back({PolarSheet::symmetry_y, {{false, true, false}}});
-    return d;
-  }
-
-  bool
-  DiscScene::is_loaded_boundary(const types::boundary_id id) const
-  {
-    return id == PolarSheet::top || id == PolarSheet::bottom;
-  }
-
-  Tensor<1, 3>
-  DiscScene::body_force(const Point<3> &) const
-  {
-    return loads.body_force();
-  }
-
-  Tensor<1, 3>
-  DiscScene::surface_traction(const Point<3> &X, const types::boundary_id id) const
-  {
-    const double r = std::hypot(X[0], X[1]);
-    Tensor<1, 3> e_r;
-    if (r > 0)
-      {
-        e_r[0] = X[0] / r;
-        e_r[1] = X[1] / r;
-      }
-    return loads.surface_traction(r - electrode_radius, e_r, id == PolarSheet::top);
-  }
-
-  unsigned int
-  DiscScene::region(const Point<3> &X) const
-  {
-    const double d = std::hypot(X[0], X[1]) - electrode_radius;
-    if (loads.fringe_width > 0 && loads.in_fringe_band(d))
-      return 2;
-    return d < 0 ? 1 : 0;
-  }
-
-  Point<3>
-  DiscScene::central_point() const
-  {
-    return Point<3>(0, 0, 0.5 * ElectrodeLoads::thickness);
-  }
-
-  bool
-  DiscScene::on_midline(const Point<3> &X, double &coordinate) const
-  {
-    const double tol = 1e-8 * outer_radius;
-    if (std::abs(X[1]) > tol || std::abs(X[2] - 0.5 * ElectrodeLoads::thickness) > 1e-8)
-      return false;
-    coordinate = X[0];
-    return true;
-  }
-
-  void
-  DiscScene::check_resolution(const unsigned int global_refinements) const
-  {
-    if (loads.tau_t == 0)
-      return;
-    const unsigned int across = band_elements << global_refinements;
-    ParameterTools::require(across >= 2,
-                            "Loads",
-                            "Fringe width",
-                            "the fringe band holds " + std::to_string(across) +
-                              " element(s) at the final resolution; it needs at least "
-                              "two (raise 'Disc/Elements across fringe band' or the "
-                              "global refinements)");
+    normal = radial_direction(X);
+    return std::hypot(X[0], X[1]) - electrode_radius;
   }
 } // namespace buckle

@@ -1,10 +1,6 @@
 #pragma once
 
-#include <buckle/electrode_loads.h>
-#include <buckle/mesh_generators/polar_sheet.h>
-#include <buckle/scene.h>
-
-#include <memory>
+#include <buckle/mesh_generators/circular_scene.h>
 
 namespace buckle
 {
@@ -16,7 +12,7 @@ namespace buckle
    * electrode with in-plane size h_a along the arc and across the annulus;
    * both edges and both bands are element faces.
    */
-  class AnnulusScene : public Scene
+  class AnnulusScene : public CircularScene
   {
   public:
     static void
@@ -26,24 +22,6 @@ namespace buckle
 
     std::string
     description() const override;
-    void
-    create_coarse_mesh(dealii::Triangulation<3> &tria) const override;
-    std::vector<DirichletCondition>
-    dirichlet_conditions() const override;
-    bool
-    is_loaded_boundary(dealii::types::boundary_id id) const override;
-    dealii::Tensor<1, 3>
-    body_force(const dealii::Point<3> &X) const override;
-    dealii::Tensor<1, 3>
-    surface_traction(const dealii::Point<3> &X, dealii::types::boundary_id id) const override;
-    unsigned int
-    region(const dealii::Point<3> &X) const override;
-    dealii::Point<3>
-    central_point() const override;
-    bool
-    on_midline(const dealii::Point<3> &X, double &coordinate) const override;
-    void
-    check_resolution(unsigned int global_refinements) const override;
 
     /** Ripples are counted along r = r0 + l0/2 over the simulated sector. */
     bool
@@ -56,22 +34,16 @@ namespace buckle
     }
 
   private:
-    /** Signed distance to the nearest electrode edge and the outward normal there. */
     double
-    edge_distance(const dealii::Point<3> &X, dealii::Tensor<1, 3> &normal) const;
+    edge_distance(const dealii::Point<3> &X, dealii::Tensor<1, 3> &normal) const override;
 
-    const ElectrodeLoads &      loads;
-    double                      outer_radius;
-    double                      inner_radius;           // r0
-    double                      outer_electrode_radius; // R0
-    std::string                 domain;
-    double                      active_size;
-    double                      inner_size;
-    double                      clamp_size;
-    double                      growth_ratio;
-    unsigned int                fringe_elements;
-    unsigned int                layers;
-    std::unique_ptr<PolarSheet> sheet;
-    unsigned int                band_elements = 0; // fewest radial elements in one band
+    double       inner_radius;           // r0
+    double       outer_electrode_radius; // R0
+    double       active_size;
+    double       inner_size;
+    double       clamp_size;
+    double       growth_ratio;
+    unsigned int fringe_elements;
+    unsigned int layers;
   };
 } // namespace buckle

@@ -1,11 +1,6 @@
 #pragma once
 
-#include <buckle/electrode_loads.h>
-#include <buckle/mesh_generators/polar_sheet.h>
-#include <buckle/scene.h>
-
-#include <memory>
-#include <vector>
+#include <buckle/mesh_generators/circular_scene.h>
 
 namespace buckle
 {
@@ -18,7 +13,7 @@ namespace buckle
    * edge aligned with element faces, then geometric growth to h_c at the
    * clamp; elements may be much wider than thick.
    */
-  class DiscScene : public Scene
+  class DiscScene : public CircularScene
   {
   public:
     static void
@@ -28,40 +23,19 @@ namespace buckle
 
     std::string
     description() const override;
-    void
-    create_coarse_mesh(dealii::Triangulation<3> &tria) const override;
-    std::vector<DirichletCondition>
-    dirichlet_conditions() const override;
-    bool
-    is_loaded_boundary(dealii::types::boundary_id id) const override;
-    dealii::Tensor<1, 3>
-    body_force(const dealii::Point<3> &X) const override;
-    dealii::Tensor<1, 3>
-    surface_traction(const dealii::Point<3> &X, dealii::types::boundary_id id) const override;
-    unsigned int
-    region(const dealii::Point<3> &X) const override;
-    dealii::Point<3>
-    central_point() const override;
-    bool
-    on_midline(const dealii::Point<3> &X, double &coordinate) const override;
-    void
-    check_resolution(unsigned int global_refinements) const override;
 
   private:
+    double
+    edge_distance(const dealii::Point<3> &X, dealii::Tensor<1, 3> &normal) const override;
+
     void
     plan_rings();
 
-    const ElectrodeLoads &loads;
-    double                outer_radius;
-    double                electrode_radius;
-    std::string           domain; // quarter | half | full
-    double                active_size;
-    double                clamp_size;
-    double                growth_ratio;
-    unsigned int          fringe_elements;
-    unsigned int          layers;
-
-    std::unique_ptr<PolarSheet> sheet;         // the mesh plan, fixed by the constructor
-    unsigned int                band_elements; // radial elements across the fringe band
+    double       electrode_radius;
+    double       active_size;
+    double       clamp_size;
+    double       growth_ratio;
+    unsigned int fringe_elements;
+    unsigned int layers;
   };
 } // namespace buckle

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <buckle/electrode_loads.h>
+#include <buckle/mesh_generators/polar_sheet.h>
+#include <buckle/scene.h>
+
+#include <memory>
+#include <string>
+
+namespace buckle
+{
+  /**
+   * What the circular-electrode scenes (disc, annulus) share: a clamped disc
+   * meshed by a PolarSheet, symmetry planes for the quarter and half domain,
+   * the electrode loads on the top and bottom faces, the central point on the
+   * axis and the midline y = 0. A subclass plans the rings and says where the
+   * electrode is through edge_distance(); it must not touch the loads.
+   */
+  class CircularScene : public Scene
+  {
+  public:
+    void
+    create_coarse_mesh(dealii::Triangulation<3> &tria) const override;
+    std::vector<DirichletCondition>
+    dirichlet_conditions() const override;
+    bool
+    is_loaded_boundary(dealii::types::boundary_id id) const override;
+    dealii::Tensor<1, 3>
+    body_force(const dealii::Point<3> &X) const override;
+    dealii::Tensor<1, 3>
+    surface_traction(const dealii::Point<3> &X, dealii::types::boundary_id id) const override;
+    unsigned int
+    region(const dealii::Point<3> &X) const override;
+    dealii::Point<3>
+    central_point() const override;
+    bool
+    on_midline(const dealii::Point<3> &X, double &coordinate) const override;
+    void
+    check_resolution(unsigned int global_refinements) const override;
+
+  protected:
+    /** @p section names the scene's subsection in error messages. */
+    CircularScene(const ElectrodeLoads &loads, const std::string &section);
+
+    /**
+     * Signed distance from @p X to the nearest electrode edge (negative in
+     * the active region) and the active region's in-plane outward normal there.
+     */
+    virtual double
+    edge_distance(const dealii::Point<3> &X, dealii::Tensor<1, 3> &normal) const = 0;
+
+    /**
+     * Add rings from the last one across a fringe band ending at @p band_end,
+     * split at the electrode edge @p edge if it lies inside, with about
+     * @p elements across the whole band; records the fewest elements per band.
+     */
+    void
+    add_fringe_band(double edge, double band_end, unsigned int elements);
+
+    /** The radial unit vector at @p X (zero on the axis). */
+    static dealii::Tensor<1, 3>
+    radial_direction(const dealii::Point<3> &X);
+
+    const ElectrodeLoads &      loads;
+    const std::string           subsection_name;
+    double                      outer_radius = 0;
+    std::string                 domain       = "quarter";
+    std::unique_ptr<PolarSheet> sheet;
+    unsigned int                band_elements = 0; // fewest coarse elements across a band
+  };
+} // namespace buckle

@@ -1,0 +1,125 @@
+#include <buckle/mesh_generators/circular_scene.h>
+#include <buckle/parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  CircularScene::CircularScene(const ElectrodeLoads &loads, const std::string &section)
+    : loads(loads)
+    , subsection_name(section)
+    , band_elements(std::numeric_limits<unsigned int>::max())
+  {}
+
+  void
+  CircularScene::add_fringe_band(const double edge, const double band_end, const unsigned int elements)
+  {
+    unsigned int total = 0;
+    for (const double stop : {edge, band_end})
+      if (stop > sheet->radii().back() + 1e-12)
+        {
+          const unsigned int n = std::max(
+            1u,
+            static_cast<unsigned int>(
+              std::round(elements * (stop - sheet->radii().back()) / loads.fringe_width)));
+          sheet->add_uniform(stop, n);
+          total += n;
+        }
+    band_elements = std::min(band_elements, total);
+  }
+
+  Tensor<1, 3>
+  CircularScene::radial_direction(const Point<3> &X)
+  {
+    const double r = std::hypot(X[0], X[1]);
+    Tensor<1, 3> e_r;
+    if (r > 0)
+      {
+        e_r[0] = X[0] / r;
+        e_r[1] = X[1] / r;
+      }
+    return e_r;
+  }
+
+  void
+  CircularScene::create_coarse_mesh(Triangulation<3> &tria) const
+  {
+    sheet->create(tria);
+  }
+
+  std::vector<DirichletCondition>
+  CircularScene::dirichlet_conditions() const
+  {
+    std::vector<DirichletCondition> d = {{PolarSheet::clamp, {{true, true, true}}}};
+    if (domain == "quarter")
+      d.push_back({PolarSheet::symmetry_x, {{true, false, false}}});
+    if (domain != "full")
+      d.push_back({PolarSheet::symmetry_y, {{false, true, false}}});
+    return d;
+  }
+
+  bool
+  CircularScene::is_loaded_boundary(const types::boundary_id id) const
+  {
+    return id == PolarSheet::top || id == PolarSheet::bottom;
+  }
+
+  Tensor<1, 3>
+  CircularScene::body_force(const Point<3> &) const
+  {
+    return loads.body_force();
+  }
+
+  Tensor<1, 3>
+  CircularScene::surface_traction(const Point<3> &X, const types::boundary_id id) const
+  {
+    Tensor<1, 3> normal;
+    const double d = edge_distance(X, normal);
+    return loads.surface_traction(d, normal, id == PolarSheet::top);
+  }
+
+  unsigned int
+  CircularScene::region(const Point<3> &X) const
+  {
+    Tensor<1, 3> normal;
+    const double d = edge_distance(X, normal);
+    if (loads.fringe_width > 0 && loads.in_fringe_band(d))
+      return 2;
+    return d < 0 ? 1 : 0;
+  }
+
+  Point<3>
+  CircularScene::central_point() const
+  {
+    return Point<3>(0, 0, 0.5 * ElectrodeLoads::thickness);
+  }
+
+  bool
+  CircularScene::on_midline(const Point<3> &X, double &coordinate) const
+  {
+    if (std::abs(X[1]) > 1e-8 * outer_radius ||
+        std::abs(X[2] - 0.5 * ElectrodeLoads::thickness) > 1e-8)
+      return false;
+    coordinate = X[0];
+    return true;
+  }
+
+  void
+  CircularScene::check_resolution(const unsigned int global_refinements) const
+  {
+    if (loads.tau_t == 0)
+      return;
+    const unsigned int across = band_elements << global_refinements;
+    ParameterTools::require(across >= 2,
+                            "Loads",
+                            "Fringe width",
+                            "the fringe band holds " + std::to_string(across) +
+                              " element(s) at the final resolution; it needs at least "
+                              "two (raise '" + subsection_name +
+                              "/Elements across fringe band' or the global refinements)");
+  }
+} // namespace buckle
