@@ -22,8 +22,10 @@ set(BUCKLE_SOURCES
   source/elasticity_system.cc
   source/newton_solver.cc
   source/load_path.cc
+  source/deflation_norm.cc
   source/deflation_sweep.cc
   source/solution_measures.cc
+  source/symmetry_images.cc
   source/output_writer.cc
   source/driver.cc
   mesh_generators/polar_sheet.cc

@@ -27,8 +27,7 @@ namespace buckle
     prm.declare_entry("Power",
                       "1.5",
                       Patterns::Double(0.0),
-                      "q in m(u) = alpha + sum 1/|u - u_i|^q (the norm: Euclidean, over the "
-                      "displacement coefficients).");
+                      "q in m(u) = alpha + sum 1/|u - u_i|^q.");
     prm.declare_entry("Initial shift", "1", Patterns::Double(0.0), "alpha_0.");
     prm.declare_entry("Shift ratio",
                       "0.6666666666666666",
@@ -51,11 +50,27 @@ namespace buckle
     prm.declare_entry("Perturbation",
                       "0.1",
                       Patterns::Double(0.0),
-                      "Size (in D0) of the restart perturbation: a smooth out-of-plane "
-                      "field, constant through the thickness, made of the 8 x 8 lowest "
-                      "Fourier modes over the mesh's bounding box with pseudo-random "
-                      "amplitudes (decaying with the mode number) and phases; a new one "
-                      "for every restart, the same on any number of ranks.");
+                      "Size, in the deflation norm (with 'Normalise norm': a root-mean-"
+                      "square displacement in D0), of the restart perturbation: a smooth "
+                      "out-of-plane field, constant through the thickness, made of the 8 x 8 "
+                      "lowest Fourier modes over the mesh's bounding box with pseudo-random "
+                      "amplitudes (decaying with the mode number) and phases, a new one for "
+                      "every restart and the same on any number of ranks; then smoothed by "
+                      "'Inverse iterations'.");
+    prm.declare_entry("Inverse iterations",
+                      "4",
+                      Patterns::Integer(0),
+                      "Steps of block inverse iteration (V <- J^-1 M V, J the Jacobian at "
+                      "the solution restarted from, M the deflation norm's matrix) that turn "
+                      "'Restart modes' random fields into the softest modes there, where new "
+                      "branches leave the solution; each restart then perturbs along a "
+                      "pseudo-random combination of them. 0 gives the paper's plain random "
+                      "perturbation.");
+    prm.declare_entry("Restart modes",
+                      "8",
+                      Patterns::Integer(1),
+                      "How many soft modes span the restart directions (computed once per "
+                      "solution restarted from).");
     prm.declare_entry("Minimum step length",
                       "0.0625",
                       Patterns::Double(0.0, 1.0),
@@ -72,6 +87,7 @@ namespace buckle
                       Patterns::Integer(1),
                       "Stop after this many distinct solutions.");
     prm.leave_subsection();
+    DeflationNorm::Parameters::declare_parameters(prm);
   }
 
   void
@@ -87,9 +103,12 @@ namespace buckle
     residual_cap   = prm.get_double("Residual cap");
     perturbation   = prm.get_double("Perturbation");
     minimum_step   = prm.get_double("Minimum step length");
+    inverse_iterations = prm.get_integer("Inverse iterations");
+    restart_modes      = prm.get_integer("Restart modes");
     max_solutions  = prm.get_integer("Maximum solutions");
     log_iterations = prm.get_bool("Log iterations");
     prm.leave_subsection();
+    norm.parse_parameters(prm);
     ParameterTools::require(power > 0, "Deflation", "Power", "must be positive");
     ParameterTools::require(initial_shift > 0, "Deflation", "Initial shift", "must be positive");
     ParameterTools::require(shift_ratio > 0 && shift_ratio < 1, "Deflation", "Shift ratio",
@@ -165,17 +184,102 @@ namespace buckle
   } // namespace
 
   BlockVector
-  DeflationSweep::perturbed(const Problem &problem, const BlockVector &x, const unsigned int seed) const
+  DeflationSweep::random_field(const Problem &problem, const unsigned int seed) const
   {
-    const BoundingBox<3> box = GridTools::compute_bounding_box(problem.triangulation);
-    BlockVector          field(x);
+    const BoundingBox<3> box   = GridTools::compute_bounding_box(problem.triangulation);
+    BlockVector          field = problem.make_vector();
     VectorTools::interpolate(problem.mapping,
                              problem.dof_handler,
-                             SmoothPerturbation(box, seed, parameters.perturbation),
+                             SmoothPerturbation(box, seed, 1.0),
                              field);
+    field.block(Problem::p_block) = 0;
     problem.constraints.set_zero(field); // keep the Dirichlet values
+    return field;
+  }
+
+  void
+  DeflationSweep::compute_soft_modes(NonlinearSystem &              system,
+                                     const Problem &                problem,
+                                     const Deflation<BlockVector> &deflation,
+                                     const BlockVector &            x,
+                                     const unsigned int             seed,
+                                     SoftModes &                    soft) const
+  {
+    // Block inverse iteration with the Jacobian at x: V <- J^-1 M V, then
+    // M-orthonormalised, damps the stiff components of random fields and
+    // leaves the span of the softest modes of the linearised problem (the
+    // incompressibility kept), along which new branches leave x.
+    Timer timer;
+    soft.modes.clear();
+    soft.eigenvalues.assign(parameters.restart_modes, 0.0);
+    for (unsigned int j = 0; j < parameters.restart_modes; ++j)
+      soft.modes.push_back(random_field(problem, 7919 * seed + j));
+    const NonlinearSystem::Evaluation e = system.evaluate(x, 1.0, true);
+    if (!e.admissible)
+      return;
+    BlockVector rhs(x), y(x);
+    auto orthonormalise = [&]() {
+      for (unsigned int j = 0; j < soft.modes.size(); ++j)
+        {
+          for (unsigned int i = 0; i < j; ++i)
+            {
+              deflation.riesz_map(soft.modes[i], rhs);
+              soft.modes[j].add(-(soft.modes[j] * rhs), soft.modes[i]);
+            }
+          soft.modes[j] *= 1.0 / deflation.norm(soft.modes[j]);
+        }
+    };
+    orthonormalise();
+    for (unsigned int k = 0; k < parameters.inverse_iterations; ++k)
+      {
+        for (unsigned int j = 0; j < soft.modes.size(); ++j)
+          {
+            deflation.riesz_map(soft.modes[j], rhs);
+            problem.constraints.set_zero(rhs);
+            y = 0;
+            system.solve_linear(rhs, y);
+            y.block(Problem::p_block) = 0;
+            problem.constraints.set_zero(y);
+            // Rayleigh quotient of J v = lambda M v for |v| = 1.
+            const double y_norm = deflation.norm(y);
+            soft.eigenvalues[j] = (y * rhs) / (y_norm * y_norm);
+            soft.modes[j]       = y;
+          }
+        orthonormalise();
+      }
+    log << "  restart directions at this solution: " << parameters.restart_modes
+        << " softest modes by " << parameters.inverse_iterations
+        << " inverse iterations (" << std::setprecision(3) << timer.wall_time()
+        << " s), Rayleigh quotients";
+    for (const double lambda : soft.eigenvalues)
+      log << ' ' << std::setprecision(3) << lambda;
+    log << std::endl;
+  }
+
+  BlockVector
+  DeflationSweep::perturbed(NonlinearSystem &              system,
+                            const Problem &                problem,
+                            const Deflation<BlockVector> &deflation,
+                            const BlockVector &            x,
+                            const unsigned int             base_id,
+                            const unsigned int             seed,
+                            SoftModes &                    soft) const
+  {
+    BlockVector field = random_field(problem, seed);
+    if (parameters.inverse_iterations > 0)
+      {
+        if (soft.base_id != int(base_id))
+          {
+            compute_soft_modes(system, problem, deflation, x, seed, soft);
+            soft.base_id = base_id;
+          }
+        // A pseudo-random combination of the soft modes.
+        field = 0;
+        for (unsigned int j = 0; j < soft.modes.size(); ++j)
+          field.add(random_number((std::uint64_t(seed) << 20) + j), soft.modes[j]);
+      }
     BlockVector y = x;
-    y.add(1.0, field);
+    y.add(parameters.perturbation / deflation.norm(field), field);
     return y;
   }
 
@@ -214,7 +318,7 @@ namespace buckle
             log << "      deflated Newton " << std::setw(3) << found.iterations + 1 << "  |F| "
                 << std::scientific << std::setprecision(3) << current.residual_norm << "  m "
                 << deflation.factor(x) << "  step scaling " << tau << "  |du| "
-                << dx.block(0).l2_norm() << "  nearest known "
+                << deflation.norm(dx) << "  nearest known "
                 << *std::min_element(d.begin(), d.end()) << std::defaultfloat << std::endl;
           }
 
@@ -247,24 +351,26 @@ namespace buckle
   }
 
   void
-  DeflationSweep::run(NonlinearSystem &                                                 system,
-                      const Problem &                                                   problem,
-                      const BlockVector &                                               first,
-                      const std::function<Verdict(const BlockVector &, const Found &)> &classify) const
+  DeflationSweep::run(NonlinearSystem &               system,
+                      const Problem &                 problem,
+                      const BlockVector &             first,
+                      const std::vector<BlockVector> &also_deflate,
+                      const Classifier &              classify) const
   {
-    // The norm is Euclidean over the displacement coefficients.
+    const DeflationNorm    norm(parameters.norm, problem);
     Deflation<BlockVector> deflation(
       parameters.power,
       parameters.initial_shift,
-      [](const BlockVector &a, const BlockVector &b) { return a.block(0) * b.block(0); },
-      [](const BlockVector &a, BlockVector &b) {
-        b          = a;
-        b.block(1) = 0;
-      });
+      [&norm](const BlockVector &a, const BlockVector &b) { return norm.inner(a, b); },
+      [&norm](const BlockVector &a, BlockVector &b) { norm.riesz(a, b); });
+    log << "  deflation norm: " << norm.description() << std::endl;
     deflation.add_known_solution(first);
+    for (const auto &x : also_deflate)
+      deflation.add_known_solution(x);
 
-    unsigned int seed = 1, n_new = 0;
+    unsigned int seed = 1, n_new = 0, base_id = 0;
     BlockVector  base = first;
+    SoftModes    soft;
     Timer        timer;
     for (double alpha = parameters.initial_shift; alpha >= parameters.minimum_shift;
          alpha *= parameters.shift_ratio)
@@ -273,7 +379,7 @@ namespace buckle
         while (true)
           {
             timer.restart();
-            BlockVector x = perturbed(problem, base, seed++);
+            BlockVector x = perturbed(system, problem, deflation, base, base_id, seed++, soft);
             Found       found{alpha, 0, 0};
             bool        capped    = false;
             const bool  converged = solve(system, deflation, x, found, capped);
@@ -285,15 +391,23 @@ namespace buckle
                 << std::endl;
             if (!converged)
               {
-                if (capped)
-                  base = first;
+                if (capped && base_id != 0)
+                  {
+                    base    = first;
+                    base_id = 0;
+                  }
                 break;
               }
             deflation.add_known_solution(x);
-            if (classify(x, found) == Verdict::new_solution)
+            std::vector<BlockVector> images;
+            const Verdict            verdict = classify(x, found, images);
+            for (const auto &y : images)
+              deflation.add_known_solution(y);
+            if (verdict == Verdict::new_solution)
               {
                 ++n_new;
-                base = x;
+                base    = x;
+                base_id = n_new;
                 if (n_new + 1 >= parameters.max_solutions)
                   return;
               }

@@ -1,5 +1,6 @@
 #include <buckle/driver.h>
 #include <buckle/deflation_sweep.h>
+#include <buckle/symmetry_images.h>
 #include <buckle/elasticity_system.h>
 
 #include <deal.II/base/mpi.h>
@@ -32,7 +33,14 @@ namespace buckle
                       "1e-3",
                       Patterns::Double(0.0),
                       "A converged state is a known solution if |u - u_i| <= this times "
-                      "max(|u|, |u_i|) (Euclidean norms of the displacement).");
+                      "max(|u|, |u_i|) (Euclidean norms of the displacement); the same test "
+                      "against the mirror images of the known solutions (the scene's "
+                      "symmetries) reports a state as equivalent to a known one.");
+    prm.declare_entry("Deflate images",
+                      "true",
+                      Patterns::Bool(),
+                      "Deflate the mirror images of every solution found as well, so that "
+                      "the sweep does not spend iterations finding them again.");
     prm.leave_subsection();
   }
 
@@ -52,6 +60,7 @@ namespace buckle
     deflation_parameters.parse_parameters(prm);
     prm.enter_subsection("Deflation");
     distinct_tolerance = prm.get_double("Distinct tolerance");
+    deflate_images     = prm.get_bool("Deflate images");
     prm.leave_subsection();
     scene = Scene::create(run_parameters.scene, prm, loads);
     scene->check_resolution(discretisation.global_refinements);
@@ -59,6 +68,16 @@ namespace buckle
 
   namespace
   {
+    // |u - v| <= tolerance max(|u|, |v|), Euclidean over the displacement.
+    bool
+    same_displacement(const BlockVector &u, const BlockVector &v, const double tolerance)
+    {
+      BlockVector d = u;
+      d -= v;
+      const double scale = std::max(u.block(0).l2_norm(), v.block(0).l2_norm());
+      return d.block(0).l2_norm() <= tolerance * scale;
+    }
+
     // Samples along the ripple circle: enough for several points per element.
     unsigned int
     ripple_samples(const Problem &)
@@ -232,33 +251,63 @@ namespace buckle
         pcout << "Deflation sweep (alpha from " << deflation_parameters.initial_shift << " by "
               << deflation_parameters.shift_ratio << " down to "
               << deflation_parameters.minimum_shift << "):" << std::endl;
-        std::vector<BlockVector> kept = {state};
-        const DeflationSweep     sweep(deflation_parameters,
+        const SymmetryImages images(problem, scene->symmetries());
+        for (unsigned int k = 0; k < images.size(); ++k)
+          pcout << "  symmetry: " << images.name(k) << std::endl;
+        // Every solution kept and its distinct images (an image equal to its
+        // solution, e.g. of an axisymmetric shape, is left out).
+        struct Known
+        {
+          BlockVector  u;
+          unsigned int id;
+          std::string  image; // empty for the solution itself
+        };
+        std::vector<Known> known;
+        auto add_known = [&](const BlockVector &x, const unsigned int id) {
+          known.push_back({x, id, ""});
+          std::vector<BlockVector> new_images;
+          for (unsigned int k = 0; k < images.size(); ++k)
+            {
+              BlockVector y = images.image(x, k);
+              if (same_displacement(x, y, distinct_tolerance))
+                continue;
+              known.push_back({y, id, images.name(k)});
+              new_images.push_back(y);
+            }
+          return new_images;
+        };
+        const std::vector<BlockVector> first_images = add_known(state, 0);
+
+        const DeflationSweep sweep(deflation_parameters,
                                    newton_parameters.absolute_tolerance,
                                    newton_parameters.relative_tolerance,
                                    pcout);
         sweep.run(system,
                   problem,
                   state,
-                  [&](const BlockVector &x, const DeflationSweep::Found &found) {
-                    for (unsigned int i = 0; i < kept.size(); ++i)
-                      {
-                        BlockVector d = x;
-                        d -= kept[i];
-                        const double scale = std::max(x.block(0).l2_norm(), kept[i].block(0).l2_norm());
-                        if (d.block(0).l2_norm() <= distinct_tolerance * scale)
-                          {
-                            pcout << "    the same as solution " << i << std::endl;
-                            return DeflationSweep::Verdict::known;
-                          }
-                      }
+                  deflate_images ? first_images : std::vector<BlockVector>(),
+                  [&](const BlockVector &x,
+                      const DeflationSweep::Found &found,
+                      std::vector<BlockVector> &also_deflate) {
+                    for (const auto &k : known)
+                      if (same_displacement(x, k.u, distinct_tolerance))
+                        {
+                          if (k.image.empty())
+                            pcout << "    the same as solution " << k.id << std::endl;
+                          else
+                            pcout << "    equivalent to solution " << k.id << " (its "
+                                  << k.image << " image)" << std::endl;
+                          return DeflationSweep::Verdict::known;
+                        }
                     SolutionRecord r;
                     r.newton_iterations = found.iterations;
                     r.residual          = found.residual;
                     r.found_by          = "deflation";
                     r.shift             = found.shift;
                     r                   = record_solution(x, r);
-                    kept.push_back(x);
+                    const auto new_images = add_known(x, r.id);
+                    if (deflate_images)
+                      also_deflate = new_images;
                     pcout << "    new solution " << r.id << ": Pi = " << std::setprecision(8)
                           << r.energy.total() << ", central deflection "
                           << r.central_deflection;

@@ -43,6 +43,7 @@ namespace buckle
   ElasticitySystem::release()
   {
     linear_solver->reset();
+    solver_prepared = false;
   }
 
   NonlinearSystem::Evaluation
@@ -59,6 +60,7 @@ namespace buckle
       report = assembly.assemble_internal(ghosted, &problem.block_jacobian, residual);
     residual.add(-load, external_force);
     jacobian_ready = with_jacobian;
+    solver_prepared = false;
 
     Evaluation e;
     e.residual_norm = residual.l2_norm();
@@ -71,11 +73,20 @@ namespace buckle
   ElasticitySystem::solve_for_update(BlockVector &dx)
   {
     Assert(jacobian_ready, ExcMessage("solve_for_update() needs a Jacobian"));
-    TimerOutput::Scope scope(timer, "linear solve");
-    linear_solver->prepare();
     BlockVector rhs(residual);
     rhs *= -1.0;
-    return linear_solver->solve(rhs, dx);
+    return solve_linear(rhs, dx);
+  }
+
+  unsigned int
+  ElasticitySystem::solve_linear(const BlockVector &rhs, BlockVector &x)
+  {
+    Assert(jacobian_ready, ExcMessage("solve_linear() needs a Jacobian"));
+    TimerOutput::Scope scope(timer, "linear solve");
+    if (!solver_prepared)
+      linear_solver->prepare();
+    solver_prepared = true;
+    return linear_solver->solve(rhs, x);
   }
 
   double

@@ -56,6 +56,20 @@ namespace buckle
       return known;
     }
 
+    /** |v| in the deflation norm. */
+    double
+    norm(const VectorType &v) const
+    {
+      return std::sqrt(std::max(inner(v, v), 0.0));
+    }
+
+    /** b = M a, the Riesz map of the inner product. */
+    void
+    riesz_map(const VectorType &a, VectorType &b) const
+    {
+      riesz(a, b);
+    }
+
     /** |u - u_i| for every known solution. */
     std::vector<double>
     distances(const VectorType &u) const

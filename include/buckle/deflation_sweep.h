@@ -1,6 +1,7 @@
 #pragma once
 
 #include <buckle/deflation.h>
+#include <buckle/deflation_norm.h>
 #include <buckle/nonlinear_system.h>
 #include <buckle/problem.h>
 
@@ -9,6 +10,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace buckle
 {
@@ -36,8 +38,11 @@ namespace buckle
       double       residual_cap       = 10;
       double       perturbation       = 0.1;
       double       minimum_step       = 1.0 / 16;
+      unsigned int inverse_iterations = 4;
+      unsigned int restart_modes      = 8;
       unsigned int max_solutions      = 50;
       bool         log_iterations     = false;
+      DeflationNorm::Parameters norm;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -66,14 +71,23 @@ namespace buckle
                    const dealii::ConditionalOStream &log);
 
     /**
-     * Sweep from @p first (a converged solution at full load). @p classify is
-     * called with every converged state.
+     * Says what a converged state is; may add further states to deflate
+     * (e.g. the mirror images of a new solution) to its third argument.
+     */
+    using Classifier =
+      std::function<Verdict(const BlockVector &, const Found &, std::vector<BlockVector> &)>;
+
+    /**
+     * Sweep from @p first (a converged solution at full load), deflating
+     * @p first and @p also_deflate from the start. @p classify is called with
+     * every converged state.
      */
     void
-    run(NonlinearSystem &                                                 system,
-        const Problem &                                                   problem,
-        const BlockVector &                                               first,
-        const std::function<Verdict(const BlockVector &, const Found &)> &classify) const;
+    run(NonlinearSystem &               system,
+        const Problem &                 problem,
+        const BlockVector &             first,
+        const std::vector<BlockVector> &also_deflate,
+        const Classifier &              classify) const;
 
   private:
     /** Deflated Newton from @p x; returns true if |F| converged. */
@@ -84,9 +98,39 @@ namespace buckle
           Found &                    found,
           bool &                     capped) const;
 
-    /** x + a smooth pseudo-random bending field, the same on any number of ranks. */
+    /** The softest modes at the solution restarts start from. */
+    struct SoftModes
+    {
+      int                      base_id = -1; // which solution they belong to
+      std::vector<BlockVector> modes;        // M-orthonormal
+      std::vector<double>      eigenvalues;  // Rayleigh quotients
+    };
+
+    /** A smooth pseudo-random bending field, the same on any number of ranks. */
     BlockVector
-    perturbed(const Problem &problem, const BlockVector &x, unsigned int seed) const;
+    random_field(const Problem &problem, unsigned int seed) const;
+
+    void
+    compute_soft_modes(NonlinearSystem &              system,
+                       const Problem &                problem,
+                       const Deflation<BlockVector> &deflation,
+                       const BlockVector &            x,
+                       unsigned int                   seed,
+                       SoftModes &                    soft) const;
+
+    /**
+     * x plus a perturbation of the set size: a random field, or with inverse
+     * iterations a random combination of the soft modes at x (solution
+     * @p base_id, computed on first use).
+     */
+    BlockVector
+    perturbed(NonlinearSystem &              system,
+              const Problem &                problem,
+              const Deflation<BlockVector> &deflation,
+              const BlockVector &            x,
+              unsigned int                   base_id,
+              unsigned int                   seed,
+              SoftModes &                    soft) const;
 
     const Parameters &               parameters;
     double                           absolute_tolerance;

@@ -67,6 +67,7 @@ namespace buckle
     OutputWriter::Parameters     output_parameters;
     DeflationSweep::Parameters   deflation_parameters;
     double                       distinct_tolerance = 1e-3;
+    bool                         deflate_images     = true;
     std::unique_ptr<Scene>       scene;
   };
 } // namespace buckle

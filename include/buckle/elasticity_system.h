@@ -42,6 +42,8 @@ namespace buckle
     evaluate(const BlockVector &x, double load, bool with_jacobian) override;
     unsigned int
     solve_for_update(BlockVector &dx) override;
+    unsigned int
+    solve_linear(const BlockVector &rhs, BlockVector &x) override;
     double
     load_scale(double load) const override;
 
@@ -62,5 +64,6 @@ namespace buckle
     BlockVector         external_force; // F_ext at full load, once per mesh
     double              external_force_norm = 0;
     bool                jacobian_ready      = false;
+    bool                solver_prepared     = false; // for the current Jacobian
   };
 } // namespace buckle

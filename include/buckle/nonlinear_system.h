@@ -31,6 +31,13 @@ namespace buckle
     virtual unsigned int
     solve_for_update(BlockVector &dx) = 0;
 
+    /**
+     * Solve J x = @p rhs with the Jacobian of the last evaluation (reusing
+     * its factorisation or preconditioner); returns linear iterations.
+     */
+    virtual unsigned int
+    solve_linear(const BlockVector &rhs, BlockVector &x) = 0;
+
     /** Norm of the external force at load factor @p load. */
     virtual double
     load_scale(double load) const = 0;

@@ -24,6 +24,19 @@ namespace buckle
   };
 
   /**
+   * A mirror symmetry of a scene: the map X -> S X + b (S a reflection, so
+   * S = S^T = S^-1) takes the simulated domain, its conditions and its loads
+   * onto themselves, and so takes every solution u to another, its image
+   *   u'(X) = S u(S X + b),  p'(X) = p(S X + b).
+   */
+  struct Symmetry
+  {
+    std::string          name;
+    dealii::Tensor<2, 3> reflection;
+    dealii::Tensor<1, 3> shift;
+  };
+
+  /**
    * What the rest of the program needs to know about a geometry: its coarse
    * hexahedral mesh with boundary ids, which boundary parts are held and which
    * are loaded, the loads at full strength, where the electrodes are (for the
@@ -91,6 +104,17 @@ namespace buckle
       (void)radius;
       (void)sector_angle;
       return false;
+    }
+
+    /**
+     * The mirror symmetries whose images of a solution are equivalent
+     * solutions, not new shapes (e.g. the mid-plane reflection when there is
+     * no gravity).
+     */
+    virtual std::vector<Symmetry>
+    symmetries() const
+    {
+      return {};
     }
 
     /** Exact (u_x, u_y, u_z, p), if the scene has one; nullptr otherwise. */

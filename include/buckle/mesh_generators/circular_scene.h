@@ -37,6 +37,14 @@ namespace buckle
     on_midline(const dealii::Point<3> &X, double &coordinate) const override;
     void
     check_resolution(unsigned int global_refinements) const override;
+    /**
+     * The in-plane mirrors that map the simulated sector onto itself (the
+     * diagonal x = y of a quarter disc, x -> -x of a half or full one, y -> -y
+     * of a full one) and, without gravity, the mid-plane z -> D0 - z, with
+     * all their products.
+     */
+    std::vector<Symmetry>
+    symmetries() const override;
 
   protected:
     /** @p section names the scene's subsection in error messages. */

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <buckle/problem.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace buckle
+{
+  /**
+   * The norm deflation measures distances in: over the displacement only,
+   * either the Euclidean norm of its coefficients or the L2 / H1 norm on the
+   * reference domain (through the displacement mass / stiffness matrix M, so
+   * |v|^2 = v^T M v). Optionally normalised to a root-mean-square value (by
+   * the number of coefficients or the reference volume), so that a distance
+   * reads in units of the thickness whatever the mesh and domain size: the
+   * repulsion range of 1/|u - u_i|^q against the shift alpha then does not
+   * depend on the resolution.
+   */
+  class DeflationNorm
+  {
+  public:
+    struct Parameters
+    {
+      std::string type      = "L2";
+      bool        normalise = true;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** Assemble the norm's matrix on @p problem's current mesh. */
+    DeflationNorm(const Parameters &parameters, const Problem &problem);
+
+    /** (a, b) over the displacement blocks. */
+    double
+    inner(const BlockVector &a, const BlockVector &b) const;
+
+    /** b = M a (displacement block; the pressure block is zero). */
+    void
+    riesz(const BlockVector &a, BlockVector &b) const;
+
+    /** A line for the log. */
+    std::string
+    description() const;
+
+  private:
+    Parameters            parameters;
+    double                scale = 1; // 1 / (n_u or |Omega_0|) if normalised
+    LA::BlockSparseMatrix matrix;    // block (0, 0) used; empty for the Euclidean norm
+  };
+} // namespace buckle
