@@ -1,5 +1,6 @@
 #include <buckle/driver.h>
 #include <buckle/deflation_sweep.h>
+#include <buckle/kappa_continuation.h>
 #include <buckle/symmetry_images.h>
 #include <buckle/elasticity_system.h>
 
@@ -28,6 +29,7 @@ namespace buckle
     LinearSolver::Parameters::declare_parameters(prm);
     OutputWriter::Parameters::declare_parameters(prm);
     DeflationSweep::Parameters::declare_parameters(prm);
+    KappaContinuation::Parameters::declare_parameters(prm);
     prm.enter_subsection("Deflation");
     prm.declare_entry("Distinct tolerance",
                       "1e-3",
@@ -58,6 +60,7 @@ namespace buckle
     solver_parameters.parse_parameters(prm);
     output_parameters.parse_parameters(prm);
     deflation_parameters.parse_parameters(prm);
+    continuation_parameters.parse_parameters(prm);
     prm.enter_subsection("Deflation");
     distinct_tolerance = prm.get_double("Distinct tolerance");
     deflate_images     = prm.get_bool("Deflate images");
@@ -246,77 +249,126 @@ namespace buckle
     record_solution(state, first);
     const BlockVector ghosted = problem.make_ghosted(state);
 
-    if (deflation_parameters.enabled)
+    // Every solution kept and its distinct images (an image equal to its
+    // solution, e.g. of an axisymmetric shape, is left out).
+    const bool searching = deflation_parameters.enabled || continuation_parameters.enabled;
+    std::unique_ptr<SymmetryImages> images;
+    if (searching)
       {
-        pcout << "Deflation sweep (alpha from " << deflation_parameters.initial_shift << " by "
-              << deflation_parameters.shift_ratio << " down to "
-              << deflation_parameters.minimum_shift << "):" << std::endl;
-        const SymmetryImages images(problem, scene->symmetries());
-        for (unsigned int k = 0; k < images.size(); ++k)
-          pcout << "  symmetry: " << images.name(k) << std::endl;
-        // Every solution kept and its distinct images (an image equal to its
-        // solution, e.g. of an axisymmetric shape, is left out).
-        struct Known
+        images = std::make_unique<SymmetryImages>(problem, scene->symmetries());
+        for (unsigned int k = 0; k < images->size(); ++k)
+          pcout << "  symmetry: " << images->name(k) << std::endl;
+      }
+    struct Known
+    {
+      BlockVector  u;
+      unsigned int id;
+      std::string  image; // empty for the solution itself
+    };
+    std::vector<Known> known;
+    auto add_known = [&](const BlockVector &x, const unsigned int id) {
+      known.push_back({x, id, ""});
+      std::vector<BlockVector> new_images;
+      for (unsigned int k = 0; images && k < images->size(); ++k)
         {
-          BlockVector  u;
-          unsigned int id;
-          std::string  image; // empty for the solution itself
-        };
-        std::vector<Known> known;
-        auto add_known = [&](const BlockVector &x, const unsigned int id) {
-          known.push_back({x, id, ""});
-          std::vector<BlockVector> new_images;
-          for (unsigned int k = 0; k < images.size(); ++k)
-            {
-              BlockVector y = images.image(x, k);
-              if (same_displacement(x, y, distinct_tolerance))
-                continue;
-              known.push_back({y, id, images.name(k)});
-              new_images.push_back(y);
-            }
-          return new_images;
-        };
+          BlockVector y = images->image(x, k);
+          if (same_displacement(x, y, distinct_tolerance))
+            continue;
+          known.push_back({y, id, images->name(k)});
+          new_images.push_back(y);
+        }
+      return new_images;
+    };
+    // Keep @p x (and return its images) if it is new; otherwise say which
+    // known solution it is and return nothing.
+    auto consider = [&](const BlockVector &x, SolutionRecord r, bool &is_new) {
+      is_new = false;
+      for (const auto &k : known)
+        if (same_displacement(x, k.u, distinct_tolerance))
+          {
+            if (k.image.empty())
+              pcout << "    the same as solution " << k.id << std::endl;
+            else
+              pcout << "    equivalent to solution " << k.id << " (its " << k.image
+                    << " image)" << std::endl;
+            return std::vector<BlockVector>();
+          }
+      is_new = true;
+      r      = record_solution(x, r);
+      pcout << "    new solution " << r.id << ": Pi = " << std::setprecision(8)
+            << r.energy.total() << ", central deflection " << r.central_deflection;
+      if (r.ripples >= 0)
+        pcout << ", ripples " << r.ripples << ", wavelength " << std::setprecision(4)
+              << r.wavelength;
+      pcout << std::endl;
+      return add_known(x, r.id);
+    };
+    if (searching)
+      {
         const std::vector<BlockVector> first_images = add_known(state, 0);
-
-        const DeflationSweep sweep(deflation_parameters,
-                                   newton_parameters.absolute_tolerance,
-                                   newton_parameters.relative_tolerance,
-                                   pcout);
-        sweep.run(system,
-                  problem,
-                  state,
-                  deflate_images ? first_images : std::vector<BlockVector>(),
-                  [&](const BlockVector &x,
-                      const DeflationSweep::Found &found,
-                      std::vector<BlockVector> &also_deflate) {
-                    for (const auto &k : known)
-                      if (same_displacement(x, k.u, distinct_tolerance))
-                        {
-                          if (k.image.empty())
-                            pcout << "    the same as solution " << k.id << std::endl;
-                          else
-                            pcout << "    equivalent to solution " << k.id << " (its "
-                                  << k.image << " image)" << std::endl;
-                          return DeflationSweep::Verdict::known;
-                        }
-                    SolutionRecord r;
-                    r.newton_iterations = found.iterations;
-                    r.residual          = found.residual;
-                    r.found_by          = "deflation";
-                    r.shift             = found.shift;
-                    r                   = record_solution(x, r);
-                    const auto new_images = add_known(x, r.id);
-                    if (deflate_images)
-                      also_deflate = new_images;
-                    pcout << "    new solution " << r.id << ": Pi = " << std::setprecision(8)
-                          << r.energy.total() << ", central deflection "
-                          << r.central_deflection;
-                    if (r.ripples >= 0)
-                      pcout << ", ripples " << r.ripples << ", wavelength " << std::setprecision(4)
-                            << r.wavelength;
-                    pcout << std::endl;
-                    return DeflationSweep::Verdict::new_solution;
-                  });
+        if (deflation_parameters.enabled)
+          {
+            pcout << "Deflation sweep (alpha from " << deflation_parameters.initial_shift
+                  << " by " << deflation_parameters.shift_ratio << " down to "
+                  << deflation_parameters.minimum_shift << "):" << std::endl;
+            const DeflationSweep sweep(deflation_parameters,
+                                       newton_parameters.absolute_tolerance,
+                                       newton_parameters.relative_tolerance,
+                                       pcout);
+            sweep.run(system,
+                      problem,
+                      state,
+                      deflate_images ? first_images : std::vector<BlockVector>(),
+                      [&](const BlockVector &              x,
+                          const DeflationSweep::Found &    found,
+                          std::vector<BlockVector> &       also_deflate) {
+                        SolutionRecord r;
+                        r.newton_iterations = found.iterations;
+                        r.residual          = found.residual;
+                        r.found_by          = "deflation";
+                        r.shift             = found.shift;
+                        bool       is_new;
+                        const auto new_images = consider(x, r, is_new);
+                        if (deflate_images)
+                          also_deflate = new_images;
+                        return is_new ? DeflationSweep::Verdict::new_solution :
+                                        DeflationSweep::Verdict::known;
+                      });
+          }
+        if (continuation_parameters.enabled)
+          {
+            pcout << "Continuation in kappa (steps of " << continuation_parameters.step
+                  << " within [" << continuation_parameters.minimum << ", "
+                  << continuation_parameters.maximum << "]):" << std::endl;
+            std::vector<BlockVector> starts;
+            for (const auto &k : known)
+              if (k.image.empty())
+                starts.push_back(k.u);
+            const double        kappa0 = loads.kappa;
+            const DeflationNorm norm(deflation_parameters.norm, problem);
+            KappaContinuation::Callbacks callbacks;
+            callbacks.set_kappa = [&](const double kappa) {
+              loads.set_fringing_strength(kappa);
+              system.update_external_force();
+            };
+            callbacks.distance = [&norm](const BlockVector &a, const BlockVector &b) {
+              BlockVector d = a;
+              d -= b;
+              return std::sqrt(norm.inner(d, d));
+            };
+            callbacks.found = [&](const BlockVector &x, const std::string &how,
+                                  const unsigned int iterations) {
+              SolutionRecord r;
+              r.newton_iterations = iterations;
+              r.found_by          = how;
+              r.residual          = system.evaluate(x, 1.0, false).residual_norm;
+              bool is_new;
+              consider(x, r, is_new);
+            };
+            const NewtonSolver quiet(newton_parameters, ConditionalOStream(std::cout, false));
+            KappaContinuation(continuation_parameters, quiet, pcout)
+              .run(system, starts, kappa0, callbacks);
+          }
       }
     summary.solutions = records;
     summary.solution  = records.front();

@@ -40,6 +40,14 @@ namespace buckle
   }
 
   void
+  ElasticitySystem::update_external_force()
+  {
+    TimerOutput::Scope scope(timer, "setup");
+    assembly.assemble_external_force(external_force);
+    external_force_norm = external_force.l2_norm();
+  }
+
+  void
   ElasticitySystem::release()
   {
     linear_solver->reset();

@@ -1,6 +1,8 @@
 #include <buckle/electrode_loads.h>
 #include <buckle/parameters.h>
 
+#include <deal.II/base/exceptions.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -158,6 +160,15 @@ namespace buckle
     if (tau_t != 0 && in_fringe_band(d))
       t += tau_t * outward_normal;
     return t;
+  }
+
+  void
+  ElectrodeLoads::set_fringing_strength(const double new_kappa)
+  {
+    AssertThrow(tau_n > 0 && fringe_width > 0,
+                dealii::ExcMessage("kappa can only change with tau_n > 0 and s0 > 0"));
+    kappa = new_kappa;
+    tau_t = kappa * thickness * tau_n / fringe_width;
   }
 
   std::string

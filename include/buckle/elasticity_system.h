@@ -31,6 +31,10 @@ namespace buckle
     void
     setup();
 
+    /** Reassemble the dead loads after the scene's loads changed. */
+    void
+    update_external_force();
+
     /**
      * Drop everything built on the current matrices (factorisation, AMG
      * hierarchy). Call before the problem's matrices are rebuilt.

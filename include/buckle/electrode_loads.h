@@ -56,6 +56,13 @@ namespace buckle
     bool
     in_fringe_band(double distance) const;
 
+    /**
+     * Change the fringing strength to @p new_kappa at fixed tau_n and s0
+     * (tau_t follows), as parameter continuation in kappa does.
+     */
+    void
+    set_fringing_strength(double new_kappa);
+
     /** One line for the log: tau_n, tau_t, kappa, s0, rho_g. */
     std::string
     summary() const;

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <buckle/newton_solver.h>
+#include <buckle/nonlinear_system.h>
+#include <buckle/problem.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace buckle
+{
+  /**
+   * The paper's second way to new branches: from a solution at kappa_0, step
+   * the fringing strength kappa up (or down) until the shape changes (the
+   * distance between consecutive steps jumps: the branch ended at a fold and
+   * Newton fell onto another), then step back to kappa_0 along the branch it
+   * landed on. The state reached at kappa_0 is handed to the caller, which
+   * decides whether it is new.
+   */
+  class KappaContinuation
+  {
+  public:
+    struct Parameters
+    {
+      bool         enabled    = false;
+      double       step       = 0.05;
+      double       minimum    = 0.0;
+      double       maximum    = 1.5;
+      double       jump_ratio = 4.0;
+      double       jump_floor = 0.5;
+      bool         from_all   = true;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** What the caller supplies: how kappa changes, distances, what to do with a result. */
+    struct Callbacks
+    {
+      std::function<void(double)>                                    set_kappa;
+      std::function<double(const BlockVector &, const BlockVector &)> distance;
+      /** A state converged at kappa_0, and how it was reached. */
+      std::function<void(const BlockVector &, const std::string &, unsigned int)> found;
+    };
+
+    KappaContinuation(const Parameters &                parameters,
+                      const NewtonSolver &              newton,
+                      const dealii::ConditionalOStream &log);
+
+    /** Continue from each of @p starts (solutions at @p kappa0) up and down. */
+    void
+    run(NonlinearSystem &               system,
+        const std::vector<BlockVector> &starts,
+        double                          kappa0,
+        const Callbacks &               callbacks) const;
+
+  private:
+    /**
+     * Step from @p x at @p kappa0 in direction @p direction until the shape
+     * changes; return true with the state traced back to kappa0 in @p x.
+     */
+    bool
+    trace(NonlinearSystem &system,
+          BlockVector &    x,
+          double           kappa0,
+          int              direction,
+          const Callbacks &callbacks,
+          std::string &    how,
+          unsigned int &   iterations) const;
+
+    const Parameters &                parameters;
+    const NewtonSolver &              newton;
+    const dealii::ConditionalOStream &log;
+  };
+} // namespace buckle

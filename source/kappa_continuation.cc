@@ -1,0 +1,154 @@
+#include <buckle/kappa_continuation.h>
+#include <buckle/parameters.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  void
+  KappaContinuation::Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Continuation");
+    prm.declare_entry("Enabled",
+                      "false",
+                      Patterns::Bool(),
+                      "After the first solution (and the deflation sweep, if enabled), "
+                      "look for further branches by continuation in the fringing strength "
+                      "kappa (tau_n and s0 fixed, tau_t follows).");
+    prm.declare_entry("Kappa step",
+                      "0.05",
+                      Patterns::Double(0.0),
+                      "Change of kappa per continuation step.");
+    prm.declare_entry("Minimum kappa", "0", Patterns::Double(0.0), "Lower end of the kappa range.");
+    prm.declare_entry("Maximum kappa", "1.5", Patterns::Double(0.0), "Upper end of the kappa range.");
+    prm.declare_entry("Jump ratio",
+                      "4",
+                      Patterns::Double(1.0),
+                      "The shape has changed when the distance between consecutive steps "
+                      "exceeds this times the previous step's distance ...");
+    prm.declare_entry("Jump floor",
+                      "0.5",
+                      Patterns::Double(0.0),
+                      "... and this (in the deflation norm: with 'Normalise norm', a "
+                      "root-mean-square displacement in D0).");
+    prm.declare_entry("Start from",
+                      "all solutions",
+                      Patterns::Selection("first solution|all solutions"),
+                      "Continue from the first solution only, or from every solution known "
+                      "when the continuation starts.");
+    prm.leave_subsection();
+  }
+
+  void
+  KappaContinuation::Parameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Continuation");
+    enabled    = prm.get_bool("Enabled");
+    step       = prm.get_double("Kappa step");
+    minimum    = prm.get_double("Minimum kappa");
+    maximum    = prm.get_double("Maximum kappa");
+    jump_ratio = prm.get_double("Jump ratio");
+    jump_floor = prm.get_double("Jump floor");
+    from_all   = prm.get("Start from") == "all solutions";
+    prm.leave_subsection();
+    ParameterTools::require(step > 0, "Continuation", "Kappa step", "must be positive");
+    ParameterTools::require(minimum < maximum, "Continuation", "Maximum kappa",
+                            "must exceed 'Minimum kappa'");
+  }
+
+  KappaContinuation::KappaContinuation(const Parameters &        parameters,
+                                       const NewtonSolver &      newton,
+                                       const ConditionalOStream &log)
+    : parameters(parameters)
+    , newton(newton)
+    , log(log)
+  {}
+
+  bool
+  KappaContinuation::trace(NonlinearSystem &system,
+                           BlockVector &    x,
+                           const double     kappa0,
+                           const int        direction,
+                           const Callbacks &callbacks,
+                           std::string &    how,
+                           unsigned int &   iterations) const
+  {
+    const double h          = direction * parameters.step;
+    double       kappa      = kappa0;
+    double       previous   = -1; // distance of the last step
+    bool         changed    = false;
+    BlockVector  trial      = x;
+    iterations              = 0;
+    std::ostringstream path;
+    path << std::setprecision(3);
+    while (!changed)
+      {
+        const double next = kappa + h;
+        if (next < parameters.minimum - 1e-12 || next > parameters.maximum + 1e-12)
+          {
+            log << "    kappa " << kappa << ": end of the range, no change of shape" << std::endl;
+            return false;
+          }
+        callbacks.set_kappa(next);
+        trial                  = x;
+        const NewtonResult r   = newton.solve(system, trial, 1.0);
+        iterations += r.iterations;
+        if (!r.converged)
+          {
+            log << "    kappa " << next << ": Newton failed (" << r.reason << "), stop" << std::endl;
+            return false;
+          }
+        const double d = callbacks.distance(trial, x);
+        changed = previous > 0 && d > parameters.jump_ratio * previous && d > parameters.jump_floor;
+        log << "    kappa " << std::setprecision(4) << next << ": " << r.iterations
+            << " Newton iterations, distance to the last step " << std::setprecision(3) << d
+            << (changed ? "  <- the shape changed" : "") << std::endl;
+        previous = d;
+        kappa    = next;
+        x        = trial;
+      }
+    path << "kappa continuation " << kappa0 << " -> " << kappa << " -> " << kappa0;
+
+    // Back to kappa0 along the branch the jump landed on.
+    while (std::abs(kappa - kappa0) > 1e-12)
+      {
+        kappa = (std::abs(kappa - kappa0) <= parameters.step + 1e-12) ? kappa0 : kappa - h;
+        callbacks.set_kappa(kappa);
+        const NewtonResult r = newton.solve(system, x, 1.0);
+        iterations += r.iterations;
+        log << "    back at kappa " << std::setprecision(4) << kappa << ": " << r.iterations
+            << " Newton iterations" << (r.converged ? "" : ", failed (" + r.reason + ")")
+            << std::endl;
+        if (!r.converged)
+          return false;
+      }
+    how = path.str();
+    return true;
+  }
+
+  void
+  KappaContinuation::run(NonlinearSystem &               system,
+                         const std::vector<BlockVector> &starts,
+                         const double                    kappa0,
+                         const Callbacks &               callbacks) const
+  {
+    const unsigned int n = parameters.from_all ? starts.size() : std::min<std::size_t>(1, starts.size());
+    for (unsigned int i = 0; i < n; ++i)
+      for (const int direction : {+1, -1})
+        {
+          log << "  continuation from solution " << i << ", kappa "
+              << (direction > 0 ? "up" : "down") << " from " << kappa0 << ":" << std::endl;
+          BlockVector  x = starts[i];
+          std::string  how;
+          unsigned int iterations = 0;
+          const bool   found      = trace(system, x, kappa0, direction, callbacks, how, iterations);
+          callbacks.set_kappa(kappa0);
+          if (found)
+            callbacks.found(x, how + " from solution " + std::to_string(i), iterations);
+        }
+  }
+} // namespace buckle
