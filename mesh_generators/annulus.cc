@@ -123,10 +123,21 @@ namespace buckle
   }
 
   bool
-  AnnulusScene::ripple_circle(double &radius, double &sector_angle) const
+  AnnulusScene::ripple_path(const unsigned int     samples,
+                            std::vector<Point<3>> &points,
+                            double &               length) const
   {
-    radius       = ripple_radius();
-    sector_angle = domain == "quarter" ? 0.5 * M_PI : domain == "half" ? M_PI : 2 * M_PI;
+    const double radius = ripple_radius();
+    const double sector = domain == "quarter" ? 0.5 * M_PI : domain == "half" ? M_PI : 2 * M_PI;
+    points.resize(samples + 1);
+    for (unsigned int k = 0; k <= samples; ++k)
+      {
+        const double theta = sector * k / samples;
+        points[k] = Point<3>(radius * std::cos(theta),
+                             radius * std::sin(theta),
+                             0.5 * ElectrodeLoads::thickness);
+      }
+    length = sector * radius;
     return true;
   }
 

@@ -59,7 +59,7 @@ namespace buckle
 
   namespace
   {
-    // Samples along the ripple circle: enough for several points per element.
+    // Samples along the ripple path: enough for several points per element.
     unsigned int
     ripple_samples(const Problem &)
     {
@@ -193,10 +193,11 @@ namespace buckle
       r.energy             = system.assembler().energy(g, 1.0);
       r.central_deflection = SolutionMeasures::point_value(problem, g, scene->central_point(), 2);
       r.max_deflection     = SolutionMeasures::max_deflection(problem, x);
-      double radius, sector;
-      if (scene->ripple_circle(radius, sector))
+      std::vector<Point<3>> ripple_points;
+      double                ripple_length;
+      if (scene->ripple_path(ripple_samples(problem), ripple_points, ripple_length))
         r.ripples = SolutionMeasures::ripple_count(
-          problem, g, radius, sector, ripple_samples(problem), r.wavelength);
+          problem, g, ripple_points, ripple_length, r.wavelength);
       std::ostringstream number;
       number << std::setw(4) << std::setfill('0') << r.id;
       writer.write_solution(problem, g, "solution", r.id);

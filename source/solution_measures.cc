@@ -119,27 +119,23 @@ namespace buckle
     }
 
     double
-    ripple_count(const Problem &    problem,
-                 const BlockVector &ghosted,
-                 const double       radius,
-                 const double       sector,
-                 const unsigned int samples,
-                 double &           wavelength)
+    ripple_count(const Problem &              problem,
+                 const BlockVector &          ghosted,
+                 const std::vector<Point<3>> &points,
+                 const double                 length,
+                 double &                     wavelength)
     {
-      std::vector<double> uz(samples + 1);
+      AssertThrow(points.size() >= 2, ExcMessage("a ripple path needs at least two points"));
+      std::vector<double> uz(points.size());
       double              mean = 0;
-      for (unsigned int k = 0; k <= samples; ++k)
+      for (unsigned int k = 0; k < points.size(); ++k)
         {
-          const double theta = sector * k / samples;
-          uz[k]              = point_value(problem,
-                                  ghosted,
-                                  Point<3>(radius * std::cos(theta), radius * std::sin(theta), 0.5),
-                                  2);
-          mean += uz[k] / (samples + 1);
+          uz[k] = point_value(problem, ghosted, points[k], 2);
+          mean += uz[k] / points.size();
         }
       const double amplitude =
         *std::max_element(uz.begin(), uz.end()) - *std::min_element(uz.begin(), uz.end());
-      // A sheet whose u_z varies along the circle by less than 1 % of the
+      // A sheet whose u_z varies along the path by less than 1 % of the
       // thickness (or 0.1 % of its deflection) is not rippled: such variation
       // is the discretisation's, not a buckling mode's. Crossings count with a
       // hysteresis of 10 % of the amplitude.
@@ -160,9 +156,9 @@ namespace buckle
             ++changes;
           sign = s;
         }
-      // A ripple is a crest and a trough: half ripples occur at the sector ends.
+      // A ripple is a crest and a trough: half ripples occur at the path's ends.
       const double n = 0.5 * changes;
-      wavelength     = (n > 0) ? sector * radius / n : 0.0;
+      wavelength     = (n > 0) ? length / n : 0.0;
       return n;
     }
 

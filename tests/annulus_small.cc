@@ -85,10 +85,12 @@ main(int argc, char **argv)
   };
   buckle::BlockVector state = problem.make_vector();
   dealii::VectorTools::interpolate(problem.mapping, problem.dof_handler, Wave(), state);
-  double radius, sector, wavelength;
-  scene.ripple_circle(radius, sector);
+  std::vector<dealii::Point<3>> path;
+  double                        length, wavelength;
+  scene.ripple_path(720, path, length);
+  const double radius  = scene.ripple_radius();
   const double ripples = buckle::SolutionMeasures::ripple_count(
-    problem, problem.make_ghosted(state), radius, sector, 720, wavelength);
+    problem, problem.make_ghosted(state), path, length, wavelength);
   out << "u_z = 2 cos(6 theta) - 3: ripples " << ripples << ", wavelength / (2 pi r / 6) = "
       << buckle_test::round(wavelength / (2 * M_PI * radius / 6), 6) << std::endl;
 }

@@ -82,14 +82,20 @@ namespace buckle
     check_resolution(unsigned int global_refinements) const = 0;
 
     /**
-     * If the scene has ripples to count along a circle of the mid-surface,
-     * return true with its radius and the simulated sector's angle.
+     * If the scene has ripples to count along a path on the mid-surface (the
+     * annulus: the circle r0 + l0/2 over the simulated sector; the strip: the
+     * line x = 0 along the electrode), return true, set @p points to
+     * @p samples + 1 equally spaced points of it, both ends included, and
+     * @p length to its length.
      */
     virtual bool
-    ripple_circle(double &radius, double &sector_angle) const
+    ripple_path(const unsigned int             samples,
+                std::vector<dealii::Point<3>> &points,
+                double &                       length) const
     {
-      (void)radius;
-      (void)sector_angle;
+      (void)samples;
+      (void)points;
+      (void)length;
       return false;
     }
 

@@ -65,19 +65,18 @@ namespace buckle
     midline_profile(const Problem &problem, const BlockVector &ghosted);
 
     /**
-     * Ripples of u_z along the mid-surface circle of radius @p radius over a
-     * sector of angle @p sector: half the number of sign changes of u_z minus
-     * its mean, sampled at @p samples points (so 1.5 is a crest, a trough and
-     * a crest). @p wavelength is the sector's arc length over the count, i.e.
-     * the paper's circumference over the wavenumber (0 if flat).
+     * Ripples of u_z along a path of the mid-surface sampled at @p points
+     * (equally spaced, ends included) of length @p length: half the number of
+     * sign changes of u_z minus its mean (so 1.5 is a crest, a trough and a
+     * crest). @p wavelength is the length over the count, for the annulus the
+     * paper's circumference over the wavenumber (0 if flat).
      */
     double
-    ripple_count(const Problem &    problem,
-                 const BlockVector &ghosted,
-                 double             radius,
-                 double             sector,
-                 unsigned int       samples,
-                 double &           wavelength);
+    ripple_count(const Problem &                      problem,
+                 const BlockVector &                  ghosted,
+                 const std::vector<dealii::Point<3>> &points,
+                 double                               length,
+                 double &                             wavelength);
 
     ErrorNorms
     errors(const Problem &problem, const BlockVector &ghosted, const dealii::Function<3> &exact);

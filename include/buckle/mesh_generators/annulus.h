@@ -25,7 +25,9 @@ namespace buckle
 
     /** Ripples are counted along r = r0 + l0/2 over the simulated sector. */
     bool
-    ripple_circle(double &radius, double &sector_angle) const override;
+    ripple_path(unsigned int                   samples,
+                std::vector<dealii::Point<3>> &points,
+                double &                       length) const override;
 
     double
     ripple_radius() const
