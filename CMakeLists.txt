@@ -30,6 +30,7 @@ set(BUCKLE_SOURCES
   mesh_generators/circular_scene.cc
   mesh_generators/disc.cc
   mesh_generators/annulus.cc
+  mesh_generators/strip.cc
   mesh_generators/box.cc
   )
 

@@ -14,10 +14,12 @@ namespace buckle
   {
     prm.declare_entry("Scene",
                       "disc",
-                      dealii::Patterns::Selection("disc|annulus|box"),
+                      dealii::Patterns::Selection("disc|annulus|strip|box"),
                       "Which geometry to simulate: 'disc' (circular electrode on a "
-                      "clamped disc), 'annulus' (annular electrode) or 'box' (verification block with expression "
-                      "loads and an optional exact solution).");
+                      "clamped disc), 'annulus' (annular electrode), 'strip' (long "
+                      "rectangular electrode in a clamped frame, subsection 'Strip') or "
+                      "'box' (verification block with expression loads and an optional "
+                      "exact solution).");
     prm.declare_entry("Output directory",
                       "output/disc",
                       dealii::Patterns::Anything(),

@@ -2,6 +2,7 @@
 #include <buckle/mesh_generators/annulus.h>
 #include <buckle/mesh_generators/box.h>
 #include <buckle/mesh_generators/disc.h>
+#include <buckle/mesh_generators/strip.h>
 #include <buckle/parameters.h>
 #include <buckle/scene.h>
 
@@ -12,6 +13,7 @@ namespace buckle
   {
     DiscScene::declare_parameters(prm);
     AnnulusScene::declare_parameters(prm);
+    StripScene::declare_parameters(prm);
     BoxScene::declare_parameters(prm);
   }
 
@@ -24,6 +26,8 @@ namespace buckle
       return std::make_unique<DiscScene>(prm, loads);
     if (name == "annulus")
       return std::make_unique<AnnulusScene>(prm, loads);
+    if (name == "strip")
+      return std::make_unique<StripScene>(prm, loads);
     if (name == "box")
       return std::make_unique<BoxScene>(prm);
     throw InputError("Scene: unknown scene '" + name + "'");

@@ -1,0 +1,335 @@
+#include <buckle/mesh_generators/strip.h>
+#include <buckle/parameters.h>
+
+#include <deal.II/grid/grid_generator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  namespace
+  {
+    const std::string section = "Strip";
+  }
+
+  void
+  StripScene::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection(section);
+    prm.declare_entry("Half width",
+                      "92.5",
+                      Patterns::Double(0.0),
+                      "L0/2, the simulated half of the strip's width (x, from the symmetry "
+                      "plane x = 0 to the clamped frame), in units of the thickness D0.");
+    prm.declare_entry("Height",
+                      "250",
+                      Patterns::Double(0.0),
+                      "H0, the strip's length along y (the electrode's length); the ends "
+                      "y = 0 and y = H0 hold u_y = 0.");
+    prm.declare_entry("Electrode half width",
+                      "46.25",
+                      Patterns::Double(0.0),
+                      "l0/2, the simulated half of the electrode's width: the electrode "
+                      "covers 0 <= x <= l0/2 over the whole height.");
+    prm.declare_entry("Element size along electrode",
+                      "10",
+                      Patterns::Double(0.0),
+                      "Coarse element size h_y along y (uniform over the whole height, "
+                      "rounded to an even number of cells); set it from the expected ripple "
+                      "wavelength (at least 6-8 elements per wavelength after refinement).");
+    prm.declare_entry("Element size across active region",
+                      "8",
+                      Patterns::Double(0.0),
+                      "Coarse element size h_x across the electrode (x), up to the fringe "
+                      "band.");
+    prm.declare_entry("Element size at clamp",
+                      "20",
+                      Patterns::Double(0.0),
+                      "Largest x size of coarse elements towards the clamp.");
+    prm.declare_entry("Growth ratio",
+                      "1.25",
+                      Patterns::Double(1.0),
+                      "Ratio of neighbouring x element sizes between the fringe band and "
+                      "the clamp.");
+    prm.declare_entry("Elements across fringe band",
+                      "2",
+                      Patterns::Integer(1),
+                      "Coarse elements across the fringe band (its edges and the electrode "
+                      "edge are element faces); the band must hold at least two at the "
+                      "final resolution.");
+    prm.declare_entry("Layers through thickness",
+                      "1",
+                      Patterns::Integer(1, 16),
+                      "Coarse element layers through the thickness.");
+    prm.leave_subsection();
+  }
+
+  StripScene::StripScene(ParameterHandler &prm, const ElectrodeLoads &loads)
+    : loads(loads)
+  {
+    prm.enter_subsection(section);
+    half_width           = prm.get_double("Half width");
+    height               = prm.get_double("Height");
+    electrode_half_width = prm.get_double("Electrode half width");
+    size_along           = prm.get_double("Element size along electrode");
+    size_across          = prm.get_double("Element size across active region");
+    clamp_size           = prm.get_double("Element size at clamp");
+    growth_ratio         = prm.get_double("Growth ratio");
+    fringe_elements      = prm.get_integer("Elements across fringe band");
+    layers               = prm.get_integer("Layers through thickness");
+    prm.leave_subsection();
+
+    ParameterTools::require(half_width > 0, section, "Half width", "must be positive");
+    ParameterTools::require(height > 0, section, "Height", "must be positive");
+    ParameterTools::require(electrode_half_width > 0,
+                            section,
+                            "Electrode half width",
+                            "must be positive");
+    ParameterTools::require(electrode_half_width < half_width,
+                            section,
+                            "Electrode half width",
+                            "the electrode is wider than the strip");
+    ParameterTools::require(size_along > 0,
+                            section,
+                            "Element size along electrode",
+                            "must be positive");
+    ParameterTools::require(size_across > 0,
+                            section,
+                            "Element size across active region",
+                            "must be positive");
+    ParameterTools::require(clamp_size >= size_across,
+                            section,
+                            "Element size at clamp",
+                            "must be at least the element size across the active region");
+
+    const double s0      = loads.fringe_width;
+    const double band_lo = electrode_half_width - loads.band_inward_extent();
+    const double band_hi = band_lo + s0;
+    if (s0 > 0)
+      {
+        ParameterTools::require(band_lo > 0,
+                                "Loads",
+                                "Fringe width",
+                                "the fringe band is wider than the electrode");
+        ParameterTools::require(band_hi < half_width,
+                                "Loads",
+                                "Fringe width",
+                                "the fringe band reaches the clamp");
+      }
+
+    // y: uniform, an even number of cells so that y = H0/2 is a face.
+    y_cells =
+      2 * std::max(1u, static_cast<unsigned int>(std::ceil(0.5 * height / size_along - 1e-9)));
+
+    // x: the electrode up to the band, the band split at the edge, then
+    // geometric growth to the clamp.
+    x_coordinates = {0.0};
+    if (s0 > 0)
+      {
+        add_uniform(band_lo,
+                    std::max(1u,
+                             static_cast<unsigned int>(std::ceil(band_lo / size_across - 1e-9))));
+        band_elements = 0;
+        for (const double stop : {electrode_half_width, band_hi})
+          if (stop > x_coordinates.back() + 1e-12 * half_width)
+            {
+              const unsigned int n =
+                std::max(1u,
+                         static_cast<unsigned int>(
+                           std::round(fringe_elements * (stop - x_coordinates.back()) / s0)));
+              add_uniform(stop, n);
+              band_elements += n;
+            }
+      }
+    else
+      add_uniform(electrode_half_width,
+                  std::max(1u,
+                           static_cast<unsigned int>(
+                             std::ceil(electrode_half_width / size_across - 1e-9))));
+    const double last = x_coordinates.back() - x_coordinates[x_coordinates.size() - 2];
+    grow_to_clamp(std::min(size_across, last), growth_ratio, clamp_size);
+  }
+
+  void
+  StripScene::add_uniform(const double to, const unsigned int n)
+  {
+    const double from = x_coordinates.back();
+    for (unsigned int k = 1; k <= n; ++k)
+      x_coordinates.push_back(from + (to - from) * k / n);
+  }
+
+  void
+  StripScene::grow_to_clamp(const double h_first, const double ratio, const double h_max)
+  {
+    const double        start = x_coordinates.back();
+    double              h     = h_first;
+    std::vector<double> sizes;
+    double              x = start;
+    while (x < half_width - 1e-9 * half_width)
+      {
+        h = std::min(h * ratio, h_max);
+        sizes.push_back(h);
+        x += h;
+      }
+    if (sizes.size() > 1 && x - half_width > 0.5 * sizes.back())
+      {
+        x -= sizes.back();
+        sizes.pop_back();
+      }
+    const double scale = (half_width - start) / (x - start);
+    double       acc   = start;
+    for (const double s : sizes)
+      {
+        acc += s * scale;
+        x_coordinates.push_back(acc);
+      }
+    x_coordinates.back() = half_width;
+  }
+
+  std::string
+  StripScene::description() const
+  {
+    double h_min = half_width, h_max = 0;
+    for (unsigned int i = 1; i < x_coordinates.size(); ++i)
+      {
+        h_min = std::min(h_min, x_coordinates[i] - x_coordinates[i - 1]);
+        h_max = std::max(h_max, x_coordinates[i] - x_coordinates[i - 1]);
+      }
+    std::ostringstream s;
+    s << "strip: half width L0/2 = " << half_width << ", height H0 = " << height
+      << ", electrode 0 <= x <= " << electrode_half_width << " (l0/2), thickness 1\n"
+      << "  coarse mesh: " << x_coordinates.size() - 1 << " x " << y_cells << " x " << layers
+      << " cells (x sizes " << h_min << " to " << h_max << ", y size " << height / y_cells << ")";
+    if (loads.fringe_width > 0)
+      s << ", " << band_elements << " across the fringe band";
+    return s.str();
+  }
+
+  void
+  StripScene::create_coarse_mesh(Triangulation<3> &tria) const
+  {
+    std::vector<std::vector<double>> steps(3);
+    for (unsigned int i = 1; i < x_coordinates.size(); ++i)
+      steps[0].push_back(x_coordinates[i] - x_coordinates[i - 1]);
+    steps[1].assign(y_cells, height / y_cells);
+    steps[2].assign(layers, ElectrodeLoads::thickness / layers);
+    GridGenerator::subdivided_hyper_rectangle(tria,
+                                              steps,
+                                              Point<3>(),
+                                              Point<3>(half_width,
+                                                       height,
+                                                       ElectrodeLoads::thickness),
+                                              false);
+
+    // Each boundary face lies in one of the six planes; its centre says which.
+    const double tol = 1e-8 * std::max(half_width, height);
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          {
+            const Point<3>     c = cell->face(f)->center();
+            types::boundary_id id;
+            if (std::abs(c[2]) < 1e-8)
+              id = bottom;
+            else if (std::abs(c[2] - ElectrodeLoads::thickness) < 1e-8)
+              id = top;
+            else if (std::abs(c[0]) < tol)
+              id = symmetry_x;
+            else if (std::abs(c[0] - half_width) < tol)
+              id = clamp;
+            else
+              id = ends_y;
+            cell->face(f)->set_boundary_id(id);
+          }
+  }
+
+  std::vector<DirichletCondition>
+  StripScene::dirichlet_conditions() const
+  {
+    return {{clamp, {{true, true, true}}},
+            {symmetry_x, {{true, false, false}}},
+            {ends_y, {{false, true, false}}}};
+  }
+
+  bool
+  StripScene::is_loaded_boundary(const types::boundary_id id) const
+  {
+    return id == top || id == bottom;
+  }
+
+  Tensor<1, 3>
+  StripScene::body_force(const Point<3> &) const
+  {
+    return loads.body_force();
+  }
+
+  double
+  StripScene::edge_distance(const Point<3> &X) const
+  {
+    return X[0] - electrode_half_width;
+  }
+
+  Tensor<1, 3>
+  StripScene::surface_traction(const Point<3> &X, const types::boundary_id id) const
+  {
+    Tensor<1, 3> towards_clamp;
+    towards_clamp[0] = 1;
+    return loads.surface_traction(edge_distance(X), towards_clamp, id == top);
+  }
+
+  unsigned int
+  StripScene::region(const Point<3> &X) const
+  {
+    const double d = edge_distance(X);
+    if (loads.fringe_width > 0 && loads.in_fringe_band(d))
+      return 2;
+    return d < 0 ? 1 : 0;
+  }
+
+  Point<3>
+  StripScene::central_point() const
+  {
+    return Point<3>(0, 0.5 * height, 0.5 * ElectrodeLoads::thickness);
+  }
+
+  bool
+  StripScene::on_midline(const Point<3> &X, double &coordinate) const
+  {
+    if (std::abs(X[1] - 0.5 * height) > 1e-8 * height ||
+        std::abs(X[2] - 0.5 * ElectrodeLoads::thickness) > 1e-8)
+      return false;
+    coordinate = X[0];
+    return true;
+  }
+
+  void
+  StripScene::check_resolution(const unsigned int global_refinements) const
+  {
+    if (loads.tau_t == 0)
+      return;
+    const unsigned int across = band_elements << global_refinements;
+    ParameterTools::require(across >= 2,
+                            "Loads",
+                            "Fringe width",
+                            "the fringe band holds " + std::to_string(across) +
+                              " element(s) at the final resolution; it needs at least "
+                              "two (raise '" +
+                              section + "/Elements across fringe band' or the global refinements)");
+  }
+
+  bool
+  StripScene::ripple_path(const unsigned int     samples,
+                          std::vector<Point<3>> &points,
+                          double &               length) const
+  {
+    points.resize(samples + 1);
+    for (unsigned int k = 0; k <= samples; ++k)
+      points[k] = Point<3>(0, height * k / samples, 0.5 * ElectrodeLoads::thickness);
+    length = height;
+    return true;
+  }
+} // namespace buckle
