@@ -111,56 +111,24 @@ namespace buckle
   std::vector<Symmetry>
   CircularScene::symmetries() const
   {
-    auto mirror = [](const std::string &name, const Tensor<2, 3> &S, const double z_shift) {
-      Tensor<1, 3> b;
-      b[2] = z_shift;
-      return Symmetry{name, S, b};
-    };
-    Tensor<2, 3> identity;
-    for (unsigned int d = 0; d < 3; ++d)
-      identity[d][d] = 1;
-
+    const Tensor<1, 3>    none;
     std::vector<Symmetry> generators;
     if (domain == "quarter")
       {
-        Tensor<2, 3> S;
-        S[0][1] = S[1][0] = S[2][2] = 1;
-        generators.push_back(mirror("diagonal x = y", S, 0));
+        Symmetry diagonal{"diagonal x = y", Tensor<2, 3>(), none};
+        diagonal.reflection[0][1] = diagonal.reflection[1][0] = diagonal.reflection[2][2] = 1;
+        generators.push_back(diagonal);
       }
     else
       {
-        Tensor<2, 3> S = identity;
-        S[0][0]        = -1;
-        generators.push_back(mirror("x -> -x", S, 0));
+        generators.push_back(axis_mirror("x -> -x", {{-1, 1, 1}}, none));
         if (domain == "full")
-          {
-            S       = identity;
-            S[1][1] = -1;
-            generators.push_back(mirror("y -> -y", S, 0));
-          }
+          generators.push_back(axis_mirror("y -> -y", {{1, -1, 1}}, none));
       }
     if (loads.rho_g == 0)
-      {
-        Tensor<2, 3> S = identity;
-        S[2][2]        = -1;
-        generators.push_back(mirror("mid-plane", S, ElectrodeLoads::thickness));
-      }
-
-    // All products of distinct generators (they commute): X -> S X + b.
-    std::vector<Symmetry> all;
-    for (unsigned int subset = 1; subset < (1u << generators.size()); ++subset)
-      {
-        Symmetry product{"", identity, Tensor<1, 3>()};
-        for (unsigned int g = 0; g < generators.size(); ++g)
-          if (subset & (1u << g))
-            {
-              product.name += (product.name.empty() ? "" : " + ") + generators[g].name;
-              product.shift = generators[g].reflection * product.shift + generators[g].shift;
-              product.reflection = generators[g].reflection * product.reflection;
-            }
-        all.push_back(product);
-      }
-    return all;
+      generators.push_back(
+        axis_mirror("mid-plane", {{1, 1, -1}}, Tensor<1, 3>({0, 0, ElectrodeLoads::thickness})));
+    return all_products(generators);
   }
 
   void

@@ -332,4 +332,14 @@ namespace buckle
     length = height;
     return true;
   }
+  std::vector<Symmetry>
+  StripScene::symmetries() const
+  {
+    std::vector<Symmetry> generators = {
+      axis_mirror("y -> H0 - y", {{1, -1, 1}}, Tensor<1, 3>({0, height, 0}))};
+    if (loads.rho_g == 0)
+      generators.push_back(
+        axis_mirror("mid-plane", {{1, 1, -1}}, Tensor<1, 3>({0, 0, ElectrodeLoads::thickness})));
+    return all_products(generators);
+  }
 } // namespace buckle

@@ -366,7 +366,8 @@ namespace buckle
               bool is_new;
               consider(x, r, is_new);
             };
-            const NewtonSolver quiet(newton_parameters, ConditionalOStream(std::cout, false));
+            const ConditionalOStream silent(std::cout, false);
+            const NewtonSolver       quiet(newton_parameters, silent);
             KappaContinuation(continuation_parameters, quiet, pcout)
               .run(system, starts, kappa0, callbacks);
           }

@@ -85,9 +85,13 @@ namespace buckle
     iterations              = 0;
     std::ostringstream path;
     path << std::setprecision(3);
+    unsigned int steps = 0;
     while (!changed)
       {
-        const double next = kappa + h;
+        // From kappa0 in whole steps (no drift of the sum).
+        double next = kappa0 + (++steps) * h;
+        if (std::abs(next) < 1e-12)
+          next = 0;
         if (next < parameters.minimum - 1e-12 || next > parameters.maximum + 1e-12)
           {
             log << "    kappa " << kappa << ": end of the range, no change of shape" << std::endl;
@@ -114,9 +118,9 @@ namespace buckle
     path << "kappa continuation " << kappa0 << " -> " << kappa << " -> " << kappa0;
 
     // Back to kappa0 along the branch the jump landed on.
-    while (std::abs(kappa - kappa0) > 1e-12)
+    while (steps > 0)
       {
-        kappa = (std::abs(kappa - kappa0) <= parameters.step + 1e-12) ? kappa0 : kappa - h;
+        kappa = kappa0 + (--steps) * h;
         callbacks.set_kappa(kappa);
         const NewtonResult r = newton.solve(system, x, 1.0);
         iterations += r.iterations;

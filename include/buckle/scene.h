@@ -130,6 +130,14 @@ namespace buckle
       return nullptr;
     }
 
+    /** All products of distinct generators (mirrors that commute). */
+    static std::vector<Symmetry>
+    all_products(const std::vector<Symmetry> &generators);
+
+    /** The mirror X -> S X + b with S = diag(@p diagonal). */
+    static Symmetry
+    axis_mirror(const std::string &name, const std::array<double, 3> &diagonal, const dealii::Tensor<1, 3> &shift);
+
     /** Declare the subsections of every scene. */
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -63,6 +63,9 @@ namespace buckle
     on_midline(const dealii::Point<3> &X, double &coordinate) const override;
     void
     check_resolution(unsigned int global_refinements) const override;
+    /** y -> H0 - y and, without gravity, the mid-plane, with their product. */
+    std::vector<Symmetry>
+    symmetries() const override;
 
     /** Ripples are counted along the electrode: x = 0 on the mid-surface, 0 <= y <= H0. */
     bool

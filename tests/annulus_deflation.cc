@@ -1,0 +1,71 @@
+// Deflation on a small annulus without gravity: the load path ends on the
+// flat state, which the in-plane compression of the active region makes
+// unstable (negative Rayleigh quotients at the restart); the sweep at
+// alpha = 1 finds a bulged shape of lower energy. Its mid-plane image (the
+// same shape bulging the other way, equal energy) is deflated with it and
+// never reported as new: no two solutions of the table share an energy. The
+// table, sorted by energy, marks the bulged shape as the minimum.
+#include "test_tools.h"
+
+#include <algorithm>
+#include <cmath>
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ostream &out = buckle_test::output();
+  const auto    run = buckle_test::run(R"(
+set Scene = annulus
+set Output directory = out
+subsection Loads
+  set Gravity           = 0
+  set Normal traction   = 0.4
+  set Fringing strength = 0.6
+  set Fringe width      = 4
+end
+subsection Annulus
+  set Diameter                      = 120
+  set Electrode outer radius        = 40
+  set Electrode width               = 20
+  set Element size in active region = 4
+  set Element size inside           = 8
+  set Element size at clamp         = 10
+end
+subsection Discretisation
+  set Global refinements = 0
+end
+subsection Output
+  set Write VTU = false
+end
+subsection Deflation
+  set Enabled            = true
+  set Maximum iterations = 40
+  set Minimum shift      = 0.9
+end
+)");
+
+  auto ranked = run.solutions;
+  std::sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) {
+    return a.energy.total() < b.energy.total();
+  });
+  out << run.solutions.size() << " distinct solutions (" << run.n_dofs << " DoFs), by energy:"
+      << std::endl;
+  for (const auto &r : ranked)
+    out << "  " << (r.minimum_energy ? '*' : ' ') << " id " << r.id << ": Pi "
+        << buckle_test::round(r.energy.total(), 5) << ", central deflection "
+        << buckle_test::round(r.central_deflection, 4) << ", ripples " << r.ripples
+        << ", found by " << r.found_by << std::endl;
+
+  bool shared = false;
+  for (unsigned int i = 0; i < ranked.size(); ++i)
+    for (unsigned int j = i + 1; j < ranked.size(); ++j)
+      shared = shared || std::abs(ranked[i].energy.total() - ranked[j].energy.total()) <
+                           1e-6 * std::abs(ranked[i].energy.total());
+  out << "two solutions with the same energy (an image reported as new): "
+      << (shared ? "yes" : "no") << std::endl;
+  out << "first solution flat (mid-surface at the centre): "
+      << (std::abs(run.solutions.front().central_deflection) < 1e-8 ? "yes" : "no") << std::endl;
+  out << "minimum-energy solution is not the first: "
+      << (!run.solutions.front().minimum_energy ? "yes" : "no") << std::endl;
+}
