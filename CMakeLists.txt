@@ -24,7 +24,7 @@ set(BUCKLE_SOURCES
   source/load_path.cc
   source/deflation_norm.cc
   source/deflation_sweep.cc
-  source/kappa_continuation.cc
+  source/parameter_continuation.cc
   source/solution_measures.cc
   source/symmetry_images.cc
   source/output_writer.cc

@@ -82,6 +82,11 @@ namespace buckle
                       "Log every deflated Newton iteration: |F|, the deflation factor m, "
                       "the step scaling 1/(1 - grad m . du / m), |du| and the distance to "
                       "the nearest known solution.");
+    prm.declare_entry("Time limit",
+                      "0",
+                      Patterns::Double(0.0),
+                      "Stop the sweep (after the current deflated solve) once it has run "
+                      "this many seconds of wall time; 0 means no limit.");
     prm.declare_entry("Maximum solutions",
                       "50",
                       Patterns::Integer(1),
@@ -106,6 +111,7 @@ namespace buckle
     inverse_iterations = prm.get_integer("Inverse iterations");
     restart_modes      = prm.get_integer("Restart modes");
     max_solutions  = prm.get_integer("Maximum solutions");
+    time_limit     = prm.get_double("Time limit");
     log_iterations = prm.get_bool("Log iterations");
     prm.leave_subsection();
     norm.parse_parameters(prm);
@@ -371,13 +377,19 @@ namespace buckle
     unsigned int seed = 1, n_new = 0, base_id = 0;
     BlockVector  base = first;
     SoftModes    soft;
-    Timer        timer;
+    Timer        timer, sweep_timer;
     for (double alpha = parameters.initial_shift; alpha >= parameters.minimum_shift;
          alpha *= parameters.shift_ratio)
       {
         deflation.set_shift(alpha);
         while (true)
           {
+            if (parameters.time_limit > 0 && sweep_timer.wall_time() > parameters.time_limit)
+              {
+                log << "  deflation: time limit of " << parameters.time_limit
+                    << " s reached, sweep stopped at alpha " << alpha << std::endl;
+                return;
+              }
             timer.restart();
             BlockVector x = perturbed(system, problem, deflation, base, base_id, seed++, soft);
             Found       found{alpha, 0, 0};

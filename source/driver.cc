@@ -1,6 +1,6 @@
 #include <buckle/driver.h>
 #include <buckle/deflation_sweep.h>
-#include <buckle/kappa_continuation.h>
+#include <buckle/parameter_continuation.h>
 #include <buckle/symmetry_images.h>
 #include <buckle/elasticity_system.h>
 
@@ -29,7 +29,7 @@ namespace buckle
     LinearSolver::Parameters::declare_parameters(prm);
     OutputWriter::Parameters::declare_parameters(prm);
     DeflationSweep::Parameters::declare_parameters(prm);
-    KappaContinuation::Parameters::declare_parameters(prm);
+    ParameterContinuation::Parameters::declare_parameters(prm);
     prm.enter_subsection("Deflation");
     prm.declare_entry("Distinct tolerance",
                       "1e-3",
@@ -338,18 +338,23 @@ namespace buckle
           }
         if (continuation_parameters.enabled)
           {
-            pcout << "Continuation in kappa (steps of " << continuation_parameters.step
+            pcout << "Continuation in " << continuation_parameters.parameter << " (steps of "
+                  << continuation_parameters.step
                   << " within [" << continuation_parameters.minimum << ", "
                   << continuation_parameters.maximum << "]):" << std::endl;
             std::vector<BlockVector> starts;
             for (const auto &k : known)
               if (k.image.empty())
                 starts.push_back(k.u);
-            const double        kappa0 = loads.kappa;
+            const bool   in_kappa = continuation_parameters.parameter == "kappa";
+            const double value0   = in_kappa ? loads.kappa : loads.rho_g;
             const DeflationNorm norm(deflation_parameters.norm, problem);
-            KappaContinuation::Callbacks callbacks;
-            callbacks.set_kappa = [&](const double kappa) {
-              loads.set_fringing_strength(kappa);
+            ParameterContinuation::Callbacks callbacks;
+            callbacks.set_parameter = [&](const double value) {
+              if (in_kappa)
+                loads.set_fringing_strength(value);
+              else
+                loads.rho_g = value;
               system.update_external_force();
             };
             callbacks.distance = [&norm](const BlockVector &a, const BlockVector &b) {
@@ -368,8 +373,8 @@ namespace buckle
             };
             const ConditionalOStream silent(std::cout, false);
             const NewtonSolver       quiet(newton_parameters, silent);
-            KappaContinuation(continuation_parameters, quiet, pcout)
-              .run(system, starts, kappa0, callbacks);
+            ParameterContinuation(continuation_parameters, quiet, pcout)
+              .run(system, starts, value0, callbacks);
           }
       }
     summary.solutions = records;

@@ -41,6 +41,7 @@ namespace buckle
       unsigned int inverse_iterations = 4;
       unsigned int restart_modes      = 8;
       unsigned int max_solutions      = 50;
+      double       time_limit         = 0;
       bool         log_iterations     = false;
       DeflationNorm::Parameters norm;
 

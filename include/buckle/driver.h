@@ -2,7 +2,7 @@
 
 #include <buckle/deflation_sweep.h>
 #include <buckle/electrode_loads.h>
-#include <buckle/kappa_continuation.h>
+#include <buckle/parameter_continuation.h>
 #include <buckle/linear_solver.h>
 #include <buckle/load_path.h>
 #include <buckle/material.h>
@@ -67,7 +67,7 @@ namespace buckle
     LinearSolver::Parameters     solver_parameters;
     OutputWriter::Parameters     output_parameters;
     DeflationSweep::Parameters   deflation_parameters;
-    KappaContinuation::Parameters continuation_parameters;
+    ParameterContinuation::Parameters continuation_parameters;
     double                       distinct_tolerance = 1e-3;
     bool                         deflate_images     = true;
     std::unique_ptr<Scene>       scene;

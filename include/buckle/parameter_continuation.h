@@ -14,19 +14,21 @@
 namespace buckle
 {
   /**
-   * The paper's second way to new branches: from a solution at kappa_0, step
-   * the fringing strength kappa up (or down) until the shape changes (the
-   * distance between consecutive steps jumps: the branch ended at a fold and
-   * Newton fell onto another), then step back to kappa_0 along the branch it
-   * landed on. The state reached at kappa_0 is handed to the caller, which
-   * decides whether it is new.
+   * The paper's second way to new branches: from a solution at the given
+   * value of a load parameter (the fringing strength kappa, as in the paper,
+   * or the gravity rho_g), step the parameter up (or down) until the shape
+   * changes (the distance between consecutive steps jumps: the branch ended
+   * at a fold or lost stability and Newton fell onto another), then step back
+   * to the given value along the branch it landed on. The state reached there
+   * is handed to the caller, which decides whether it is new.
    */
-  class KappaContinuation
+  class ParameterContinuation
   {
   public:
     struct Parameters
     {
       bool         enabled    = false;
+      std::string  parameter  = "kappa";
       double       step       = 0.05;
       double       minimum    = 0.0;
       double       maximum    = 1.5;
@@ -43,32 +45,32 @@ namespace buckle
     /** What the caller supplies: how kappa changes, distances, what to do with a result. */
     struct Callbacks
     {
-      std::function<void(double)>                                    set_kappa;
+      std::function<void(double)>                                    set_parameter;
       std::function<double(const BlockVector &, const BlockVector &)> distance;
       /** A state converged at kappa_0, and how it was reached. */
       std::function<void(const BlockVector &, const std::string &, unsigned int)> found;
     };
 
-    KappaContinuation(const Parameters &                parameters,
+    ParameterContinuation(const Parameters &                parameters,
                       const NewtonSolver &              newton,
                       const dealii::ConditionalOStream &log);
 
-    /** Continue from each of @p starts (solutions at @p kappa0) up and down. */
+    /** Continue from each of @p starts (solutions at @p value0, the parameter's value) up and down. */
     void
     run(NonlinearSystem &               system,
         const std::vector<BlockVector> &starts,
-        double                          kappa0,
+        double                          value0,
         const Callbacks &               callbacks) const;
 
   private:
     /**
-     * Step from @p x at @p kappa0 in direction @p direction until the shape
-     * changes; return true with the state traced back to kappa0 in @p x.
+     * Step from @p x at @p value0 in direction @p direction until the shape
+     * changes; return true with the state traced back to value0 in @p x.
      */
     bool
     trace(NonlinearSystem &system,
           BlockVector &    x,
-          double           kappa0,
+          double           value0,
           int              direction,
           const Callbacks &callbacks,
           std::string &    how,

@@ -1,4 +1,4 @@
-#include <buckle/kappa_continuation.h>
+#include <buckle/parameter_continuation.h>
 #include <buckle/parameters.h>
 
 #include <cmath>
@@ -10,21 +10,25 @@ namespace buckle
   using namespace dealii;
 
   void
-  KappaContinuation::Parameters::declare_parameters(ParameterHandler &prm)
+  ParameterContinuation::Parameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Continuation");
     prm.declare_entry("Enabled",
                       "false",
                       Patterns::Bool(),
                       "After the first solution (and the deflation sweep, if enabled), "
-                      "look for further branches by continuation in the fringing strength "
-                      "kappa (tau_n and s0 fixed, tau_t follows).");
-    prm.declare_entry("Kappa step",
+                      "look for further branches by continuation in a load parameter.");
+    prm.declare_entry("Parameter",
+                      "kappa",
+                      Patterns::Selection("kappa|gravity"),
+                      "The parameter stepped: the fringing strength kappa (tau_n and s0 "
+                      "fixed, tau_t follows), as in the paper, or the gravity rho_g.");
+    prm.declare_entry("Step",
                       "0.05",
                       Patterns::Double(0.0),
-                      "Change of kappa per continuation step.");
-    prm.declare_entry("Minimum kappa", "0", Patterns::Double(0.0), "Lower end of the kappa range.");
-    prm.declare_entry("Maximum kappa", "1.5", Patterns::Double(0.0), "Upper end of the kappa range.");
+                      "Change of the parameter per continuation step.");
+    prm.declare_entry("Minimum", "0", Patterns::Double(0.0), "Lower end of the parameter's range.");
+    prm.declare_entry("Maximum", "1.5", Patterns::Double(0.0), "Upper end of the parameter's range.");
     prm.declare_entry("Jump ratio",
                       "4",
                       Patterns::Double(1.0),
@@ -44,23 +48,24 @@ namespace buckle
   }
 
   void
-  KappaContinuation::Parameters::parse_parameters(ParameterHandler &prm)
+  ParameterContinuation::Parameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Continuation");
     enabled    = prm.get_bool("Enabled");
-    step       = prm.get_double("Kappa step");
-    minimum    = prm.get_double("Minimum kappa");
-    maximum    = prm.get_double("Maximum kappa");
+    parameter  = prm.get("Parameter");
+    step       = prm.get_double("Step");
+    minimum    = prm.get_double("Minimum");
+    maximum    = prm.get_double("Maximum");
     jump_ratio = prm.get_double("Jump ratio");
     jump_floor = prm.get_double("Jump floor");
     from_all   = prm.get("Start from") == "all solutions";
     prm.leave_subsection();
-    ParameterTools::require(step > 0, "Continuation", "Kappa step", "must be positive");
-    ParameterTools::require(minimum < maximum, "Continuation", "Maximum kappa",
-                            "must exceed 'Minimum kappa'");
+    ParameterTools::require(step > 0, "Continuation", "Step", "must be positive");
+    ParameterTools::require(minimum < maximum, "Continuation", "Maximum",
+                            "must exceed 'Minimum'");
   }
 
-  KappaContinuation::KappaContinuation(const Parameters &        parameters,
+  ParameterContinuation::ParameterContinuation(const Parameters &        parameters,
                                        const NewtonSolver &      newton,
                                        const ConditionalOStream &log)
     : parameters(parameters)
@@ -69,16 +74,16 @@ namespace buckle
   {}
 
   bool
-  KappaContinuation::trace(NonlinearSystem &system,
+  ParameterContinuation::trace(NonlinearSystem &system,
                            BlockVector &    x,
-                           const double     kappa0,
+                           const double     value0,
                            const int        direction,
                            const Callbacks &callbacks,
                            std::string &    how,
                            unsigned int &   iterations) const
   {
     const double h          = direction * parameters.step;
-    double       kappa      = kappa0;
+    double       value      = value0;
     double       previous   = -1; // distance of the last step
     bool         changed    = false;
     BlockVector  trial      = x;
@@ -88,43 +93,48 @@ namespace buckle
     unsigned int steps = 0;
     while (!changed)
       {
-        // From kappa0 in whole steps (no drift of the sum).
-        double next = kappa0 + (++steps) * h;
+        // From value0 in whole steps (no drift of the sum).
+        double next = value0 + (++steps) * h;
         if (std::abs(next) < 1e-12)
           next = 0;
         if (next < parameters.minimum - 1e-12 || next > parameters.maximum + 1e-12)
           {
-            log << "    kappa " << kappa << ": end of the range, no change of shape" << std::endl;
+            log << "    " << parameters.parameter << " " << value
+                << ": end of the range, no change of shape" << std::endl;
             return false;
           }
-        callbacks.set_kappa(next);
+        callbacks.set_parameter(next);
         trial                  = x;
         const NewtonResult r   = newton.solve(system, trial, 1.0);
         iterations += r.iterations;
         if (!r.converged)
           {
-            log << "    kappa " << next << ": Newton failed (" << r.reason << "), stop" << std::endl;
+            log << "    " << parameters.parameter << " " << next << ": Newton failed ("
+                << r.reason << "), stop" << std::endl;
             return false;
           }
         const double d = callbacks.distance(trial, x);
         changed = previous > 0 && d > parameters.jump_ratio * previous && d > parameters.jump_floor;
-        log << "    kappa " << std::setprecision(4) << next << ": " << r.iterations
+        log << "    " << parameters.parameter << " " << std::setprecision(4) << next << ": "
+            << r.iterations
             << " Newton iterations, distance to the last step " << std::setprecision(3) << d
             << (changed ? "  <- the shape changed" : "") << std::endl;
         previous = d;
-        kappa    = next;
+        value    = next;
         x        = trial;
       }
-    path << "kappa continuation " << kappa0 << " -> " << kappa << " -> " << kappa0;
+    path << parameters.parameter << " continuation " << value0 << " -> " << value << " -> "
+         << value0;
 
-    // Back to kappa0 along the branch the jump landed on.
+    // Back to value0 along the branch the jump landed on.
     while (steps > 0)
       {
-        kappa = kappa0 + (--steps) * h;
-        callbacks.set_kappa(kappa);
+        value = value0 + (--steps) * h;
+        callbacks.set_parameter(value);
         const NewtonResult r = newton.solve(system, x, 1.0);
         iterations += r.iterations;
-        log << "    back at kappa " << std::setprecision(4) << kappa << ": " << r.iterations
+        log << "    back at " << parameters.parameter << " " << std::setprecision(4) << value
+            << ": " << r.iterations
             << " Newton iterations" << (r.converged ? "" : ", failed (" + r.reason + ")")
             << std::endl;
         if (!r.converged)
@@ -135,22 +145,22 @@ namespace buckle
   }
 
   void
-  KappaContinuation::run(NonlinearSystem &               system,
+  ParameterContinuation::run(NonlinearSystem &               system,
                          const std::vector<BlockVector> &starts,
-                         const double                    kappa0,
+                         const double                    value0,
                          const Callbacks &               callbacks) const
   {
     const unsigned int n = parameters.from_all ? starts.size() : std::min<std::size_t>(1, starts.size());
     for (unsigned int i = 0; i < n; ++i)
       for (const int direction : {+1, -1})
         {
-          log << "  continuation from solution " << i << ", kappa "
-              << (direction > 0 ? "up" : "down") << " from " << kappa0 << ":" << std::endl;
+          log << "  continuation from solution " << i << ", " << parameters.parameter << " "
+              << (direction > 0 ? "up" : "down") << " from " << value0 << ":" << std::endl;
           BlockVector  x = starts[i];
           std::string  how;
           unsigned int iterations = 0;
-          const bool   found      = trace(system, x, kappa0, direction, callbacks, how, iterations);
-          callbacks.set_kappa(kappa0);
+          const bool   found      = trace(system, x, value0, direction, callbacks, how, iterations);
+          callbacks.set_parameter(value0);
           if (found)
             callbacks.found(x, how + " from solution " + std::to_string(i), iterations);
         }

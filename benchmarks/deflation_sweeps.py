@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""Benchmark the search for many equilibria on the paper's cases.
+
+Runs each case's prm file (default: the annuli with l0 = 20, 53 1/3, 80 and the
+strip) with the deflation sweep, on a given number of MPI ranks and mesh
+level, with a wall-time limit per sweep, and writes a Markdown table to
+benchmarks/results/deflation_sweeps.md (and stdout): DoFs, wall time, deflated
+solves and Newton iterations, solutions found, and the minimum-energy
+solution (its id, energy, ripple count, wavelength) against the first one.
+
+    python3 benchmarks/deflation_sweeps.py [--cases annulus-l0-20 strip ...]
+        [--ranks 2] [--refinements 0] [--time-limit 900]
+"""
+import argparse
+import os
+import platform
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROW = re.compile(r"^\s+(\*?)\s*(\d+)\s+(-?[0-9.]+)\s+(-?[0-9.]+)\s+(-?[0-9.]+)\s+"
+                 r"(-?[0-9.]+)\s+([0-9.]+)\s+(.*)$")
+
+
+def parse(log):
+    def grab(pattern, cast=float):
+        m = re.search(pattern, log)
+        return cast(m.group(1)) if m else None
+
+    solves = re.findall(r"deflation: alpha \S+, (\d+) iterations", log)
+    rows = []
+    table = log.split("solutions by energy:")[-1] if "solutions by energy:" in log else ""
+    for line in table.splitlines()[2:]:
+        m = ROW.match(line)
+        if not m:
+            break
+        rows.append({"minimum": m.group(1) == "*", "id": int(m.group(2)),
+                     "energy": float(m.group(3)), "deflection": float(m.group(4)),
+                     "ripples": float(m.group(5)), "wavelength": float(m.group(6)),
+                     "alpha": float(m.group(7)), "found_by": m.group(8).strip()})
+    return {
+        "dofs": grab(r"DoFs\s+=\s+(\d+)", int),
+        "wall": grab(r"wall time\s+=\s+([0-9.eE+-]+) s"),
+        "memory": grab(r"peak memory per rank\s+=\s+([0-9.eE+-]+) MiB"),
+        "solves": len(solves),
+        "deflated_iterations": sum(int(s) for s in solves),
+        "newton_path": grab(r"Newton iterations\s+=\s+(\d+)", int),
+        "equivalent": len(re.findall(r"equivalent to solution", log)),
+        "same": len(re.findall(r"the same as solution", log)),
+        "time_limited": "time limit of" in log,
+        "rows": rows,
+    }
+
+
+def run(case, ranks, refinements, time_limit, executable):
+    prm = os.path.join(ROOT, "prm", "paper", case + ".prm")
+    with tempfile.NamedTemporaryFile("w", suffix=".prm", delete=False) as f:
+        f.write(f"include {prm}\n"
+                f"set Output directory = output/benchmark-sweep-{case}\n"
+                f"subsection Discretisation\n  set Global refinements = {refinements}\nend\n"
+                f"subsection Deflation\n  set Enabled = true\n"
+                f"  set Time limit = {time_limit}\nend\n")
+        name = f.name
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    command = ["mpirun", "-np", str(ranks), "--oversubscribe", executable, name]
+    start = time.time()
+    out = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True)
+    elapsed = time.time() - start
+    os.unlink(name)
+    log_path = os.path.join(ROOT, "benchmarks", "results", f"deflation_sweep-{case}.log")
+    with open(log_path, "w") as f:
+        f.write(out.stdout)
+    if out.returncode != 0:
+        sys.stderr.write(out.stdout[-3000:] + out.stderr[-3000:])
+        return {"failed": out.returncode, "elapsed": elapsed}
+    result = parse(out.stdout)
+    result["elapsed"] = elapsed
+    return result
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--cases", nargs="+",
+                        default=["annulus-l0-20", "annulus-l0-53", "annulus-l0-80", "strip"])
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--refinements", type=int, default=0)
+    parser.add_argument("--time-limit", type=float, default=900)
+    parser.add_argument("--executable", default=os.path.join(ROOT, "build", "buckle"))
+    parser.add_argument("--output", default=os.path.join(ROOT, "benchmarks", "results",
+                                                         "deflation_sweeps.md"))
+    args = parser.parse_args()
+
+    # A private copy, so that rebuilding during a long benchmark changes nothing.
+    executable = os.path.join(tempfile.mkdtemp(), "buckle")
+    shutil.copy2(args.executable, executable)
+
+    results = []
+    for case in args.cases:
+        print(f"running {case} on {args.ranks} rank(s) ...", flush=True)
+        results.append((case, run(case, args.ranks, args.refinements, args.time_limit,
+                                  executable)))
+
+    lines = [
+        f"Deflation sweeps on {os.cpu_count()} cores "
+        f"({platform.processor() or platform.machine()}), {time.strftime('%Y-%m-%d')}, "
+        f"{args.ranks} MPI rank(s), {args.refinements} global refinement(s), sweep time "
+        f"limit {args.time_limit:g} s; command `python3 benchmarks/deflation_sweeps.py`.",
+        "",
+        "| case | DoFs | wall [s] | deflated solves / iterations | solutions | images / repeats "
+        "rejected | first: Pi, ripples | minimum: id, Pi, ripples, wavelength |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for case, r in results:
+        if "failed" in r:
+            lines.append(f"| {case} | failed (status {r['failed']}) after {r['elapsed']:.0f} s "
+                         "| | | | | | |")
+            continue
+        rows = r["rows"]
+        first = next((x for x in rows if x["id"] == 0), None)
+        best = next((x for x in rows if x["minimum"]), None)
+        first_text = f"{first['energy']:.4f}, {first['ripples']:g}" if first else ""
+        best_text = (f"{best['id']}, {best['energy']:.4f}, {best['ripples']:g}, "
+                     f"{best['wavelength']:.1f}" if best else "")
+        limited = " (time limit)" if r["time_limited"] else ""
+        lines.append(f"| {case} | {r['dofs']} | {r['wall']:.0f}{limited} | {r['solves']} / "
+                     f"{r['deflated_iterations']} | {len(rows)} | {r['equivalent']} / "
+                     f"{r['same']} | {first_text} | {best_text} |")
+    text = "\n".join(lines) + "\n"
+    os.makedirs(os.path.dirname(args.output), exist_ok=True)
+    with open(args.output, "w") as f:
+        f.write(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
