@@ -26,6 +26,7 @@ set(BUCKLE_SOURCES
   source/deflation_sweep.cc
   source/parameter_continuation.cc
   source/solution_measures.cc
+  source/solution_set.cc
   source/symmetry_images.cc
   source/output_writer.cc
   source/driver.cc

@@ -1,7 +1,7 @@
 #include <buckle/driver.h>
 #include <buckle/deflation_sweep.h>
 #include <buckle/parameter_continuation.h>
-#include <buckle/symmetry_images.h>
+#include <buckle/solution_set.h>
 #include <buckle/elasticity_system.h>
 
 #include <deal.II/base/mpi.h>
@@ -38,6 +38,14 @@ namespace buckle
                       "max(|u|, |u_i|) (Euclidean norms of the displacement); the same test "
                       "against the mirror images of the known solutions (the scene's "
                       "symmetries) reports a state as equivalent to a known one.");
+    prm.declare_entry("Search on coarse mesh",
+                      "true",
+                      Patterns::Bool(),
+                      "With nested iteration and global refinements, run the deflation "
+                      "sweep and the continuation on the load path's coarse mesh, and "
+                      "finish every new solution found there on the final mesh (refine, "
+                      "Newton) before it is compared, recorded and written: each deflated "
+                      "iteration then costs a coarse solve. False: search on the final mesh.");
     prm.declare_entry("Deflate images",
                       "true",
                       Patterns::Bool(),
@@ -64,6 +72,7 @@ namespace buckle
     prm.enter_subsection("Deflation");
     distinct_tolerance = prm.get_double("Distinct tolerance");
     deflate_images     = prm.get_bool("Deflate images");
+    search_on_coarse_mesh = prm.get_bool("Search on coarse mesh");
     prm.leave_subsection();
     scene = Scene::create(run_parameters.scene, prm, loads);
     scene->check_resolution(discretisation.global_refinements);
@@ -71,16 +80,6 @@ namespace buckle
 
   namespace
   {
-    // |u - v| <= tolerance max(|u|, |v|), Euclidean over the displacement.
-    bool
-    same_displacement(const BlockVector &u, const BlockVector &v, const double tolerance)
-    {
-      BlockVector d = u;
-      d -= v;
-      const double scale = std::max(u.block(0).l2_norm(), v.block(0).l2_norm());
-      return d.block(0).l2_norm() <= tolerance * scale;
-    }
-
     // Samples along the ripple path: enough for several points per element.
     unsigned int
     ripple_samples(const Problem &)
@@ -179,28 +178,56 @@ namespace buckle
     pcout << "  reached full load in " << steps.size() << " load steps, " << result.iterations
           << " Newton iterations" << std::endl;
 
-    for (unsigned int level = path_level + 1; level <= final_level; ++level)
-      {
+    // Refine from the load path's mesh to the final one, solving at full
+    // load on each level; false (with the reason in @p r) if Newton fails.
+    unsigned int last_level_iterations = 0;
+    auto finish_on_final_mesh = [&](BlockVector &x, NewtonResult &r, unsigned int &failed_level) {
+      r.iterations = 0;
+      for (unsigned int level = path_level + 1; level <= final_level; ++level)
         {
-          TimerOutput::Scope scope(timer, "mesh");
-          system.release();
-          system.use_linear_solver(solver_parameters);
-          problem.refine_and_transfer(state);
-        }
-        system.setup();
-        describe_mesh(level);
-        pcout << "  Newton at full load on mesh level " << level << ":" << std::endl;
-        const NewtonResult r = newton.solve(system, state, 1.0);
-        summary.newton_iterations += r.iterations;
-        summary.fine_newton_iterations = r.iterations;
-        result.residual                = r.residual;
-        if (!r.converged)
           {
-            writer.write_solution(problem, problem.make_ghosted(state), "last-iterate", 0);
-            throw ConvergenceFailure("Newton failed on mesh level " + std::to_string(level) +
-                                     " at full load: " + r.reason);
+            TimerOutput::Scope scope(timer, "mesh");
+            system.release();
+            system.use_linear_solver(solver_parameters);
+            problem.refine_and_transfer(x);
           }
-      }
+          system.setup();
+          describe_mesh(level);
+          pcout << "  Newton at full load on mesh level " << level << ":" << std::endl;
+          const NewtonResult step = newton.solve(system, x, 1.0);
+          r.iterations += step.iterations;
+          r.residual  = step.residual;
+          r.converged = step.converged;
+          r.reason    = step.reason;
+          last_level_iterations = step.iterations;
+          if (!step.converged)
+            {
+              failed_level = level;
+              return false;
+            }
+        }
+      return true;
+    };
+
+    const bool searching = deflation_parameters.enabled || continuation_parameters.enabled;
+    const bool search_on_coarse = searching && search_on_coarse_mesh && path_level < final_level;
+    const BlockVector coarse_first = state;
+    {
+      NewtonResult fine;
+      unsigned int failed_level = 0;
+      if (!finish_on_final_mesh(state, fine, failed_level))
+        {
+          writer.write_solution(problem, problem.make_ghosted(state), "last-iterate", 0);
+          throw ConvergenceFailure("Newton failed on mesh level " + std::to_string(failed_level) +
+                                   " at full load: " + fine.reason);
+        }
+      if (path_level < final_level)
+        {
+          summary.newton_iterations += fine.iterations;
+          summary.fine_newton_iterations = last_level_iterations;
+          result.residual = fine.residual;
+        }
+    }
 
     summary.n_dofs  = problem.n_dofs();
     summary.n_cells = problem.triangulation.n_global_active_cells();
@@ -250,63 +277,116 @@ namespace buckle
     record_solution(state, first);
     const BlockVector ghosted = problem.make_ghosted(state);
 
-    // Every solution kept and its distinct images (an image equal to its
-    // solution, e.g. of an axisymmetric shape, is left out).
-    const bool searching = deflation_parameters.enabled || continuation_parameters.enabled;
-    std::unique_ptr<SymmetryImages> images;
     if (searching)
       {
-        images = std::make_unique<SymmetryImages>(problem, scene->symmetries());
-        for (unsigned int k = 0; k < images->size(); ++k)
-          pcout << "  symmetry: " << images->name(k) << std::endl;
-      }
-    struct Known
-    {
-      BlockVector  u;
-      unsigned int id;
-      std::string  image; // empty for the solution itself
-    };
-    std::vector<Known> known;
-    auto add_known = [&](const BlockVector &x, const unsigned int id) {
-      known.push_back({x, id, ""});
-      std::vector<BlockVector> new_images;
-      for (unsigned int k = 0; images && k < images->size(); ++k)
-        {
-          BlockVector y = images->image(x, k);
-          if (same_displacement(x, y, distinct_tolerance))
-            continue;
-          known.push_back({y, id, images->name(k)});
-          new_images.push_back(y);
-        }
-      return new_images;
-    };
-    // Keep @p x (and return its images) if it is new; otherwise say which
-    // known solution it is and return nothing.
-    auto consider = [&](const BlockVector &x, SolutionRecord r, bool &is_new) {
-      is_new = false;
-      for (const auto &k : known)
-        if (same_displacement(x, k.u, distinct_tolerance))
+        // The search runs on the final mesh, or (nested) on the load path's
+        // coarse mesh, each new solution there finished on the final mesh.
+        std::unique_ptr<Problem>          coarse_problem;
+        std::unique_ptr<ElasticitySystem> coarse_system;
+        Problem *                         search_problem = &problem;
+        ElasticitySystem *                search_system  = &system;
+        BlockVector                       search_first   = state;
+        if (search_on_coarse)
           {
-            if (k.image.empty())
-              pcout << "    the same as solution " << k.id << std::endl;
-            else
-              pcout << "    equivalent to solution " << k.id << " (its " << k.image
-                    << " image)" << std::endl;
-            return std::vector<BlockVector>();
+            coarse_problem = std::make_unique<Problem>(comm, *scene, discretisation.degree);
+            coarse_system  = std::make_unique<ElasticitySystem>(*coarse_problem, material, timer);
+            coarse_system->use_linear_solver(path_solver);
+            coarse_problem->make_mesh(path_level);
+            coarse_problem->setup_system();
+            coarse_system->setup();
+            search_problem = coarse_problem.get();
+            search_system  = coarse_system.get();
+            search_first   = coarse_first; // a rebuilt mesh numbers its DoFs the same
+            pcout << "Searching for further solutions on mesh level " << path_level
+                  << "; each new one is finished on mesh level " << final_level << "."
+                  << std::endl;
           }
-      is_new = true;
-      r      = record_solution(x, r);
-      pcout << "    new solution " << r.id << ": Pi = " << std::setprecision(8)
-            << r.energy.total() << ", central deflection " << r.central_deflection;
-      if (r.ripples >= 0)
-        pcout << ", ripples " << r.ripples << ", wavelength " << std::setprecision(4)
-              << r.wavelength;
-      pcout << std::endl;
-      return add_known(x, r.id);
-    };
-    if (searching)
-      {
-        const std::vector<BlockVector> first_images = add_known(state, 0);
+        TimerOutput::Scope images_scope(timer, "symmetry images");
+        SolutionSet search_set(*search_problem, *scene, distinct_tolerance);
+        std::unique_ptr<SolutionSet> final_set;
+        if (search_on_coarse)
+          final_set = std::make_unique<SolutionSet>(problem, *scene, distinct_tolerance);
+        for (const auto &name : search_set.symmetry_names())
+          pcout << "  symmetry: " << name << std::endl;
+        const std::vector<BlockVector> first_images = search_set.add(search_first, 0);
+        if (search_on_coarse)
+          final_set->add(state, 0);
+        unsigned int n_searched = 1; // solutions on the search mesh
+        images_scope.stop();
+
+        // A converged state on the search mesh: report it if it is known,
+        // else keep it, record it (finished on the final mesh if nested) and
+        // return its images for deflation.
+        auto accept = [&](const BlockVector &x, SolutionRecord r) {
+          auto say = [&](const SolutionSet::Match &m, const std::string &where) {
+            if (m.image.empty())
+              pcout << "    " << where << "the same as solution " << m.id << std::endl;
+            else
+              pcout << "    " << where << "equivalent to solution " << m.id << " (its "
+                    << m.image << " image)" << std::endl;
+          };
+          TimerOutput::Scope       scope(timer, "symmetry images");
+          const SolutionSet::Match match = search_set.find(x);
+          if (match.found)
+            {
+              say(match, search_on_coarse ? "on the coarse mesh " : "");
+              return std::vector<BlockVector>();
+            }
+          const unsigned int search_id = n_searched++;
+          std::vector<BlockVector> images = search_set.add(x, search_id);
+          BlockVector              y      = x;
+          scope.stop();
+          if (search_on_coarse)
+            {
+              pcout << "    new on mesh level " << path_level << " (coarse solution "
+                    << search_id << "), finishing it on mesh level " << final_level << ":"
+                    << std::endl;
+              {
+                TimerOutput::Scope scope(timer, "mesh");
+                system.release();
+                system.use_linear_solver(path_solver);
+                problem.make_mesh(path_level);
+                problem.setup_system();
+              }
+              system.setup();
+              y = problem.make_vector();
+              y = x;
+              NewtonResult fine;
+              unsigned int failed_level = 0;
+              if (!finish_on_final_mesh(y, fine, failed_level))
+                {
+                  pcout << "    Newton failed on mesh level " << failed_level << " ("
+                        << fine.reason << "): not recorded" << std::endl;
+                  return images;
+                }
+              TimerOutput::Scope fine_scope(timer, "symmetry images");
+              final_set->mesh_rebuilt();
+              const SolutionSet::Match fine_match = final_set->find(y);
+              fine_scope.stop();
+              if (fine_match.found)
+                {
+                  say(fine_match, "on the final mesh ");
+                  return images;
+                }
+              r.newton_iterations += fine.iterations;
+              r.residual = fine.residual;
+              r.found_by += " + nested iteration";
+            }
+          r = record_solution(y, r);
+          if (search_on_coarse)
+            {
+              TimerOutput::Scope fine_scope(timer, "symmetry images");
+              final_set->add(y, r.id);
+            }
+          pcout << "    new solution " << r.id << ": Pi = " << std::setprecision(8)
+                << r.energy.total() << ", central deflection " << r.central_deflection;
+          if (r.ripples >= 0)
+            pcout << ", ripples " << r.ripples << ", wavelength " << std::setprecision(4)
+                  << r.wavelength;
+          pcout << std::endl;
+          return images;
+        };
+
         if (deflation_parameters.enabled)
           {
             pcout << "Deflation sweep (alpha from " << deflation_parameters.initial_shift
@@ -316,9 +396,9 @@ namespace buckle
                                        newton_parameters.absolute_tolerance,
                                        newton_parameters.relative_tolerance,
                                        pcout);
-            sweep.run(system,
-                      problem,
-                      state,
+            sweep.run(*search_system,
+                      *search_problem,
+                      search_first,
                       deflate_images ? first_images : std::vector<BlockVector>(),
                       [&](const BlockVector &              x,
                           const DeflationSweep::Found &    found,
@@ -328,34 +408,29 @@ namespace buckle
                         r.residual          = found.residual;
                         r.found_by          = "deflation";
                         r.shift             = found.shift;
-                        bool       is_new;
-                        const auto new_images = consider(x, r, is_new);
+                        const unsigned int before     = n_searched;
+                        const auto         new_images = accept(x, r);
                         if (deflate_images)
                           also_deflate = new_images;
-                        return is_new ? DeflationSweep::Verdict::new_solution :
-                                        DeflationSweep::Verdict::known;
+                        return n_searched > before ? DeflationSweep::Verdict::new_solution :
+                                                     DeflationSweep::Verdict::known;
                       });
           }
         if (continuation_parameters.enabled)
           {
             pcout << "Continuation in " << continuation_parameters.parameter << " (steps of "
-                  << continuation_parameters.step
-                  << " within [" << continuation_parameters.minimum << ", "
-                  << continuation_parameters.maximum << "]):" << std::endl;
-            std::vector<BlockVector> starts;
-            for (const auto &k : known)
-              if (k.image.empty())
-                starts.push_back(k.u);
+                  << continuation_parameters.step << " within [" << continuation_parameters.minimum
+                  << ", " << continuation_parameters.maximum << "]):" << std::endl;
             const bool   in_kappa = continuation_parameters.parameter == "kappa";
             const double value0   = in_kappa ? loads.kappa : loads.rho_g;
-            const DeflationNorm norm(deflation_parameters.norm, problem);
+            const DeflationNorm norm(deflation_parameters.norm, *search_problem);
             ParameterContinuation::Callbacks callbacks;
             callbacks.set_parameter = [&](const double value) {
               if (in_kappa)
                 loads.set_fringing_strength(value);
               else
                 loads.rho_g = value;
-              system.update_external_force();
+              search_system->update_external_force();
             };
             callbacks.distance = [&norm](const BlockVector &a, const BlockVector &b) {
               BlockVector d = a;
@@ -367,14 +442,13 @@ namespace buckle
               SolutionRecord r;
               r.newton_iterations = iterations;
               r.found_by          = how;
-              r.residual          = system.evaluate(x, 1.0, false).residual_norm;
-              bool is_new;
-              consider(x, r, is_new);
+              r.residual          = search_system->evaluate(x, 1.0, false).residual_norm;
+              accept(x, r);
             };
             const ConditionalOStream silent(std::cout, false);
             const NewtonSolver       quiet(newton_parameters, silent);
             ParameterContinuation(continuation_parameters, quiet, pcout)
-              .run(system, starts, value0, callbacks);
+              .run(*search_system, search_set.solutions(), value0, callbacks);
           }
       }
     summary.solutions = records;

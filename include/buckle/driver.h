@@ -70,6 +70,7 @@ namespace buckle
     ParameterContinuation::Parameters continuation_parameters;
     double                       distinct_tolerance = 1e-3;
     bool                         deflate_images     = true;
+    bool                         search_on_coarse_mesh = true;
     std::unique_ptr<Scene>       scene;
   };
 } // namespace buckle

@@ -13,11 +13,12 @@ namespace buckle
 {
   /**
    * Mirror images of discrete solutions under a scene's symmetries, on one
-   * mesh: the image of (u, p) is interpolated at the support points of the
-   * space, u'(X) = S u(S X + b), p'(X) = p(S X + b), by evaluating the
-   * solution at the mirrored points (on whichever rank owns them). On a mesh
-   * that is itself symmetric the image is exact; otherwise it is within the
-   * interpolation error. Set up once per mesh (the point search), then cheap.
+   * mesh: u'(X) = S u(S X + b), p'(X) = p(S X + b) at the support points of
+   * the space. On a mesh that is itself symmetric (every mirrored support
+   * point is a support point) the image is a signed permutation of the DoFs,
+   * found once by matching points; otherwise the solution is evaluated at
+   * the mirrored points (on whichever rank owns them), which is within the
+   * interpolation error and much slower.
    */
   class SymmetryImages
   {
@@ -46,6 +47,20 @@ namespace buckle
     std::vector<Symmetry>                                                    symmetries;
     std::vector<dealii::types::global_dof_index>                             dofs; // owned
     std::vector<unsigned int>                                                components;
-    std::vector<std::unique_ptr<dealii::Utilities::MPI::RemotePointEvaluation<3>>> caches;
+    /** A signed permutation: image[dofs[target]] += weight x[source]. */
+    struct Map
+    {
+      struct Term
+      {
+        unsigned int                    target;
+        dealii::types::global_dof_index source;
+        double                          weight;
+      };
+      std::vector<Term>             terms;
+      std::vector<dealii::IndexSet> ghosts; // owned + sources, per block
+    };
+    std::vector<Map> maps;
+    std::vector<std::unique_ptr<dealii::Utilities::MPI::RemotePointEvaluation<3>>> caches; // null: map
+
   };
 } // namespace buckle
