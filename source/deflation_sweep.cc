@@ -82,6 +82,12 @@ namespace buckle
                       "Log every deflated Newton iteration: |F|, the deflation factor m, "
                       "the step scaling 1/(1 - grad m . du / m), |du| and the distance to "
                       "the nearest known solution.");
+    prm.declare_entry("Maximum step",
+                      "0",
+                      Patterns::Double(0.0),
+                      "Largest deflated Newton step, in the deflation norm (with 'Normalise "
+                      "norm': a root-mean-square displacement in D0); longer steps are "
+                      "shortened to it. 0: no limit (the paper's method).");
     prm.declare_entry("Time limit",
                       "0",
                       Patterns::Double(0.0),
@@ -112,6 +118,7 @@ namespace buckle
     restart_modes      = prm.get_integer("Restart modes");
     max_solutions  = prm.get_integer("Maximum solutions");
     time_limit     = prm.get_double("Time limit");
+    maximum_step   = prm.get_double("Maximum step");
     log_iterations = prm.get_bool("Log iterations");
     prm.leave_subsection();
     norm.parse_parameters(prm);
@@ -318,6 +325,11 @@ namespace buckle
         system.solve_for_update(dx);
         const double tau = deflation.step_scaling(x, dx);
         dx *= tau;
+        // A trust region: near a known solution the scaling can make the
+        // step enormous and the next state wildly strained.
+        const double length = deflation.norm(dx);
+        if (parameters.maximum_step > 0 && length > parameters.maximum_step)
+          dx *= parameters.maximum_step / length;
         if (parameters.log_iterations)
           {
             const auto d = deflation.distances(x);
@@ -400,7 +412,7 @@ namespace buckle
                 << std::setprecision(3) << found.residual << std::defaultfloat << ", "
                 << std::setprecision(3) << timer.wall_time() << " s: "
                 << (converged ? "converged" : capped ? "residual cap, reset" : "failed")
-                << std::endl;
+                << " (" << n_new + 1 << " solution(s) so far)" << std::endl;
             if (!converged)
               {
                 if (capped && base_id != 0)

@@ -42,6 +42,7 @@ namespace buckle
       unsigned int restart_modes      = 8;
       unsigned int max_solutions      = 50;
       double       time_limit         = 0;
+      double       maximum_step       = 0;
       bool         log_iterations     = false;
       DeflationNorm::Parameters norm;
 
