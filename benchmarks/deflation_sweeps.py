@@ -71,7 +71,8 @@ def run(case, ranks, refinements, time_limit, executable):
     out = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True)
     elapsed = time.time() - start
     os.unlink(name)
-    log_path = os.path.join(ROOT, "benchmarks", "results", f"deflation_sweep-{case}.log")
+    log_path = os.path.join(ROOT, "benchmarks", "results",
+                            f"deflation_sweep-{case}-refinements{refinements}.log")
     with open(log_path, "w") as f:
         f.write(out.stdout)
     if out.returncode != 0:

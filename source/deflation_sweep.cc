@@ -396,7 +396,9 @@ namespace buckle
         deflation.set_shift(alpha);
         while (true)
           {
-            if (parameters.time_limit > 0 && sweep_timer.wall_time() > parameters.time_limit)
+            // The same decision on every rank: the slowest rank's clock.
+            if (parameters.time_limit > 0 &&
+                Utilities::MPI::max(sweep_timer.wall_time(), problem.comm) > parameters.time_limit)
               {
                 log << "  deflation: time limit of " << parameters.time_limit
                     << " s reached, sweep stopped at alpha " << alpha << std::endl;
@@ -412,7 +414,7 @@ namespace buckle
                 << std::setprecision(3) << found.residual << std::defaultfloat << ", "
                 << std::setprecision(3) << timer.wall_time() << " s: "
                 << (converged ? "converged" : capped ? "residual cap, reset" : "failed")
-                << " (" << n_new + 1 << " solution(s) so far)" << std::endl;
+                << " (" << n_new + 1 << " solution(s) kept so far)" << std::endl;
             if (!converged)
               {
                 if (capped && base_id != 0)

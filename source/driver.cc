@@ -275,7 +275,8 @@ namespace buckle
                                 "load path + nested iteration" :
                                 "load path";
     record_solution(state, first);
-    const BlockVector ghosted = problem.make_ghosted(state);
+    if (const Function<3> *exact = scene->exact_solution())
+      summary.errors = SolutionMeasures::errors(problem, problem.make_ghosted(state), *exact);
 
     if (searching)
       {
@@ -312,27 +313,36 @@ namespace buckle
         if (search_on_coarse)
           final_set->add(state, 0);
         unsigned int n_searched = 1; // solutions on the search mesh
+        // The record (table) id of each search-mesh solution; -1: not recorded.
+        std::vector<int> record_of = {0};
+        auto             name_of   = [&](const unsigned int search_id) {
+          return record_of[search_id] >= 0 ?
+                   "solution " + std::to_string(record_of[search_id]) :
+                   "coarse solution " + std::to_string(search_id) + " (not recorded)";
+        };
         images_scope.stop();
 
         // A converged state on the search mesh: report it if it is known,
         // else keep it, record it (finished on the final mesh if nested) and
         // return its images for deflation.
         auto accept = [&](const BlockVector &x, SolutionRecord r) {
-          auto say = [&](const SolutionSet::Match &m, const std::string &where) {
+          auto say = [&](const SolutionSet::Match &m, const std::string &where,
+                         const std::string &who) {
             if (m.image.empty())
-              pcout << "    " << where << "the same as solution " << m.id << std::endl;
+              pcout << "    " << where << "the same as " << who << std::endl;
             else
-              pcout << "    " << where << "equivalent to solution " << m.id << " (its "
-                    << m.image << " image)" << std::endl;
+              pcout << "    " << where << "equivalent to " << who << " (its " << m.image
+                    << " image)" << std::endl;
           };
           TimerOutput::Scope       scope(timer, "symmetry images");
           const SolutionSet::Match match = search_set.find(x);
           if (match.found)
             {
-              say(match, search_on_coarse ? "on the coarse mesh " : "");
+              say(match, search_on_coarse ? "on the coarse mesh " : "", name_of(match.id));
               return std::vector<BlockVector>();
             }
           const unsigned int search_id = n_searched++;
+          record_of.push_back(-1);
           std::vector<BlockVector> images = search_set.add(x, search_id);
           BlockVector              y      = x;
           scope.stop();
@@ -365,14 +375,16 @@ namespace buckle
               fine_scope.stop();
               if (fine_match.found)
                 {
-                  say(fine_match, "on the final mesh ");
+                  say(fine_match, "on the final mesh ",
+                      "solution " + std::to_string(fine_match.id));
                   return images;
                 }
               r.newton_iterations += fine.iterations;
               r.residual = fine.residual;
               r.found_by += " + nested iteration";
             }
-          r = record_solution(y, r);
+          r                    = record_solution(y, r);
+          record_of[search_id] = r.id;
           if (search_on_coarse)
             {
               TimerOutput::Scope fine_scope(timer, "symmetry images");
@@ -408,12 +420,15 @@ namespace buckle
                         r.residual          = found.residual;
                         r.found_by          = "deflation";
                         r.shift             = found.shift;
-                        const unsigned int before     = n_searched;
-                        const auto         new_images = accept(x, r);
+                        // Only a recorded solution becomes the next base; one that
+                        // is new on the coarse mesh but not on the final one is
+                        // still deflated (with its images).
+                        const std::size_t before     = records.size();
+                        const auto        new_images = accept(x, r);
                         if (deflate_images)
                           also_deflate = new_images;
-                        return n_searched > before ? DeflationSweep::Verdict::new_solution :
-                                                     DeflationSweep::Verdict::known;
+                        return records.size() > before ? DeflationSweep::Verdict::new_solution :
+                                                         DeflationSweep::Verdict::known;
                       });
           }
         if (continuation_parameters.enabled)
@@ -421,12 +436,15 @@ namespace buckle
             pcout << "Continuation in " << continuation_parameters.parameter << " (steps of "
                   << continuation_parameters.step << " within [" << continuation_parameters.minimum
                   << ", " << continuation_parameters.maximum << "]):" << std::endl;
-            const bool   in_kappa = continuation_parameters.parameter == "kappa";
-            const double value0   = in_kappa ? loads.kappa : loads.rho_g;
+            const bool           in_kappa = continuation_parameters.parameter == "kappa";
+            const double         value0   = in_kappa ? loads.kappa : loads.rho_g;
+            const ElectrodeLoads saved    = loads;
             const DeflationNorm norm(deflation_parameters.norm, *search_problem);
             ParameterContinuation::Callbacks callbacks;
             callbacks.set_parameter = [&](const double value) {
-              if (in_kappa)
+              if (value == value0)
+                loads = saved; // exactly the loads of the other solutions
+              else if (in_kappa)
                 loads.set_fringing_strength(value);
               else
                 loads.rho_g = value;
@@ -438,25 +456,32 @@ namespace buckle
               return std::sqrt(norm.inner(d, d));
             };
             callbacks.found = [&](const BlockVector &x, const std::string &how,
-                                  const unsigned int iterations) {
+                                  const unsigned int iterations, const unsigned int start) {
               SolutionRecord r;
               r.newton_iterations = iterations;
-              r.found_by          = how;
+              r.found_by          = how + " from " + name_of(start);
               r.residual          = search_system->evaluate(x, 1.0, false).residual_norm;
               accept(x, r);
             };
             const ConditionalOStream silent(std::cout, false);
             const NewtonSolver       quiet(newton_parameters, silent);
-            ParameterContinuation(continuation_parameters, quiet, pcout)
-              .run(*search_system, search_set.solutions(), value0, callbacks);
+            try
+              {
+                ParameterContinuation(continuation_parameters, quiet, pcout)
+                  .run(*search_system, search_set.solutions(), value0, callbacks);
+              }
+            catch (...)
+              {
+                loads = saved;
+                throw;
+              }
+            loads = saved;
+            search_system->update_external_force();
           }
       }
     summary.solutions = records;
     summary.solution  = records.front();
     const SolutionRecord &record = summary.solution;
-
-    if (const Function<3> *exact = scene->exact_solution())
-      summary.errors = SolutionMeasures::errors(problem, ghosted, *exact);
 
     pcout << std::setprecision(10) << "Results:\n"
           << "  energy Pi               = " << record.energy.total() << "\n"

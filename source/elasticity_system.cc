@@ -23,6 +23,7 @@ namespace buckle
     direct                        = parameters.is_direct();
     problem.use_monolithic_matrix = direct;
     problem.use_block_matrix      = !direct;
+    solver_prepared               = false;
   }
 
   void
@@ -36,7 +37,8 @@ namespace buckle
     external_force_norm = external_force.l2_norm();
     if (!direct)
       assembly.assemble_pressure_mass(problem.pressure_mass, 1.0);
-    jacobian_ready = false;
+    jacobian_ready  = false;
+    solver_prepared = false;
   }
 
   void

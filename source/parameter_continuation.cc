@@ -162,7 +162,7 @@ namespace buckle
           const bool   found      = trace(system, x, value0, direction, callbacks, how, iterations);
           callbacks.set_parameter(value0);
           if (found)
-            callbacks.found(x, how + " from solution " + std::to_string(i), iterations);
+            callbacks.found(x, how, iterations, i);
         }
   }
 } // namespace buckle

@@ -47,8 +47,12 @@ namespace buckle
     {
       std::function<void(double)>                                    set_parameter;
       std::function<double(const BlockVector &, const BlockVector &)> distance;
-      /** A state converged at kappa_0, and how it was reached. */
-      std::function<void(const BlockVector &, const std::string &, unsigned int)> found;
+      /**
+       * A state converged at the starting value, how it was reached, the
+       * Newton iterations it took, and which start it came from.
+       */
+      std::function<void(const BlockVector &, const std::string &, unsigned int, unsigned int)>
+        found;
     };
 
     ParameterContinuation(const Parameters &                parameters,
