@@ -10,6 +10,10 @@ solution (its id, energy, ripple count, wavelength) against the first one.
 
     python3 benchmarks/deflation_sweeps.py [--cases annulus-l0-20 strip ...]
         [--ranks 2] [--refinements 0] [--time-limit 900]
+        [--set Loads/Gravity=0 ...] [--tag name]
+
+--set overrides an entry of every case (subsection path/entry=value); --tag
+names the variant in the output file names.
 """
 import argparse
 import os
@@ -56,14 +60,24 @@ def parse(log):
     }
 
 
-def run(case, ranks, refinements, time_limit, executable):
+def overrides(settings):
+    text = ""
+    for setting in settings:
+        path, value = setting.split("=", 1)
+        *sections, entry = path.split("/")
+        text += "".join(f"subsection {s}\n" for s in sections)
+        text += f"  set {entry} = {value}\n" + "end\n" * len(sections)
+    return text
+
+
+def run(case, ranks, refinements, time_limit, executable, settings=(), tag=""):
     prm = os.path.join(ROOT, "prm", "paper", case + ".prm")
     with tempfile.NamedTemporaryFile("w", suffix=".prm", delete=False) as f:
         f.write(f"include {prm}\n"
-                f"set Output directory = output/benchmark-sweep-{case}\n"
+                f"set Output directory = output/benchmark-sweep-{case}{tag}\n"
                 f"subsection Discretisation\n  set Global refinements = {refinements}\nend\n"
                 f"subsection Deflation\n  set Enabled = true\n"
-                f"  set Time limit = {time_limit}\nend\n")
+                f"  set Time limit = {time_limit}\nend\n" + overrides(settings))
         name = f.name
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     command = ["mpirun", "-np", str(ranks), "--oversubscribe", executable, name]
@@ -72,7 +86,7 @@ def run(case, ranks, refinements, time_limit, executable):
     elapsed = time.time() - start
     os.unlink(name)
     log_path = os.path.join(ROOT, "benchmarks", "results",
-                            f"deflation_sweep-{case}-refinements{refinements}.log")
+                            f"deflation_sweep-{case}{tag}-refinements{refinements}.log")
     with open(log_path, "w") as f:
         f.write(out.stdout)
     if out.returncode != 0:
@@ -91,6 +105,8 @@ def main():
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--refinements", type=int, default=0)
     parser.add_argument("--time-limit", type=float, default=900)
+    parser.add_argument("--set", nargs="*", default=[], dest="settings")
+    parser.add_argument("--tag", default="")
     parser.add_argument("--executable", default=os.path.join(ROOT, "build", "buckle"))
     parser.add_argument("--output", default=os.path.join(ROOT, "benchmarks", "results",
                                                          "deflation_sweeps.md"))
@@ -104,13 +120,16 @@ def main():
     for case in args.cases:
         print(f"running {case} on {args.ranks} rank(s) ...", flush=True)
         results.append((case, run(case, args.ranks, args.refinements, args.time_limit,
-                                  executable)))
+                                  executable, args.settings, args.tag)))
 
     lines = [
         f"Deflation sweeps on {os.cpu_count()} cores "
         f"({platform.processor() or platform.machine()}), {time.strftime('%Y-%m-%d')}, "
         f"{args.ranks} MPI rank(s), {args.refinements} global refinement(s), sweep time "
-        f"limit {args.time_limit:g} s; command `python3 benchmarks/deflation_sweeps.py`.",
+        f"limit {args.time_limit:g} s"
+        + (f", overrides {' '.join(args.settings)}" if args.settings else "")
+        + "; command `python3 benchmarks/deflation_sweeps.py "
+        + " ".join(sys.argv[1:]) + "`.",
         "",
         "| case | DoFs | wall [s] | deflated solves / iterations | solutions | images / repeats "
         "rejected | first: Pi, ripples | minimum: id, Pi, ripples, wavelength |",
