@@ -414,7 +414,7 @@ namespace buckle
                 << std::setprecision(3) << found.residual << std::defaultfloat << ", "
                 << std::setprecision(3) << timer.wall_time() << " s: "
                 << (converged ? "converged" : capped ? "residual cap, reset" : "failed")
-                << " (" << n_new + 1 << " solution(s) kept so far)" << std::endl;
+                << " (" << n_new + 1 << " solution(s) kept before this solve)" << std::endl;
             if (!converged)
               {
                 if (capped && base_id != 0)
