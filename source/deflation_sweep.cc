@@ -91,8 +91,8 @@ namespace buckle
     prm.declare_entry("Time limit",
                       "0",
                       Patterns::Double(0.0),
-                      "Stop the sweep (after the current deflated solve) once it has run "
-                      "this many seconds of wall time; 0 means no limit.");
+                      "Stop the sweep (at the next deflated Newton iteration) once it has "
+                      "run this many seconds of wall time; 0 means no limit.");
     prm.declare_entry("Maximum solutions",
                       "50",
                       Patterns::Integer(1),
@@ -297,6 +297,13 @@ namespace buckle
   }
 
   bool
+  DeflationSweep::out_of_time() const
+  {
+    return parameters.time_limit > 0 &&
+           Utilities::MPI::max(sweep_timer.wall_time(), comm) > parameters.time_limit;
+  }
+
+  bool
   DeflationSweep::solve(NonlinearSystem &              system,
                         const Deflation<BlockVector> &deflation,
                         BlockVector &                  x,
@@ -322,6 +329,8 @@ namespace buckle
             capped = true;
             return false;
           }
+        if (out_of_time())
+          return false;
         system.solve_for_update(dx);
         const double tau = deflation.step_scaling(x, dx);
         dx *= tau;
@@ -389,16 +398,16 @@ namespace buckle
     unsigned int seed = 1, n_new = 0, base_id = 0;
     BlockVector  base = first;
     SoftModes    soft;
-    Timer        timer, sweep_timer;
+    Timer        timer;
+    comm = problem.comm;
+    sweep_timer.restart();
     for (double alpha = parameters.initial_shift; alpha >= parameters.minimum_shift;
          alpha *= parameters.shift_ratio)
       {
         deflation.set_shift(alpha);
         while (true)
           {
-            // The same decision on every rank: the slowest rank's clock.
-            if (parameters.time_limit > 0 &&
-                Utilities::MPI::max(sweep_timer.wall_time(), problem.comm) > parameters.time_limit)
+            if (out_of_time())
               {
                 log << "  deflation: time limit of " << parameters.time_limit
                     << " s reached, sweep stopped at alpha " << alpha << std::endl;

@@ -7,6 +7,7 @@
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
 
 #include <functional>
 #include <string>
@@ -134,9 +135,18 @@ namespace buckle
               unsigned int                   seed,
               SoftModes &                    soft) const;
 
+    /**
+     * True once the sweep has run longer than its time limit: the same
+     * decision on every rank (the slowest rank's clock).
+     */
+    bool
+    out_of_time() const;
+
     const Parameters &               parameters;
     double                           absolute_tolerance;
     double                           relative_tolerance;
     const dealii::ConditionalOStream &log;
+    mutable dealii::Timer             sweep_timer; // since run() began
+    mutable MPI_Comm                  comm = MPI_COMM_WORLD;
   };
 } // namespace buckle
