@@ -43,9 +43,9 @@ namespace buckle
     std::array<long long, 3>
     quantise(const Point<3> &p)
     {
-      return {std::llround(p[0] / resolution),
-              std::llround(p[1] / resolution),
-              std::llround(p[2] / resolution)};
+      return {{std::llround(p[0] / resolution),
+               std::llround(p[1] / resolution),
+               std::llround(p[2] / resolution)}};
     }
   } // namespace
 
@@ -81,7 +81,7 @@ namespace buckle
     // point wherever it is owned.
     std::vector<std::array<double, 4>>   mine(points.size());
     for (unsigned int i = 0; i < points.size(); ++i)
-      mine[i] = {points[i][0], points[i][1], points[i][2], double(components[i])};
+      mine[i] = {{points[i][0], points[i][1], points[i][2], double(components[i])}};
     const auto all_points = Utilities::MPI::all_gather(problem.comm, mine);
     const auto all_dofs   = Utilities::MPI::all_gather(problem.comm, dofs);
     std::unordered_map<Key, types::global_dof_index, KeyHash> dof_at;
@@ -98,7 +98,7 @@ namespace buckle
         for (int dy = -1; dy <= 1; ++dy)
           for (int dz = -1; dz <= 1; ++dz)
             {
-              const auto it = dof_at.find(Key{{q[0] + dx, q[1] + dy, q[2] + dz}, c});
+              const auto it = dof_at.find(Key{{{q[0] + dx, q[1] + dy, q[2] + dz}}, c});
               if (it != dof_at.end())
                 {
                   dof = it->second;
