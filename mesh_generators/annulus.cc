@@ -79,12 +79,25 @@ namespace buckle
     layers                 = prm.get_integer("Layers through thickness");
     prm.leave_subsection();
 
+    ParameterTools::require(outer_radius > 0, section, "Diameter", "must be positive");
+    ParameterTools::require(
+      outer_electrode_radius > 0, section, "Electrode outer radius", "must be positive");
+    ParameterTools::require(inner_radius < outer_electrode_radius,
+                            section,
+                            "Electrode width",
+                            "must be positive");
     ParameterTools::require(outer_electrode_radius < outer_radius, section,
                             "Electrode outer radius", "the electrode is larger than the disc");
     ParameterTools::require(inner_radius > 0, section, "Electrode width",
                             "must be less than the electrode outer radius");
-    ParameterTools::require(active_size > 0 && inner_size > 0 && clamp_size > 0, section,
-                            "Element size in active region", "sizes must be positive");
+    ParameterTools::require(
+      active_size > 0, section, "Element size in active region", "must be positive");
+    ParameterTools::require(
+      inner_size > 0, section, "Element size inside", "must be positive");
+    ParameterTools::require(
+      clamp_size > 0, section, "Element size at clamp", "must be positive");
+    ParameterTools::element_count(
+      fringe_elements, section, "Elements across fringe band");
 
     const double s0      = loads.fringe_width;
     const double inward  = loads.band_inward_extent();
@@ -102,8 +115,14 @@ namespace buckle
     const double inner_hi = inner_radius + inward;
     const double outer_lo = outer_electrode_radius - inward;
     const double outer_hi = outer_electrode_radius + outward;
-    const auto   arc_cells =
-      static_cast<unsigned int>(std::ceil(0.5 * M_PI * outer_electrode_radius / active_size));
+    // The arc bounds the counts over the electrode (R0 / h_a), inner_lo / h_i
+    // those inside it.
+    const unsigned int arc_cells = ParameterTools::element_count(
+      std::ceil(0.5 * M_PI * outer_electrode_radius / active_size),
+      section,
+      "Element size in active region");
+    ParameterTools::element_count(
+      std::ceil(inner_lo / inner_size), section, "Element size inside");
     sheet = std::make_unique<PolarSheet>(
       outer_radius, domain, layers, arc_cells, 0.5 * inner_lo, inner_size);
     sheet->add_sized(inner_lo, inner_size);
@@ -119,7 +138,8 @@ namespace buckle
         sheet->add_sized(inner_radius, active_size);
         sheet->add_sized(outer_electrode_radius, active_size);
       }
-    sheet->grow_to_clamp(std::min(active_size, sheet->last_size()), growth_ratio, clamp_size);
+    sheet->grow_to_clamp(
+      std::min(active_size, sheet->last_size()), growth_ratio, clamp_size, section);
   }
 
   bool

@@ -3,8 +3,10 @@
 
 #include <deal.II/base/utilities.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/lac/vector.h>
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 namespace buckle
@@ -69,24 +71,55 @@ namespace buckle
         subdivisions[d] = Utilities::string_to_int(n[d]);
         ParameterTools::require(size[d] > 0, section, "Size", "lengths must be positive");
       }
+    // muparser reads an expression only when it is first evaluated (and
+    // deal.II then prints the parser's complaint to std::cerr): evaluate each
+    // one at the corners and the centre of the block here, quietly, so that
+    // a bad or non-finite expression is an input error before anything runs.
+    std::vector<Point<3>> probes = {size * 0.5};
+    for (unsigned int v = 0; v < 8; ++v)
+      probes.emplace_back(
+        (v & 1) * size[0], ((v >> 1) & 1) * size[1], ((v >> 2) & 1) * size[2]);
     auto parse = [&](const std::string &name, const unsigned int n_components) {
       auto f = std::make_unique<Functions::ParsedFunction<3>>(n_components);
       prm.enter_subsection(name);
+      std::ostringstream quiet;
+      std::streambuf    *cerr_buffer = std::cerr.rdbuf(quiet.rdbuf());
       try
         {
           f->parse_parameters(prm);
+          Vector<double> values(n_components);
+          for (const auto &X : probes)
+            {
+              f->vector_value(X, values);
+              for (unsigned int c = 0; c < n_components; ++c)
+                if (!std::isfinite(values[c]))
+                  {
+                    std::ostringstream where;
+                    where << "Function expression: component " << c
+                          << " is not finite at (" << X << ")";
+                    throw InputError(where.str());
+                  }
+            }
         }
       catch (const ExceptionBase &e)
         {
+          std::cerr.rdbuf(cerr_buffer);
           prm.leave_subsection();
           std::ostringstream info;
           e.print_info(info);
-          std::string text = info.str();
-          for (char &c : text)
-            if (c == '\n')
-              c = ' ';
+          std::istringstream words(info.str());
+          std::string        text, word;
+          while (words >> word)
+            text += (text.empty() ? "" : " ") + word;
           throw InputError(section + "/" + name + ": " + text);
         }
+      catch (const InputError &e)
+        {
+          std::cerr.rdbuf(cerr_buffer);
+          prm.leave_subsection();
+          throw InputError(section + "/" + name + "/" + e.what());
+        }
+      std::cerr.rdbuf(cerr_buffer);
       prm.leave_subsection();
       return f;
     };
@@ -123,6 +156,18 @@ namespace buckle
     for (unsigned int f = 0; f < 6; ++f)
       s << ' ' << face_names[f] << '=' << condition[f];
     return s.str();
+  }
+
+  double
+  BoxScene::n_coarse_cells() const
+  {
+    return double(subdivisions[0]) * subdivisions[1] * subdivisions[2];
+  }
+
+  std::string
+  BoxScene::subsection() const
+  {
+    return section;
   }
 
   void

@@ -51,6 +51,18 @@ namespace buckle
     sheet->create(tria);
   }
 
+  double
+  CircularScene::n_coarse_cells() const
+  {
+    return sheet->n_cells();
+  }
+
+  std::string
+  CircularScene::subsection() const
+  {
+    return subsection_name;
+  }
+
   std::vector<DirichletCondition>
   CircularScene::dirichlet_conditions() const
   {

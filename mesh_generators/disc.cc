@@ -81,6 +81,8 @@ namespace buckle
                             "must be positive");
     ParameterTools::require(clamp_size >= active_size, section, "Element size at clamp",
                             "must be at least the element size in the active region");
+    ParameterTools::element_count(
+      fringe_elements, section, "Elements across fringe band");
 
     const double inward  = loads.band_inward_extent();
     const double outward = loads.fringe_width - inward;
@@ -105,8 +107,11 @@ namespace buckle
     // the electrode when there is no band.
     const double first_circle =
       (s0 > 0) ? band_lo : std::max(electrode_radius - active_size, 0.5 * electrode_radius);
-    const auto arc_cells =
-      static_cast<unsigned int>(std::ceil(0.5 * M_PI * electrode_radius / active_size));
+    // The arc bounds every other count over the electrode (radius / h_a).
+    const unsigned int arc_cells = ParameterTools::element_count(
+      std::ceil(0.5 * M_PI * electrode_radius / active_size),
+      section,
+      "Element size in active region");
     sheet = std::make_unique<PolarSheet>(
       outer_radius, domain, layers, arc_cells, first_circle, active_size);
 
@@ -115,7 +120,8 @@ namespace buckle
     else
       sheet->add_sized(electrode_radius, active_size);
 
-    sheet->grow_to_clamp(std::min(active_size, sheet->last_size()), growth_ratio, clamp_size);
+    sheet->grow_to_clamp(
+      std::min(active_size, sheet->last_size()), growth_ratio, clamp_size, section);
   }
 
   std::string

@@ -1,5 +1,6 @@
 #include <buckle/electrode_loads.h>
 #include <buckle/mesh_generators/polar_sheet.h>
+#include <buckle/parameters.h>
 
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
@@ -52,7 +53,10 @@ namespace buckle
   }
 
   void
-  PolarSheet::grow_to_clamp(const double h_first, const double ratio, const double h_max)
+  PolarSheet::grow_to_clamp(const double       h_first,
+                            const double       ratio,
+                            const double       h_max,
+                            const std::string &subsection)
   {
     const double        start = ring_radii.back();
     double              h     = h_first;
@@ -63,6 +67,12 @@ namespace buckle
         h = std::min(h * ratio, h_max);
         sizes.push_back(h);
         r += h;
+        ParameterTools::require(
+          sizes.size() <= ParameterTools::max_elements_per_direction,
+          subsection,
+          "Radial growth ratio",
+          "the rings between the electrode and the clamp would number "
+          "more than 1e+06; raise the growth ratio or the element sizes");
       }
     if (sizes.size() > 1 && r - outer_radius > 0.5 * sizes.back())
       {
@@ -87,6 +97,15 @@ namespace buckle
       << n_transition << " transition rings, " << ring_radii.size() - 1 << " polar rings, "
       << layers << " layer(s) through the thickness";
     return s.str();
+  }
+
+  double
+  PolarSheet::n_cells() const
+  {
+    const double n      = n_angular / 2;
+    const double copies = domain == "quarter" ? 1 : domain == "half" ? 2 : 4;
+    const double rings  = n_transition + ring_radii.size() - 1;
+    return copies * layers * (n * n + rings * n_angular);
   }
 
   void

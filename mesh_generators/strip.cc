@@ -106,6 +106,9 @@ namespace buckle
                             "Element size at clamp",
                             "must be at least the element size across the active region");
 
+    ParameterTools::element_count(
+      fringe_elements, section, "Elements across fringe band");
+
     const double s0      = loads.fringe_width;
     const double band_lo = electrode_half_width - loads.band_inward_extent();
     const double band_hi = band_lo + s0;
@@ -123,7 +126,9 @@ namespace buckle
 
     // y: uniform, an even number of cells so that y = H0/2 is a face.
     y_cells =
-      2 * std::max(1u, static_cast<unsigned int>(std::ceil(0.5 * height / size_along - 1e-9)));
+      2 * ParameterTools::element_count(std::ceil(0.5 * height / size_along - 1e-9),
+                                        section,
+                                        "Element size along electrode");
 
     // x: the electrode up to the band, the band split at the edge, then
     // geometric growth to the clamp.
@@ -131,8 +136,9 @@ namespace buckle
     if (s0 > 0)
       {
         add_uniform(band_lo,
-                    std::max(1u,
-                             static_cast<unsigned int>(std::ceil(band_lo / size_across - 1e-9))));
+                    ParameterTools::element_count(std::ceil(band_lo / size_across - 1e-9),
+                                                  section,
+                                                  "Element size across active region"));
         band_elements = 0;
         for (const double stop : {electrode_half_width, band_hi})
           if (stop > x_coordinates.back() + 1e-12 * half_width)
@@ -147,9 +153,10 @@ namespace buckle
       }
     else
       add_uniform(electrode_half_width,
-                  std::max(1u,
-                           static_cast<unsigned int>(
-                             std::ceil(electrode_half_width / size_across - 1e-9))));
+                  ParameterTools::element_count(
+                    std::ceil(electrode_half_width / size_across - 1e-9),
+                    section,
+                    "Element size across active region"));
     const double last = x_coordinates.back() - x_coordinates[x_coordinates.size() - 2];
     grow_to_clamp(std::min(size_across, last), growth_ratio, clamp_size);
   }
@@ -174,6 +181,12 @@ namespace buckle
         h = std::min(h * ratio, h_max);
         sizes.push_back(h);
         x += h;
+        ParameterTools::require(
+          sizes.size() <= ParameterTools::max_elements_per_direction,
+          section,
+          "Growth ratio",
+          "the cells between the fringe band and the clamp would number "
+          "more than 1e+06; raise the growth ratio or the element sizes");
       }
     if (sizes.size() > 1 && x - half_width > 0.5 * sizes.back())
       {
@@ -207,6 +220,18 @@ namespace buckle
     if (loads.fringe_width > 0)
       s << ", " << band_elements << " across the fringe band";
     return s.str();
+  }
+
+  double
+  StripScene::n_coarse_cells() const
+  {
+    return double(x_coordinates.size() - 1) * y_cells * layers;
+  }
+
+  std::string
+  StripScene::subsection() const
+  {
+    return section;
   }
 
   void

@@ -126,6 +126,22 @@ namespace buckle
     ParameterTools::require(initial_shift > 0, "Deflation", "Initial shift", "must be positive");
     ParameterTools::require(shift_ratio > 0 && shift_ratio < 1, "Deflation", "Shift ratio",
                             "must lie strictly between 0 and 1");
+    // alpha falls from 'Initial shift' by 'Shift ratio' and stops below
+    // 'Minimum shift': a minimum of 0 never stops it, one above the initial
+    // shift never starts it.
+    ParameterTools::require(minimum_shift > 0,
+                            "Deflation",
+                            "Minimum shift",
+                            "must be positive (the sweep would never end)");
+    ParameterTools::require(
+      minimum_shift <= initial_shift,
+      "Deflation",
+      "Minimum shift",
+      "must not exceed 'Initial shift' (the sweep would not start)");
+    ParameterTools::require(minimum_step > 0,
+                            "Deflation",
+                            "Minimum step length",
+                            "must be positive (the step halving would never end)");
   }
 
   DeflationSweep::DeflationSweep(const Parameters &        parameters,

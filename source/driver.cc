@@ -74,8 +74,30 @@ namespace buckle
     deflate_images     = prm.get_bool("Deflate images");
     search_on_coarse_mesh = prm.get_bool("Search on coarse mesh");
     prm.leave_subsection();
+    if (continuation_parameters.enabled)
+      {
+        const bool   in_kappa = continuation_parameters.parameter == "kappa";
+        const double value0   = in_kappa ? loads.kappa : loads.rho_g;
+        ParameterTools::require(!in_kappa || (loads.tau_n > 0 && loads.fringe_width > 0),
+                                "Continuation",
+                                "Parameter",
+                                "kappa can only be stepped with a normal traction and a "
+                                "fringe width (Loads: tau_n > 0, s0 > 0)");
+        std::ostringstream range;
+        range << "the starting value " << continuation_parameters.parameter << " = "
+              << value0 << " (subsection 'Loads') lies outside [Minimum, Maximum] = ["
+              << continuation_parameters.minimum << ", "
+              << continuation_parameters.maximum << "]";
+        ParameterTools::require(value0 >= continuation_parameters.minimum &&
+                                  value0 <= continuation_parameters.maximum,
+                                "Continuation",
+                                value0 < continuation_parameters.minimum ? "Minimum"
+                                                                         : "Maximum",
+                                range.str());
+      }
     scene = Scene::create(run_parameters.scene, prm, loads);
     scene->check_resolution(discretisation.global_refinements);
+    discretisation.check_size(scene->n_coarse_cells(), scene->subsection(), comm);
   }
 
   namespace

@@ -69,6 +69,10 @@ namespace buckle
                             "Load stepping",
                             "Minimum growth factor",
                             "must be below the initial growth factor");
+    ParameterTools::require(initial_growth <= maximum_growth,
+                            "Load stepping",
+                            "Maximum growth factor",
+                            "must be at least the initial growth factor");
   }
 
   LoadPath::LoadPath(const Parameters &parameters,

@@ -1,4 +1,5 @@
 #include <buckle/newton_solver.h>
+#include <buckle/parameters.h>
 
 #include <deal.II/base/timer.h>
 
@@ -55,6 +56,10 @@ namespace buckle
     sufficient_decrease = prm.get_double("Sufficient decrease");
     step_tolerance      = prm.get_double("Step tolerance");
     prm.leave_subsection();
+    ParameterTools::require(min_step_length > 0,
+                            "Newton",
+                            "Minimum step length",
+                            "must be positive (the line search would never give up)");
   }
 
   NewtonSolver::NewtonSolver(const Parameters &parameters, const ConditionalOStream &log)

@@ -1,11 +1,14 @@
 #include <buckle/parameters.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <limits>
 #include <sstream>
 #include <vector>
-#include <cstdlib>
 
 namespace buckle
 {
@@ -36,6 +39,12 @@ namespace buckle
                             "",
                             "Output directory",
                             "must not be empty");
+    std::error_code error;
+    ParameterTools::require(!std::filesystem::exists(output_directory, error) ||
+                              std::filesystem::is_directory(output_directory, error),
+                            "",
+                            "Output directory",
+                            "'" + output_directory + "' exists and is not a directory");
   }
 
   namespace ParameterTools
@@ -79,6 +88,20 @@ namespace buckle
       if (!condition)
         throw InputError((subsection.empty() ? "" : subsection + "/") + entry + ": " +
                          why);
+    }
+
+    unsigned int
+    element_count(const double n, const std::string &subsection, const std::string &entry)
+    {
+      std::ostringstream why;
+      why << "would put " << std::setprecision(3) << n
+          << " coarse elements along one direction, more than "
+          << max_elements_per_direction << " (too fine for the geometry)";
+      require(std::isfinite(n) && n <= max_elements_per_direction,
+              subsection,
+              entry,
+              why.str());
+      return std::max(1u, static_cast<unsigned int>(n));
     }
 
     namespace
@@ -148,6 +171,18 @@ namespace buckle
       std::ifstream in(filename);
       if (!in)
         throw InputError("cannot read parameter file '" + filename + "'");
+      {
+        bool          sets_something = false;
+        std::ifstream scan(filename);
+        for (std::string line; !sets_something && std::getline(scan, line);)
+          {
+            const auto first = line.find_first_not_of(" \t\r");
+            sets_something   = first != std::string::npos && line[first] != '#';
+          }
+        if (!sets_something)
+          throw InputError("parameter file '" + filename +
+                           "' sets no entry (it is empty or holds only comments)");
+      }
       try
         {
           prm.parse_input(in, filename, "", false);
@@ -165,6 +200,15 @@ namespace buckle
               const std::string  path = subsection_at_line(filename, line);
               if (!path.empty())
                 message += " (in subsection '" + path + "')";
+            }
+          else if (message.find("unequal numbers of 'subsection' and 'end'") !=
+                   std::string::npos)
+            {
+              // deal.II does not say which subsection is open at the end.
+              const std::string path =
+                subsection_at_line(filename, std::numeric_limits<unsigned int>::max());
+              if (!path.empty())
+                message += " (subsection '" + path + "' has no 'end')";
             }
           throw InputError(message);
         }

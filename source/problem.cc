@@ -1,3 +1,4 @@
+#include <buckle/parameters.h>
 #include <buckle/problem.h>
 #include <buckle/scene.h>
 
@@ -9,6 +10,13 @@
 #include <deal.II/lac/block_sparsity_pattern.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
 
 namespace buckle
 {
@@ -46,6 +54,61 @@ namespace buckle
     global_refinements = prm.get_integer("Global refinements");
     nested_iteration   = prm.get_bool("Nested iteration");
     prm.leave_subsection();
+  }
+
+  void
+  Problem::Parameters::check_size(const double       coarse_cells,
+                                  const std::string &scene_subsection,
+                                  MPI_Comm           comm) const
+  {
+    const double k     = degree;
+    const double cells = coarse_cells * std::pow(8.0, global_refinements);
+    const double dofs  = cells * (3 * k * k * k + (k - 1) * (k - 1) * (k - 1));
+    const double bytes = dofs * bytes_per_dof;
+
+    MPI_Comm node;
+    MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+    const double ranks_on_node = Utilities::MPI::n_mpi_processes(node);
+    MPI_Comm_free(&node);
+    const double node_memory =
+      double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    const double job_memory = Utilities::MPI::sum(node_memory / ranks_on_node, comm);
+    // Trilinos (Epetra) counts global indices in int unless deal.II has 64-bit indices.
+    const double max_dofs =
+      sizeof(types::global_dof_index) < 8
+        ? double(std::numeric_limits<int>::max())
+        : double(std::numeric_limits<types::global_dof_index>::max());
+
+    if (dofs <= max_dofs && bytes <= job_memory)
+      return;
+    auto count = [](const double x) {
+      std::ostringstream s;
+      if (x < 1e7)
+        s << std::fixed << std::setprecision(0) << x;
+      else
+        s << std::setprecision(3) << x;
+      return s.str();
+    };
+    std::ostringstream what;
+    if (global_refinements > 0)
+      what << "Discretisation/Global refinements: " << global_refinements
+           << " refinements of the " << count(coarse_cells) << " coarse cells make "
+           << count(cells) << " cells";
+    else
+      what << scene_subsection << ": the element sizes make a coarse mesh of "
+           << count(cells) << " cells";
+    what << " and at least " << count(dofs) << " DoFs";
+    if (dofs > max_dofs)
+      what << ", more than the " << count(max_dofs) << " that 32-bit DoF indices count";
+    else
+      {
+        const double GiB = 1024. * 1024. * 1024.;
+        what << std::setprecision(3) << ", which need at least " << bytes / GiB
+             << " GiB (" << bytes_per_dof / 1000 << " kB per DoF); the job has "
+             << job_memory / GiB << " GiB on " << Utilities::MPI::n_mpi_processes(comm)
+             << " rank(s)";
+      }
+    throw InputError(what.str());
   }
 
   Problem::Problem(MPI_Comm comm, const Scene &scene, const unsigned int degree)

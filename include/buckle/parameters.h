@@ -67,9 +67,28 @@ namespace buckle
             const std::string &why);
 
     /**
+     * The most coarse elements a scene may plan along one direction (across
+     * a radius, along an arc, along x or y). A guard against element sizes
+     * far below the geometry, whose plan alone would exhaust memory; the
+     * whole mesh is then checked by Problem::Parameters::check_size().
+     */
+    constexpr double max_elements_per_direction = 1e6;
+
+    /**
+     * @p n (a whole number, at least 1 is returned) as a number of coarse
+     * elements along one direction, or InputError "subsection/entry: ..." if it
+     * exceeds max_elements_per_direction (the entry's element size is too
+     * small, or its element count too large).
+     */
+    unsigned int
+    element_count(double n, const std::string &subsection, const std::string &entry);
+
+    /**
      * Read a parameter file into @p prm; any parse error (unknown entry, wrong
-     * type, unreadable file) becomes an InputError with one line naming the
-     * file, line and entry.
+     * type, unreadable file, a subsection without 'end') becomes an InputError
+     * with one line naming the file, line and entry or subsection. A file that
+     * sets nothing (empty, or only comments) is an error too: it would run
+     * the defaults, the paper's full-size disc, by accident.
      */
     void
     parse_input_file(dealii::ParameterHandler &prm, const std::string &filename);

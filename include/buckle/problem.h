@@ -12,6 +12,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace buckle
@@ -41,6 +42,31 @@ namespace buckle
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+
+      /**
+       * Throw InputError, before anything is allocated, if the final mesh
+       * (@p coarse_cells, from the scene's plan, refined global_refinements
+       * times) cannot be run: more DoFs than 32-bit indices count, or more
+       * memory than the job has. Both estimates are lower bounds, so only
+       * hopeless runs are rejected: DoFs >= cells (3 k^3 + (k-1)^3) (the
+       * Taylor-Hood nodes per cell of a large hexahedral mesh), and
+       * bytes_per_dof per DoF, against the physical memory of the nodes the
+       * ranks run on (each rank counts its node's memory over the ranks
+       * there). The message names 'Global refinements', or the scene's
+       * @p scene_subsection if the coarse mesh alone is too large.
+       */
+      void
+      check_size(double             coarse_cells,
+                 const std::string &scene_subsection,
+                 MPI_Comm           comm) const;
+
+      /**
+       * The memory a DoF needs at least: the Trilinos Jacobian alone (about
+       * 210 nonzeros per row of a Q2-Q1 hexahedral mesh at 8 bytes of value
+       * and 4 of column index, plus its sparsity graph). Measured runs need
+       * 10-18 kB per DoF (README, prm/disc.prm).
+       */
+      static constexpr double bytes_per_dof = 3000;
     };
 
     Problem(MPI_Comm comm, const Scene &scene, unsigned int degree);

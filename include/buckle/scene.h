@@ -56,6 +56,18 @@ namespace buckle
     virtual void
     create_coarse_mesh(dealii::Triangulation<3> &tria) const = 0;
 
+    /**
+     * The number of cells create_coarse_mesh() will make, from the plan alone
+     * (nothing is allocated), so that a mesh too large for memory is rejected
+     * before it is built.
+     */
+    virtual double
+    n_coarse_cells() const = 0;
+
+    /** The prm subsection with the scene's geometry and mesh entries. */
+    virtual std::string
+    subsection() const = 0;
+
     virtual std::vector<DirichletCondition>
     dirichlet_conditions() const = 0;
 

@@ -29,6 +29,10 @@ namespace buckle
     description() const override;
     void
     create_coarse_mesh(dealii::Triangulation<3> &tria) const override;
+    double
+    n_coarse_cells() const override;
+    std::string
+    subsection() const override;
     std::vector<DirichletCondition>
     dirichlet_conditions() const override;
     bool

@@ -53,10 +53,15 @@ namespace buckle
 
     /**
      * Add rings to the clamp, growing from @p h_first by @p ratio up to
-     * @p h_max, scaled so that the last ring is the clamp.
+     * @p h_max, scaled so that the last ring is the clamp. InputError naming
+     * @p subsection's 'Radial growth ratio' if that takes more than
+     * ParameterTools::max_elements_per_direction rings.
      */
     void
-    grow_to_clamp(double h_first, double ratio, double h_max);
+    grow_to_clamp(double             h_first,
+                  double             ratio,
+                  double             h_max,
+                  const std::string &subsection);
 
     /** Radial size of the last ring added. */
     double
@@ -73,6 +78,10 @@ namespace buckle
 
     std::string
     description() const;
+
+    /** The number of cells create() makes. */
+    double
+    n_cells() const;
 
   private:
     double              outer_radius;

@@ -43,6 +43,10 @@ namespace buckle
     description() const override;
     void
     create_coarse_mesh(dealii::Triangulation<3> &tria) const override;
+    double
+    n_coarse_cells() const override;
+    std::string
+    subsection() const override;
     std::vector<DirichletCondition>
     dirichlet_conditions() const override;
     bool
@@ -91,7 +95,9 @@ namespace buckle
 
     /**
      * Extend the x plan to the clamp, growing from @p h_first by @p ratio up
-     * to @p h_max, scaled so that the last face is the clamp.
+     * to @p h_max, scaled so that the last face is the clamp; InputError
+     * naming 'Growth ratio' if that takes more than
+     * ParameterTools::max_elements_per_direction cells.
      */
     void
     grow_to_clamp(double h_first, double ratio, double h_max);
