@@ -16,19 +16,8 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream &out = buckle_test::output();
-  const auto    run = buckle_test::run(R"(
-set Scene = annulus
-set Output directory = out
-subsection Loads
-  set Gravity           = 0
-  set Normal traction   = 0.4
-  set Fringing strength = 0.6
-  set Fringe width      = 4
-end
+  const auto    run = buckle_test::run(buckle_test::buckling_annulus(R"(
 subsection Annulus
-  set Diameter                      = 120
-  set Electrode outer radius        = 40
-  set Electrode width               = 20
   set Element size in active region = 6
   set Element size inside           = 12
   set Element size at clamp         = 15
@@ -36,16 +25,10 @@ end
 subsection Discretisation
   set Global refinements = 1
 end
-subsection Output
-  set Write VTU = false
-end
 subsection Deflation
-  set Enabled               = true
-  set Maximum iterations    = 40
-  set Minimum shift         = 0.9
   set Search on coarse mesh = true
 end
-)");
+)"));
 
   auto ranked = run.solutions;
   std::sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) {

@@ -77,4 +77,41 @@ subsection Output
 end
 )" + extra;
   }
+  /**
+   * A small annulus without gravity whose flat first solution is unstable,
+   * with a short deflation sweep (alpha = 1 only).
+   */
+  inline std::string
+  buckling_annulus(const std::string &extra = "")
+  {
+    return R"(
+set Scene = annulus
+set Output directory = out
+subsection Loads
+  set Gravity           = 0
+  set Normal traction   = 0.4
+  set Fringing strength = 0.6
+  set Fringe width      = 4
+end
+subsection Annulus
+  set Diameter                      = 120
+  set Electrode outer radius        = 40
+  set Electrode width               = 20
+  set Element size in active region = 4
+  set Element size inside           = 8
+  set Element size at clamp         = 10
+end
+subsection Discretisation
+  set Global refinements = 0
+end
+subsection Output
+  set Write VTU = false
+end
+subsection Deflation
+  set Enabled            = true
+  set Maximum iterations = 40
+  set Minimum shift      = 0.9
+end
+)" + extra;
+  }
 } // namespace buckle_test
