@@ -24,6 +24,7 @@ set(BUCKLE_SOURCES
   source/load_path.cc
   source/deflation_norm.cc
   source/deflation_sweep.cc
+  source/sweep_checkpoint.cc
   source/parameter_continuation.cc
   source/solution_measures.cc
   source/solution_set.cc

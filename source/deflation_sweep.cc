@@ -299,7 +299,10 @@ namespace buckle
       {
         if (soft.base_id != int(base_id))
           {
-            compute_soft_modes(system, problem, deflation, x, seed, soft);
+            // Seeded by the base, not by the restart: the modes do not depend
+            // on which restart first needs them (a resumed sweep recomputes
+            // them for its current base).
+            compute_soft_modes(system, problem, deflation, x, 1 + base_id, soft);
             soft.base_id = base_id;
           }
         // A pseudo-random combination of the soft modes.
@@ -398,7 +401,8 @@ namespace buckle
                       const Problem &                 problem,
                       const BlockVector &             first,
                       const std::vector<BlockVector> &also_deflate,
-                      const Classifier &              classify) const
+                      const Classifier &              classify,
+                      SweepCheckpoint *               checkpoint) const
   {
     const DeflationNorm    norm(parameters.norm, problem);
     Deflation<BlockVector> deflation(
@@ -411,14 +415,18 @@ namespace buckle
     for (const auto &x : also_deflate)
       deflation.add_known_solution(x);
 
-    unsigned int seed = 1, n_new = 0, base_id = 0;
+    unsigned int seed = 1, n_new = 0, base_id = 0, shift_index = 0;
     BlockVector  base = first;
     SoftModes    soft;
     Timer        timer;
     comm = problem.comm;
     sweep_timer.restart();
+    // The solves the checkpoint journaled before this run (it grows as it runs).
+    const std::vector<SweepCheckpoint::Entry> journal =
+      checkpoint ? checkpoint->journal() : std::vector<SweepCheckpoint::Entry>();
+    unsigned int replayed = 0;
     for (double alpha = parameters.initial_shift; alpha >= parameters.minimum_shift;
-         alpha *= parameters.shift_ratio)
+         alpha *= parameters.shift_ratio, ++shift_index)
       {
         deflation.set_shift(alpha);
         while (true)
@@ -430,15 +438,49 @@ namespace buckle
                 return;
               }
             timer.restart();
-            BlockVector x = perturbed(system, problem, deflation, base, base_id, seed++, soft);
+            BlockVector x;
             Found       found{alpha, 0, 0};
-            bool        capped    = false;
-            const bool  converged = solve(system, deflation, x, found, capped);
+            bool        capped = false, converged = false;
+            const bool  from_journal = replayed < journal.size();
+            if (from_journal)
+              {
+                // A solve the stopped run finished: take its outcome.
+                const SweepCheckpoint::Entry &e = journal[replayed];
+                AssertThrow(e.shift_index == shift_index && e.seed == seed,
+                            ExcMessage("the checkpoint journal does not follow this sweep "
+                                       "(solve " + std::to_string(replayed) + ")"));
+                ++seed;
+                found.iterations = e.iterations;
+                found.residual   = e.residual;
+                converged        = e.outcome == SweepCheckpoint::Outcome::converged;
+                capped           = e.outcome == SweepCheckpoint::Outcome::capped;
+                if (converged)
+                  x = checkpoint->state(replayed, problem);
+                ++replayed;
+              }
+            else
+              {
+                x = perturbed(system, problem, deflation, base, base_id, seed++, soft);
+                converged = solve(system, deflation, x, found, capped);
+                if (!converged && out_of_time())
+                  continue; // cut short: not journaled, a resumed run solves it again
+                if (checkpoint)
+                  checkpoint->record({shift_index,
+                                      seed - 1,
+                                      converged ? SweepCheckpoint::Outcome::converged :
+                                      capped    ? SweepCheckpoint::Outcome::capped :
+                                                  SweepCheckpoint::Outcome::failed,
+                                      found.iterations,
+                                      found.residual},
+                                     x,
+                                     problem);
+              }
             log << "  deflation: alpha " << std::setprecision(4) << alpha << ", "
                 << found.iterations << " iterations, |F| " << std::scientific
                 << std::setprecision(3) << found.residual << std::defaultfloat << ", "
                 << std::setprecision(3) << timer.wall_time() << " s: "
                 << (converged ? "converged" : capped ? "residual cap, reset" : "failed")
+                << (from_journal ? " [replayed from the checkpoint]" : "")
                 << " (" << n_new + 1 << " solution(s) kept before this solve)" << std::endl;
             if (!converged)
               {

@@ -46,6 +46,19 @@ namespace buckle
                       "finish every new solution found there on the final mesh (refine, "
                       "Newton) before it is compared, recorded and written: each deflated "
                       "iteration then costs a coarse solve. False: search on the final mesh.");
+    prm.declare_entry("Resume",
+                      "false",
+                      Patterns::Bool(),
+                      "Continue a stopped sweep: the sweep journals every deflated solve "
+                      "and saves every state it converges to in 'Output directory'/"
+                      "checkpoint as it goes; with true (or the command-line option "
+                      "--resume), a run with the same parameters ('Time limit' and this "
+                      "entry may differ) replays that journal without solving and goes on "
+                      "where it stopped, ending with the same solutions as an "
+                      "uninterrupted run on the same number of ranks. The load path and "
+                      "the finishing of each solution on the final mesh are computed "
+                      "again; a continuation is run again in full. False, or a checkpoint "
+                      "of other parameters: a new sweep (the old checkpoint is removed).");
     prm.declare_entry("Deflate images",
                       "true",
                       Patterns::Bool(),
@@ -73,6 +86,7 @@ namespace buckle
     distinct_tolerance = prm.get_double("Distinct tolerance");
     deflate_images     = prm.get_bool("Deflate images");
     search_on_coarse_mesh = prm.get_bool("Search on coarse mesh");
+    resume                = prm.get_bool("Resume");
     prm.leave_subsection();
     if (continuation_parameters.enabled)
       {
@@ -426,6 +440,11 @@ namespace buckle
             pcout << "Deflation sweep (alpha from " << deflation_parameters.initial_shift
                   << " by " << deflation_parameters.shift_ratio << " down to "
                   << deflation_parameters.minimum_shift << "):" << std::endl;
+            SweepCheckpoint checkpoint(run_parameters.output_directory + "/checkpoint",
+                                       prm,
+                                       resume,
+                                       comm,
+                                       pcout.get_stream());
             const DeflationSweep sweep(deflation_parameters,
                                        newton_parameters.absolute_tolerance,
                                        newton_parameters.relative_tolerance,
@@ -451,7 +470,8 @@ namespace buckle
                           also_deflate = new_images;
                         return records.size() > before ? DeflationSweep::Verdict::new_solution :
                                                          DeflationSweep::Verdict::known;
-                      });
+                      },
+                      &checkpoint);
           }
         if (continuation_parameters.enabled)
           {

@@ -10,6 +10,7 @@ namespace
   usage()
   {
     std::cout << "usage: buckle [FILE.prm]        run (default prm/disc.prm)\n"
+                 "       buckle --resume FILE.prm   continue a stopped deflation sweep (Deflation/Resume)\n"
                  "       buckle --print-parameters  every entry with documentation and default\n"
                  "       mpirun -np N buckle FILE.prm\n";
   }
@@ -24,12 +25,14 @@ main(int argc, char **argv)
   const bool     root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
 
   std::string file = "prm/disc.prm";
-  bool        print = false;
+  bool        print = false, resume = false;
   for (int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
       if (a == "--print-parameters")
         print = true;
+      else if (a == "--resume")
+        resume = true;
       else if (a == "-h" || a == "--help")
         {
           if (root)
@@ -58,6 +61,12 @@ main(int argc, char **argv)
   try
     {
       ParameterTools::parse_input_file(prm, file);
+      if (resume)
+        {
+          prm.enter_subsection("Deflation");
+          prm.set("Resume", true);
+          prm.leave_subsection();
+        }
       Driver driver(comm, prm, std::cout);
       driver.run();
     }

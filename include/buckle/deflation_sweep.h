@@ -4,6 +4,7 @@
 #include <buckle/deflation_norm.h>
 #include <buckle/nonlinear_system.h>
 #include <buckle/problem.h>
+#include <buckle/sweep_checkpoint.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
@@ -83,14 +84,18 @@ namespace buckle
     /**
      * Sweep from @p first (a converged solution at full load), deflating
      * @p first and @p also_deflate from the start. @p classify is called with
-     * every converged state.
+     * every converged state. With a @p checkpoint, first replays its journal
+     * (the outcomes and states of a stopped run's solves, without solving),
+     * then journals every solve that ends (not one cut short by the time
+     * limit).
      */
     void
     run(NonlinearSystem &               system,
         const Problem &                 problem,
         const BlockVector &             first,
         const std::vector<BlockVector> &also_deflate,
-        const Classifier &              classify) const;
+        const Classifier &              classify,
+        SweepCheckpoint *               checkpoint = nullptr) const;
 
   private:
     /** Deflated Newton from @p x; returns true if |F| converged. */

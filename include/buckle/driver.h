@@ -71,6 +71,7 @@ namespace buckle
     double                       distinct_tolerance = 1e-3;
     bool                         deflate_images     = true;
     bool                         search_on_coarse_mesh = true;
+    bool                         resume                = false;
     std::unique_ptr<Scene>       scene;
   };
 } // namespace buckle
