@@ -17,6 +17,28 @@ namespace buckle
 
   namespace
   {
+    /**
+     * Write a file through @p write into a temporary name beside @p path,
+     * then rename it: a run stopped while writing never leaves a half-written
+     * file, only a stale '.tmp'.
+     */
+    template <typename Write>
+    void
+    write_renamed(const std::string &path, const Write &write)
+    {
+      const std::string tmp = path + ".tmp";
+      {
+        std::ofstream out(tmp);
+        write(out);
+        out.flush();
+        AssertThrow(out, ExcMessage("cannot write " + tmp));
+      }
+      std::filesystem::rename(tmp, path);
+    }
+  } // namespace
+
+  namespace
+  {
     /** det(I + Grad u) at every output point. */
     class JacobianDeterminant : public DataPostprocessorScalar<3>
     {
@@ -73,15 +95,7 @@ namespace buckle
   {
     if (Utilities::MPI::this_mpi_process(comm) != 0)
       return;
-    const std::string path = dir + "/" + filename;
-    const std::string tmp  = path + ".tmp";
-    {
-      std::ofstream out(tmp);
-      out << content;
-      out.flush();
-      AssertThrow(out, ExcMessage("cannot write " + tmp));
-    }
-    std::filesystem::rename(tmp, path);
+    write_renamed(dir + "/" + filename, [&](std::ostream &out) { out << content; });
   }
 
   void
@@ -141,9 +155,31 @@ namespace buckle
     data_out.add_data_vector(rank, "rank", DataOut<3>::type_cell_data);
     data_out.build_patches(problem.mapping, problem.fe.degree);
 
-    const std::string pvtu = data_out.write_vtu_with_pvtu_record(dir + "/", name, number, comm, 4, 0);
+    // One piece a rank and a PVTU record, named as DataOut's
+    // write_vtu_with_pvtu_record names them, each written under a temporary
+    // name and renamed, so that a run stopped while writing never leaves a
+    // half-written file; the record is renamed after every piece.
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    const unsigned int this_rank = Utilities::MPI::this_mpi_process(comm);
+    const std::string  base    = name + "_" + Utilities::int_to_string(number, 4);
+    auto piece_name = [&](const unsigned int r) {
+      return base + "." +
+             Utilities::int_to_string(r, Utilities::needed_digits(std::max(0, int(n_ranks) - 1))) +
+             ".vtu";
+    };
+    write_renamed(dir + "/" + piece_name(this_rank), [&](std::ostream &out) { data_out.write_vtu(out); });
+    MPI_Barrier(comm);
+    const std::string pvtu = base + ".pvtu";
+    if (this_rank == 0)
+      {
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < n_ranks; ++r)
+          pieces.push_back(piece_name(r));
+        write_renamed(dir + "/" + pvtu,
+                      [&](std::ostream &out) { data_out.write_pvtu_record(out, pieces); });
+      }
     pvd_records.emplace_back(pvd_records.size(), pvtu);
-    if (Utilities::MPI::this_mpi_process(comm) == 0)
+    if (this_rank == 0)
       {
         std::ostringstream s;
         DataOutBase::write_pvd_record(s, pvd_records);
