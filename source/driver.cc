@@ -59,6 +59,17 @@ namespace buckle
                       "the finishing of each solution on the final mesh are computed "
                       "again; a continuation is run again in full. False, or a checkpoint "
                       "of other parameters: a new sweep (the old checkpoint is removed).");
+    prm.declare_entry("Search at fringing strength",
+                      "",
+                      Patterns::Anything(),
+                      "Empty: the sweep runs at the loads of subsection 'Loads'. A value "
+                      "kappa_s: the first solution is followed (in steps of 'Continuation/"
+                      "Step') to fringing strength kappa_s, the sweep runs there, and every "
+                      "new solution it finds is followed back to the given kappa before it "
+                      "is compared, recorded and written. For branches that are hard to reach "
+                      "at the given kappa: the paper's ripples of the annulus flatten as "
+                      "kappa grows, and at kappa = 0 the axisymmetric state is unstable. "
+                      "Needs a normal traction and a fringe width.");
     prm.declare_entry("Deflate images",
                       "true",
                       Patterns::Bool(),
@@ -87,6 +98,18 @@ namespace buckle
     deflate_images     = prm.get_bool("Deflate images");
     search_on_coarse_mesh = prm.get_bool("Search on coarse mesh");
     resume                = prm.get_bool("Resume");
+    if (ParameterTools::is_given(prm, "Search at fringing strength"))
+      {
+        search_kappa = ParameterTools::get_finite_double(prm, "Search at fringing strength",
+                                                         "Deflation");
+        ParameterTools::require(search_kappa >= 0, "Deflation", "Search at fringing strength",
+                                "must not be negative");
+        ParameterTools::require(loads.tau_n > 0 && loads.fringe_width > 0,
+                                "Deflation",
+                                "Search at fringing strength",
+                                "kappa can only be changed with a normal traction and a "
+                                "fringe width (Loads: tau_n > 0, s0 > 0)");
+      }
     prm.leave_subsection();
     if (continuation_parameters.enabled)
       {
@@ -435,8 +458,63 @@ namespace buckle
           return images;
         };
 
+        // Change kappa (or the gravity) on the search mesh; the given value
+        // restores exactly the loads of subsection 'Loads'.
+        const ElectrodeLoads given_loads = loads;
+        auto set_load_parameter = [&](const bool kappa, const double value) {
+          loads = given_loads;
+          if (kappa && value != given_loads.kappa)
+            loads.set_fringing_strength(value);
+          else if (!kappa && value != given_loads.rho_g)
+            loads.rho_g = value;
+          search_system->update_external_force();
+        };
+        const DeflationNorm search_norm(deflation_parameters.norm, *search_problem);
+        auto distance = [&search_norm](const BlockVector &a, const BlockVector &b) {
+          BlockVector d = a;
+          d -= b;
+          return std::sqrt(search_norm.inner(d, d));
+        };
+        const ConditionalOStream silent(std::cout, false);
+        const NewtonSolver       quiet(newton_parameters, silent);
+
         if (deflation_parameters.enabled)
           {
+            // Optionally the sweep runs at another kappa, its solutions
+            // followed back to the given one.
+            const bool elsewhere = search_kappa >= 0 && search_kappa != given_loads.kappa;
+            ParameterContinuation::Callbacks kappa_steps;
+            kappa_steps.set_parameter = [&](const double k) { set_load_parameter(true, k); };
+            kappa_steps.distance      = distance;
+            ParameterContinuation::Parameters kappa_parameters = continuation_parameters;
+            kappa_parameters.parameter = "kappa";
+            const ParameterContinuation kappa_path(kappa_parameters, quiet, pcout);
+            BlockVector                 sweep_first  = search_first;
+            std::vector<BlockVector>    sweep_images = first_images;
+            std::unique_ptr<SolutionSet> elsewhere_set;
+            unsigned int                 n_elsewhere = 1;
+            if (elsewhere)
+              {
+                pcout << "Following solution 0 from kappa " << given_loads.kappa
+                      << " to kappa " << search_kappa << " for the sweep:" << std::endl;
+                unsigned int iterations = 0;
+                if (!kappa_path.follow(*search_system,
+                                       sweep_first,
+                                       given_loads.kappa,
+                                       search_kappa,
+                                       kappa_steps,
+                                       iterations))
+                  {
+                    set_load_parameter(true, given_loads.kappa);
+                    throw ConvergenceFailure("could not follow the first solution to kappa " +
+                                             std::to_string(search_kappa) +
+                                             " (Deflation/Search at fringing strength)");
+                  }
+                TimerOutput::Scope scope(timer, "symmetry images");
+                elsewhere_set =
+                  std::make_unique<SolutionSet>(*search_problem, *scene, distinct_tolerance);
+                sweep_images = elsewhere_set->add(sweep_first, 0);
+              }
             pcout << "Deflation sweep (alpha from " << deflation_parameters.initial_shift
                   << " by " << deflation_parameters.shift_ratio << " down to "
                   << deflation_parameters.minimum_shift << "):" << std::endl;
@@ -449,10 +527,12 @@ namespace buckle
                                        newton_parameters.absolute_tolerance,
                                        newton_parameters.relative_tolerance,
                                        pcout);
+            if (elsewhere)
+              pcout << "  at kappa " << search_kappa << std::endl;
             sweep.run(*search_system,
                       *search_problem,
-                      search_first,
-                      deflate_images ? first_images : std::vector<BlockVector>(),
+                      sweep_first,
+                      deflate_images ? sweep_images : std::vector<BlockVector>(),
                       [&](const BlockVector &              x,
                           const DeflationSweep::Found &    found,
                           std::vector<BlockVector> &       also_deflate) {
@@ -461,6 +541,51 @@ namespace buckle
                         r.residual          = found.residual;
                         r.found_by          = "deflation";
                         r.shift             = found.shift;
+                        if (elsewhere)
+                          {
+                            // New at kappa_s? Then follow it to the given kappa
+                            // and accept it there; it is the sweep's next base
+                            // whatever it becomes there.
+                            TimerOutput::Scope scope(timer, "symmetry images");
+                            const SolutionSet::Match m = elsewhere_set->find(x);
+                            if (m.found)
+                              {
+                                pcout << "    at kappa " << search_kappa << " "
+                                      << (m.image.empty() ? "the same as" : "equivalent to")
+                                      << " state " << m.id << " found there" << std::endl;
+                                return DeflationSweep::Verdict::known;
+                              }
+                            const unsigned int id     = n_elsewhere++;
+                            const auto         images = elsewhere_set->add(x, id);
+                            scope.stop();
+                            if (deflate_images)
+                              also_deflate = images;
+                            pcout << "    new at kappa " << search_kappa << " (state " << id
+                                  << " there), following it to kappa " << given_loads.kappa
+                                  << ":" << std::endl;
+                            BlockVector  y          = x;
+                            unsigned int iterations = 0;
+                            const bool   followed   = kappa_path.follow(*search_system,
+                                                                    y,
+                                                                    search_kappa,
+                                                                    given_loads.kappa,
+                                                                    kappa_steps,
+                                                                    iterations);
+                            set_load_parameter(true, given_loads.kappa);
+                            if (followed)
+                              {
+                                r.newton_iterations += iterations;
+                                r.residual =
+                                  search_system->evaluate(y, 1.0, false).residual_norm;
+                                std::ostringstream how;
+                                how << "deflation at kappa " << search_kappa
+                                    << " + kappa continuation";
+                                r.found_by = how.str();
+                                accept(y, r);
+                              }
+                            set_load_parameter(true, search_kappa);
+                            return DeflationSweep::Verdict::new_solution;
+                          }
                         // Only a recorded solution becomes the next base; one that
                         // is new on the coarse mesh but not on the final one is
                         // still deflated (with its images).
@@ -472,31 +597,21 @@ namespace buckle
                                                          DeflationSweep::Verdict::known;
                       },
                       &checkpoint);
+            if (elsewhere)
+              set_load_parameter(true, given_loads.kappa);
           }
         if (continuation_parameters.enabled)
           {
             pcout << "Continuation in " << continuation_parameters.parameter << " (steps of "
                   << continuation_parameters.step << " within [" << continuation_parameters.minimum
                   << ", " << continuation_parameters.maximum << "]):" << std::endl;
-            const bool           in_kappa = continuation_parameters.parameter == "kappa";
-            const double         value0   = in_kappa ? loads.kappa : loads.rho_g;
-            const ElectrodeLoads saved    = loads;
-            const DeflationNorm norm(deflation_parameters.norm, *search_problem);
+            const bool   in_kappa = continuation_parameters.parameter == "kappa";
+            const double value0   = in_kappa ? given_loads.kappa : given_loads.rho_g;
             ParameterContinuation::Callbacks callbacks;
             callbacks.set_parameter = [&](const double value) {
-              if (value == value0)
-                loads = saved; // exactly the loads of the other solutions
-              else if (in_kappa)
-                loads.set_fringing_strength(value);
-              else
-                loads.rho_g = value;
-              search_system->update_external_force();
+              set_load_parameter(in_kappa, value);
             };
-            callbacks.distance = [&norm](const BlockVector &a, const BlockVector &b) {
-              BlockVector d = a;
-              d -= b;
-              return std::sqrt(norm.inner(d, d));
-            };
+            callbacks.distance = distance;
             callbacks.found = [&](const BlockVector &x, const std::string &how,
                                   const unsigned int iterations, const unsigned int start) {
               SolutionRecord r;
@@ -505,8 +620,6 @@ namespace buckle
               r.residual          = search_system->evaluate(x, 1.0, false).residual_norm;
               accept(x, r);
             };
-            const ConditionalOStream silent(std::cout, false);
-            const NewtonSolver       quiet(newton_parameters, silent);
             try
               {
                 ParameterContinuation(continuation_parameters, quiet, pcout)
@@ -514,11 +627,10 @@ namespace buckle
               }
             catch (...)
               {
-                loads = saved;
+                loads = given_loads;
                 throw;
               }
-            loads = saved;
-            search_system->update_external_force();
+            set_load_parameter(in_kappa, value0);
           }
       }
     summary.solutions = records;

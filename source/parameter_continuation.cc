@@ -1,6 +1,7 @@
 #include <buckle/parameter_continuation.h>
 #include <buckle/parameters.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -141,6 +142,45 @@ namespace buckle
           return false;
       }
     how = path.str();
+    return true;
+  }
+
+  bool
+  ParameterContinuation::follow(NonlinearSystem &system,
+                                BlockVector &    x,
+                                const double     from,
+                                const double     to,
+                                const Callbacks &callbacks,
+                                unsigned int &   iterations) const
+  {
+    const unsigned int n =
+      std::max(1u, static_cast<unsigned int>(std::ceil(std::abs(to - from) / parameters.step - 1e-9)));
+    double       previous = -1;
+    BlockVector  trial    = x;
+    iterations            = 0;
+    for (unsigned int k = 1; k <= n; ++k)
+      {
+        const double value = (k == n) ? to : from + (to - from) * k / n;
+        callbacks.set_parameter(value);
+        trial                = x;
+        const NewtonResult r = newton.solve(system, trial, 1.0);
+        iterations += r.iterations;
+        if (!r.converged)
+          {
+            log << "      " << parameters.parameter << " " << std::setprecision(4) << value
+                << ": Newton failed (" << r.reason << ")" << std::endl;
+            return false;
+          }
+        const double d       = callbacks.distance(trial, x);
+        const bool   changed = previous > 0 && d > parameters.jump_ratio * previous &&
+                             d > parameters.jump_floor;
+        log << "      " << parameters.parameter << " " << std::setprecision(4) << value << ": "
+            << r.iterations << " Newton iterations, distance to the last step "
+            << std::setprecision(3) << d << (changed ? "  <- the shape changed" : "")
+            << std::endl;
+        previous = d;
+        x        = trial;
+      }
     return true;
   }
 

@@ -72,6 +72,7 @@ namespace buckle
     bool                         deflate_images     = true;
     bool                         search_on_coarse_mesh = true;
     bool                         resume                = false;
+    double                       search_kappa          = -1; // negative: the given kappa
     std::unique_ptr<Scene>       scene;
   };
 } // namespace buckle

@@ -66,6 +66,21 @@ namespace buckle
         double                          value0,
         const Callbacks &               callbacks) const;
 
+    /**
+     * Follow the branch through @p x (a solution at @p from) to @p to in
+     * equal steps no longer than 'Step', Newton at each; logs every step with
+     * its distance to the last one and whether the shape jumped. Returns
+     * false (the reason logged) if Newton fails on the way; @p iterations
+     * counts Newton's iterations either way.
+     */
+    bool
+    follow(NonlinearSystem &system,
+           BlockVector &    x,
+           double           from,
+           double           to,
+           const Callbacks &callbacks,
+           unsigned int &   iterations) const;
+
   private:
     /**
      * Step from @p x at @p value0 in direction @p direction until the shape
