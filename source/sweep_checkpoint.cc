@@ -19,7 +19,8 @@ namespace buckle
   {
     /**
      * The parameters that decide a sweep's path: all of them except those
-     * that only say when to stop or whether to resume.
+     * that only say when to stop, whether to resume, and where the output
+     * (with the checkpoint) is.
      */
     std::string
     fingerprint(const ParameterHandler &prm)
@@ -30,7 +31,8 @@ namespace buckle
       std::ostringstream kept;
       for (std::string line; std::getline(lines, line);)
         if (line.find("set Time limit") == std::string::npos &&
-            line.find("set Resume") == std::string::npos)
+            line.find("set Resume") == std::string::npos &&
+            line.find("set Output directory") == std::string::npos)
           kept << line << '\n';
       return kept.str();
     }

@@ -47,7 +47,7 @@ namespace buckle
     /**
      * The checkpoint in @p directory for a run with the parameters @p prm.
      * With @p resume, reads a journal written with the same parameters (the
-     * 'Time limit' and 'Resume' entries may differ) and says in @p log what
+     * 'Time limit', 'Resume' and 'Output directory' entries may differ) and says in @p log what
      * it found; without, or if there is none or it does not match, clears the
      * directory for a new sweep.
      */
