@@ -158,8 +158,11 @@ namespace buckle
             AssertThrow(direct->SymbolicFactorization() == 0,
                         ExcMessage("symbolic factorisation failed"));
           }
-        AssertThrow(direct->NumericFactorization() == 0,
-                    ExcMessage("numeric factorisation failed (singular Jacobian?)"));
+        // A singular or non-finite Jacobian is a failure of the iteration
+        // (status 1), not of the program.
+        if (direct->NumericFactorization() != 0)
+          throw ConvergenceFailure("the direct solver's numeric factorisation failed "
+                                   "(singular or non-finite Jacobian?)");
         return;
       }
 
@@ -256,7 +259,8 @@ namespace buckle
         rhs.compress(VectorOperation::insert);
         direct_problem->SetLHS(&solution.trilinos_vector());
         direct_problem->SetRHS(const_cast<Epetra_FEVector *>(&rhs.trilinos_vector()));
-        AssertThrow(direct->Solve() == 0, ExcMessage("direct solve failed"));
+        if (direct->Solve() != 0)
+          throw ConvergenceFailure("the direct solve failed");
         for (const auto i : problem.owned_dofs)
           x(i) = solution[i];
         x.compress(VectorOperation::insert);

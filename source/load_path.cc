@@ -172,13 +172,15 @@ namespace buckle
           }
         else
           {
-            log << "    step failed: " << r.reason << std::endl;
+            log << "    load step " << step << " (load factor " << std::scientific
+                << std::setprecision(4) << load << std::defaultfloat
+                << ") failed: " << r.reason << std::endl;
             growth = std::sqrt(growth);
             if (growth < parameters.minimum_growth)
               {
                 std::ostringstream what;
-                what << "load path: Newton failed at load factor " << load << " (step "
-                     << step << ": " << r.reason
+                what << "load path: Newton failed at load factor " << load << " (load step "
+                     << step << ", " << r.reason
                      << ") and the growth factor fell below its minimum; the largest load "
                         "factor that converged is "
                      << last_load;

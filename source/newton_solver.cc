@@ -1,6 +1,7 @@
 #include <buckle/newton_solver.h>
 #include <buckle/parameters.h>
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/timer.h>
 
 #include <cmath>
@@ -62,6 +63,27 @@ namespace buckle
                             "must be positive (the line search would never give up)");
   }
 
+  namespace
+  {
+    std::string
+    to_string(const double x)
+    {
+      std::ostringstream s;
+      s << std::scientific << std::setprecision(3) << x;
+      return s.str();
+    }
+  } // namespace
+
+  std::string
+  NewtonSolver::inadmissible(const NonlinearSystem::Evaluation &e)
+  {
+    if (!std::isfinite(e.residual_norm))
+      return "non-finite residual";
+    if (!(e.min_J > 0))
+      return "det F = " + to_string(e.min_J) + " <= 0 at a quadrature point";
+    return "not admissible";
+  }
+
   NewtonSolver::NewtonSolver(const Parameters &parameters, const ConditionalOStream &log)
     : parameters(parameters)
     , log(log)
@@ -79,7 +101,7 @@ namespace buckle
     result.residual                     = current.residual_norm;
     if (!current.admissible)
       {
-        result.reason = "the initial state is not admissible (det F <= 0 or not finite)";
+        result.reason = "the initial guess is not admissible: " + inadmissible(current);
         return result;
       }
 
@@ -95,21 +117,54 @@ namespace buckle
           }
         if (result.iterations == parameters.max_iterations)
           {
-            result.reason = "iteration limit reached";
+            std::ostringstream why;
+            why << "iteration limit reached (" << result.iterations << " iterations, |R| "
+                << std::scientific << std::setprecision(3) << current.residual_norm
+                << " above the tolerance " << tolerance << ")";
+            result.reason = why.str();
             return result;
           }
 
         timer.restart();
-        const unsigned int linear = system.solve_for_update(dx);
+        unsigned int linear = 0;
+        try
+          {
+            linear = system.solve_for_update(dx);
+          }
+        catch (const std::exception &e)
+          {
+            // A singular or broken Jacobian: the iteration cannot go on. Of a
+            // deal.II exception keep only its message, on one line.
+            std::ostringstream message;
+            if (const auto *d = dynamic_cast<const ExceptionBase *>(&e))
+              d->print_info(message);
+            else
+              message << e.what();
+            std::istringstream words(message.str());
+            std::string        what, word;
+            while (words >> word)
+              what += (what.empty() ? "" : " ") + word;
+            result.reason = "the linear solve failed at iteration " +
+                            std::to_string(result.iterations + 1) + " (" + what + ")";
+            return result;
+          }
         result.linear_iterations += linear;
+        if (!std::isfinite(dx.l2_norm()))
+          {
+            result.reason = "the linear solve gave a non-finite update at iteration " +
+                            std::to_string(result.iterations + 1);
+            return result;
+          }
 
         double                      step = 1.0;
-        NonlinearSystem::Evaluation next;
+        NonlinearSystem::Evaluation next, full_step;
         while (true)
           {
             trial = x;
             trial.add(step, dx);
             next = system.evaluate(trial, load, true);
+            if (step == 1.0)
+              full_step = next;
             if (next.admissible &&
                 next.residual_norm <=
                   (1.0 - parameters.sufficient_decrease * step) * current.residual_norm)
@@ -117,10 +172,21 @@ namespace buckle
             step *= 0.5;
             if (step < parameters.min_step_length)
               {
+                // Diverging: even the shortest step makes |R| grow, or leaves
+                // the admissible states (det F <= 0 somewhere, or not finite).
                 std::ostringstream why;
-                why << "line search failed at iteration " << result.iterations + 1
-                    << (next.admissible ? " (residual does not decrease)" :
-                                          " (det F <= 0 or non-finite residual)");
+                why << "diverging at iteration " << result.iterations + 1
+                    << ": line search failed down to step " << 2 * step << " (";
+                if (next.admissible)
+                  why << "|R| grows from " << std::scientific << std::setprecision(3)
+                      << current.residual_norm << " to " << next.residual_norm;
+                else
+                  why << inadmissible(next);
+                why << "; the full step gave " << std::scientific << std::setprecision(3)
+                    << (full_step.admissible ?
+                          "|R| " + to_string(full_step.residual_norm) :
+                          inadmissible(full_step))
+                    << ")";
                 result.reason = why.str();
                 return result;
               }

@@ -1,10 +1,12 @@
 #include <buckle/output_writer.h>
+#include <buckle/parameters.h>
 #include <buckle/scene.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +40,26 @@ namespace buckle
           }
       }
     };
+
+    /** @p x as CSV text; a non-finite value is left empty (a missing value). */
+    std::string
+    csv(const double x)
+    {
+      if (!std::isfinite(x))
+        return std::string();
+      std::ostringstream s;
+      s << std::setprecision(12) << x;
+      return s.str();
+    }
+
+    /** Throw ConvergenceFailure on every rank if any rank holds @p bad. */
+    void
+    refuse_if(const bool bad, MPI_Comm comm, const std::string &what)
+    {
+      if (Utilities::MPI::max(bad ? 1 : 0, comm) > 0)
+        throw ConvergenceFailure("refusing to write " + what +
+                                 ": it holds non-finite values (NaN or inf)");
+    }
   } // namespace
 
   void
@@ -99,10 +121,10 @@ namespace buckle
   OutputWriter::write_load_path(const std::vector<LoadStep> &steps) const
   {
     std::ostringstream s;
-    s << "step,load_factor,converged,newton_iterations,residual\n" << std::setprecision(10);
+    s << "step,load_factor,converged,newton_iterations,residual\n";
     for (const auto &st : steps)
-      s << st.step << ',' << st.load << ',' << (st.converged ? 1 : 0) << ','
-        << st.newton_iterations << ',' << st.residual << '\n';
+      s << st.step << ',' << csv(st.load) << ',' << (st.converged ? 1 : 0) << ','
+        << st.newton_iterations << ',' << csv(st.residual) << '\n';
     write_file("load_path.csv", s.str());
   }
 
@@ -114,6 +136,10 @@ namespace buckle
   {
     if (!parameters.write_vtu)
       return;
+    bool bad = false;
+    for (const auto i : ghosted.locally_owned_elements())
+      bad = bad || !std::isfinite(ghosted(i));
+    refuse_if(bad, comm, name + " " + std::to_string(number));
     std::vector<std::string> names = {"displacement", "displacement", "displacement", "pressure"};
     std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
       3, DataComponentInterpretation::component_is_part_of_vector);
@@ -154,6 +180,10 @@ namespace buckle
   void
   OutputWriter::write_profile(const std::string &name, const std::vector<ProfilePoint> &profile) const
   {
+    bool bad = false;
+    for (const auto &p : profile)
+      bad = bad || !std::isfinite(p.coordinate) || !std::isfinite(p.deformed.norm());
+    refuse_if(bad, comm, name);
     std::ostringstream s;
     s << "reference_coordinate,x,y,z\n" << std::setprecision(12);
     for (const auto &p : profile)
@@ -169,13 +199,14 @@ namespace buckle
     s << "id,energy,strain_energy,gravity_potential,traction_potential,central_deflection,"
          "max_deflection,newton_iterations,residual,found_by,alpha,ripples,wavelength,"
          "minimum_energy\n"
-      << std::setprecision(12);
+;
     for (const auto &r : records)
-      s << r.id << ',' << r.energy.total() << ',' << r.energy.strain << ',' << r.energy.gravity
-        << ',' << r.energy.traction << ',' << r.central_deflection << ',' << r.max_deflection
-        << ',' << r.newton_iterations << ',' << r.residual << ',' << r.found_by << ','
-        << r.shift << ',' << (r.ripples < 0 ? std::string() : std::to_string(r.ripples))
-        << ',' << (r.ripples < 0 ? std::string() : std::to_string(r.wavelength)) << ','
+      s << r.id << ',' << csv(r.energy.total()) << ',' << csv(r.energy.strain) << ','
+        << csv(r.energy.gravity) << ',' << csv(r.energy.traction) << ','
+        << csv(r.central_deflection) << ',' << csv(r.max_deflection) << ','
+        << r.newton_iterations << ',' << csv(r.residual) << ',' << r.found_by << ','
+        << csv(r.shift) << ',' << (r.ripples < 0 ? std::string() : std::to_string(r.ripples))
+        << ',' << (r.ripples < 0 ? std::string() : csv(r.wavelength)) << ','
         << (r.minimum_energy ? 1 : 0) << '\n';
     write_file("solutions.csv", s.str());
   }

@@ -23,8 +23,9 @@ namespace buckle
    * Damped Newton's method with a backtracking line search on the residual
    * norm. Converged when |R| <= max(absolute tolerance, relative tolerance x
    * |external force|), or when an accepted displacement update is below the
-   * step tolerance times |u| (stagnation at round-off). A trial state with det F <= 0 somewhere, or with a
-   * non-finite residual, is rejected like one that does not decrease |R|.
+   * step tolerance times |u| (stagnation at round-off). A trial state with
+   * det F <= 0 somewhere, or with a non-finite residual, is rejected like one
+   * that does not decrease |R|.
    */
   class NewtonSolver
   {
@@ -46,9 +47,20 @@ namespace buckle
 
     NewtonSolver(const Parameters &parameters, const dealii::ConditionalOStream &log);
 
-    /** Solve R(x) = 0 at load factor @p load, starting from and updating @p x. */
+    /**
+     * Solve R(x) = 0 at load factor @p load, starting from and updating @p x.
+     * @p x only ever takes admissible states (finite, det F > 0). A failed
+     * solve says why in NewtonResult::reason, with the iteration: iteration
+     * limit, a linear solve that failed or gave a non-finite update, or
+     * divergence (no step down to the minimum length decreases |R|; the
+     * growth, the non-finite residual or the non-positive det F is named).
+     */
     NewtonResult
     solve(NonlinearSystem &system, BlockVector &x, double load) const;
+
+    /** Why an evaluation is not admissible: non-finite residual, or det F <= 0. */
+    static std::string
+    inadmissible(const NonlinearSystem::Evaluation &e);
 
   private:
     const Parameters &               parameters;
