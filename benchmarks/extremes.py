@@ -115,18 +115,21 @@ CASES = [
      {"Disc/Element size in active region": "10", "Disc/Element size at clamp": "20"}),
     ("mesh-a20-c20", "mesh", "h 20 / 20 D0", DISC,
      {"Disc/Element size in active region": "20", "Disc/Element size at clamp": "20"}),
-    ("steps-one-1e-3", "steps", "loads x 1e-3, one load step", DISC,
+    ("steps-one-1e-5", "steps", "loads x 1e-5, one load step", DISC,
+     {**scaled_loads(1e-5), "Load stepping/First load": "1"}),
+    ("steps-path-1e-5", "steps", "loads x 1e-5, default path", DISC, scaled_loads(1e-5)),
+    ("steps-one-1e-3", "steps", "loads x 1e-3, first step at full load", DISC,
      {**scaled_loads(1e-3), "Load stepping/First load": "1"}),
     ("steps-path-1e-3", "steps", "loads x 1e-3, default path", DISC, scaled_loads(1e-3)),
     ("steps-fine-1e-3", "steps", "loads x 1e-3, growth 2, no predictor", DISC,
      {**scaled_loads(1e-3), "Load stepping/Initial growth factor": "2",
       "Load stepping/Maximum growth factor": "2", "Load stepping/Predictor": "none"}),
-    ("steps-one-full", "steps", "full load, one load step", DISC,
+    ("steps-one-full", "steps", "full load, one step, no retry", DISC,
      {"Load stepping/First load": "1", "Load stepping/Minimum growth factor": "5"}),
     ("steps-fine-full", "steps", "full load, growth <= 2", DISC,
      {"Load stepping/Initial growth factor": "2", "Load stepping/Maximum growth factor": "2"}),
 ]
-for factor in (2, 4, 8, 16, 32, 64, 128, 256, 512):
+for factor in (2, 4, 8, 16, 32, 64, 128):
     # VTU on: a failing rung writes its last converged state, which must be finite.
     CASES.append((f"load-x{factor}", "ladder", f"loads x {factor}", DISC,
                   {**scaled_loads(factor), "Output/Write VTU": "true"}))
@@ -135,6 +138,13 @@ for alpha, q in (("1", "1"), ("1", "4"), ("1e-2", "1.5"), ("1e-4", "1"), ("1e-4"
     CASES.append((f"deflation-a{alpha}-q{q}", "deflation", f"alpha = {alpha}, q = {q}",
                   ANNULUS, {"Deflation/Initial shift": alpha, "Deflation/Minimum shift": alpha,
                             "Deflation/Power": q}))
+# The remedy for the enormous first deflated steps at small alpha and large q:
+# the trust region (Maximum step, in D0 with the normalised L2 norm).
+for alpha, q in (("1e-4", "4"), ("1e-4", "1.5")):
+    CASES.append((f"deflation-a{alpha}-q{q}-step1", "deflation",
+                  f"alpha = {alpha}, q = {q}, step <= 1 D0", ANNULUS,
+                  {"Deflation/Initial shift": alpha, "Deflation/Minimum shift": alpha,
+                   "Deflation/Power": q, "Deflation/Maximum step": "1"}))
 
 
 def render(name, description, base, settings):
@@ -182,7 +192,8 @@ def parse(stdout, stderr):
         result["min_energy"] = float(minimum.group(1))
         result["min_deflection"] = float(minimum.group(2))
         result["min_ripples"] = float(minimum.group(3))
-    failed = [l for l in stdout.splitlines() if "failed:" in l and "load step" in l]
+    failed = [l for l in stdout.splitlines() if re.match(r"^\s+load step \d+ .*failed:", l)]
+    result["retried"] = len(failed)
     result["last_step_failure"] = failed[-1].strip() if failed else ""
     return result
 
@@ -201,14 +212,28 @@ def run(name, executable, timeout):
         stderr = e.stderr.decode() if isinstance(e.stderr, bytes) else (e.stderr or "")
     elapsed = time.time() - start
     with open(os.path.join(LOG_DIR, name + ".log"), "w") as f:
-        f.write(stdout)
-        if stderr:
-            f.write("\n--- stderr ---\n" + stderr)
+        f.write(stdout + f"\n--- stderr ---\n{stderr}--- exit status {status} after "
+                f"{elapsed:.1f} s ---\n")
+    return summarise(name, stdout, stderr, status, elapsed)
+
+
+def summarise(name, stdout, stderr, status, elapsed):
     result = parse(stdout, stderr)
     result.update(status=status, elapsed=elapsed,
                   said=(stderr.strip().splitlines() or [""])[-1])
     result["output_clean"] = output_is_clean(os.path.join(ROOT, "output", "extremes", name))
     return result
+
+
+def from_log(name):
+    """The result of an earlier run, read back from its log (--from-logs)."""
+    with open(os.path.join(LOG_DIR, name + ".log")) as f:
+        text = f.read()
+    stdout, _, rest = text.partition("\n--- stderr ---\n")
+    m = re.search(r"--- exit status (\S+) after ([0-9.]+) s ---", rest)
+    stderr = rest[:m.start()] if m else rest
+    status = (int(m.group(1)) if m.group(1).isdigit() else m.group(1)) if m else None
+    return summarise(name, stdout, stderr, status, float(m.group(2)) if m else 0.0)
 
 
 NON_FINITE = re.compile(r"(?<![A-Za-z])(nan|inf|infinity)(?![A-Za-z])", re.I)
@@ -230,7 +255,9 @@ def output_is_clean(directory):
 
 
 def fmt(x, digits=7):
-    return "" if x is None else f"{x:.{digits}g}"
+    if x is None:
+        return ""
+    return "0" if x == 0 else f"{x:.{digits}g}"
 
 
 def row(name, description, r):
@@ -250,6 +277,8 @@ def row(name, description, r):
             its = f"{r['newton_attempted']} ({r['attempted_steps']} steps tried)"
         energy, deflection = r["energy"], r["deflection"]
     said = f"status {status}"
+    if status == 0 and r["retried"]:
+        said += f"; {r['retried']} load step(s) failed and retried with a smaller load"
     if status != 0 and r["said"]:
         said += ": " + r["said"].replace("|", "/")
     elif deflation and status == 0:
@@ -285,7 +314,8 @@ def checks(results):
                          f"{a['deflection']:.6g} / {b['deflection']:.6g} = {ratio:.7f}, "
                          f"relative departure from 2 {err:.1e} (limit 1e-3): {ok(err < 1e-3)}; "
                          f"energy ratio {a['energy'] / b['energy']:.5f} (4 if quadratic)")
-    for label, names in (("loads x 1e-3", ("steps-one-1e-3", "steps-path-1e-3",
+    for label, names in (("loads x 1e-5", ("steps-one-1e-5", "steps-path-1e-5")),
+                         ("loads x 1e-3", ("steps-one-1e-3", "steps-path-1e-3",
                                            "steps-fine-1e-3")),
                          ("full load", ("reference", "steps-fine-full", "steps-one-full"))):
         done = [(n, g(n)) for n in names if g(n) and g(n)["status"] == 0]
@@ -341,6 +371,8 @@ def main():
     parser.add_argument("--write-prm", action="store_true",
                         help="(re)generate prm/extremes/*.prm from CASES and exit")
     parser.add_argument("--timeout", type=float, default=900, help="per case [s]")
+    parser.add_argument("--from-logs", action="store_true",
+                        help="do not run: rebuild the table from the logs of the last run")
     parser.add_argument("--executable", default=os.path.join(ROOT, "build", "buckle"))
     parser.add_argument("--output", default=os.path.join(ROOT, "benchmarks", "results",
                                                          "extremes.md"))
@@ -361,7 +393,8 @@ def main():
 
     # A private copy, so that rebuilding during the study changes nothing.
     executable = os.path.join(tempfile.mkdtemp(), "buckle")
-    shutil.copy2(args.executable, executable)
+    if not args.from_logs:
+        shutil.copy2(args.executable, executable)
     os.makedirs(LOG_DIR, exist_ok=True)
     load_before = os.getloadavg()
 
@@ -372,21 +405,28 @@ def main():
             results[name] = None
             ladder.append((name, description, None))
             continue
-        print(f"running {name} ...", flush=True)
-        r = run(name, executable, args.timeout)
+        if args.from_logs:
+            r = from_log(name)
+        else:
+            print(f"running {name} ...", flush=True)
+            r = run(name, executable, args.timeout)
         results[name] = r
         if group == "ladder":
             ladder.append((name, description, r))
             ladder_failed = ladder_failed or r["status"] != 0
     results["__ladder__"] = ladder
     total = time.time() - start
+    if args.from_logs:
+        total = sum(r["elapsed"] for k, r in results.items() if not k.startswith("__") and r)
+        when = "table rebuilt from the logs of the last run"
+    else:
+        when = (f"load average (1/5/15 min) {' '.join(f'{x:.2f}' for x in load_before)} "
+                f"before, {' '.join(f'{x:.2f}' for x in os.getloadavg())} after")
 
     lines = [
         f"Extremes study on {os.cpu_count()} cores ({platform.processor() or platform.machine()}), "
         f"{time.strftime('%Y-%m-%d %H:%M')}, one MPI rank per case, direct solver, coarse "
-        f"meshes; {total:.0f} s in all; load average (1/5/15 min) "
-        f"{' '.join(f'{x:.2f}' for x in load_before)} before, "
-        f"{' '.join(f'{x:.2f}' for x in os.getloadavg())} after (a shared machine: wall "
+        f"meshes; {total:.0f} s in all; {when} (a shared machine: wall "
         f"times are indicative). Command `python3 benchmarks/extremes.py"
         + (" " + " ".join(sys.argv[1:]) if sys.argv[1:] else "") + "`; cases in "
         "`prm/extremes/`, logs in `benchmarks/results/extremes/`.",
