@@ -280,7 +280,7 @@ def row(name, description, r):
     if status == 0 and r["retried"]:
         said += f"; {r['retried']} load step(s) failed and retried with a smaller load"
     if status != 0 and r["said"]:
-        said += ": " + r["said"].replace("|", "/")
+        said += ": " + r["said"].replace("|", "\\|")
     elif deflation and status == 0:
         said += f"; minimum has {fmt(r.get('min_ripples'), 3)} ripples"
         if r["equivalent"]:
