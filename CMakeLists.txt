@@ -1,9 +1,18 @@
 cmake_minimum_required(VERSION 3.13.4)
 
 find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
-if(NOT DEAL_II_WITH_TRILINOS OR NOT DEAL_II_WITH_P4EST OR NOT DEAL_II_WITH_MPI)
-  message(FATAL_ERROR "buckle needs deal.II with MPI, p4est and Trilinos (Debian's libdeal.ii-dev has them).")
+
+# The linear algebra back end: Trilinos (Amesos, ML) or PETSc (MUMPS, GAMG).
+set(BUCKLE_LINEAR_ALGEBRA "Trilinos" CACHE STRING "Linear algebra back end: Trilinos or PETSc")
+set_property(CACHE BUCKLE_LINEAR_ALGEBRA PROPERTY STRINGS Trilinos PETSc)
+if(NOT BUCKLE_LINEAR_ALGEBRA MATCHES "^(Trilinos|PETSc)$")
+  message(FATAL_ERROR "BUCKLE_LINEAR_ALGEBRA must be Trilinos or PETSc, not '${BUCKLE_LINEAR_ALGEBRA}'.")
 endif()
+string(TOUPPER "${BUCKLE_LINEAR_ALGEBRA}" _back_end)
+if(NOT DEAL_II_WITH_${_back_end} OR NOT DEAL_II_WITH_P4EST OR NOT DEAL_II_WITH_MPI)
+  message(FATAL_ERROR "buckle needs deal.II with MPI, p4est and ${BUCKLE_LINEAR_ALGEBRA} (Debian's libdeal.ii-dev has them).")
+endif()
+message(STATUS "buckle: linear algebra back end ${BUCKLE_LINEAR_ALGEBRA}")
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Debug or Release" FORCE)
@@ -11,6 +20,7 @@ endif()
 deal_ii_initialize_cached_variables()
 project(buckle CXX)
 
+string(TOLOWER "${BUCKLE_LINEAR_ALGEBRA}" BACK_END)
 set(BUCKLE_SOURCES
   source/parameters.cc
   source/material.cc
@@ -19,6 +29,7 @@ set(BUCKLE_SOURCES
   source/assembler.cc
   source/problem.cc
   source/linear_solver.cc
+  source/linear_solver_${BACK_END}.cc
   source/elasticity_system.cc
   source/newton_solver.cc
   source/load_path.cc
@@ -40,6 +51,9 @@ set(BUCKLE_SOURCES
 
 add_library(buckle_lib STATIC ${BUCKLE_SOURCES})
 target_include_directories(buckle_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+if(BUCKLE_LINEAR_ALGEBRA STREQUAL "PETSc")
+  target_compile_definitions(buckle_lib PUBLIC BUCKLE_USE_PETSC)
+endif()
 deal_ii_setup_target(buckle_lib)
 
 add_executable(buckle source/main.cc)

@@ -34,6 +34,7 @@ def parse(log):
         "energy": grab(r"energy Pi\s+=\s+([0-9.eE+-]+)"),
         "deflection": grab(r"central deflection\s+=\s+([0-9.eE+-]+)"),
         "load_steps": grab(r"reached full load in (\d+) load steps", int),
+        "solver": grab(r"linear solver: (.*)", str),  # names the back end
     }
 
 
@@ -89,7 +90,8 @@ def main():
                          f"| | | {r['elapsed']:.1f} | | | |")
             continue
         lines.append(
-            f"| {solver} | {ranks} | {r['dofs']} | {r['load_steps']} | {r['newton']} / "
+            f"| {r['solver'] or solver} | {ranks} | {r['dofs']} | {r['load_steps']} "
+            f"| {r['newton']} / "
             f"{r['newton_fine']} | {r['wall']:.1f} | {r['memory']:.0f} | {r['energy']:.6f} "
             f"| {r['deflection']:.5f} |")
     text = "\n".join(lines) + "\n"

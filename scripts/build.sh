@@ -1,6 +1,15 @@
 #!/usr/bin/env bash
-# Configure and build buckle in Release mode in ./build.
+# Configure and build buckle in Release mode:
+#   scripts/build.sh            Trilinos back end, in ./build
+#   scripts/build.sh PETSc      PETSc back end, in ./build-petsc
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build.log 2>&1 || { cat build.log; exit 1; }
-cmake --build build --target buckle -j "$(nproc)"
+back_end="${1:-Trilinos}"
+case "$back_end" in
+  Trilinos) dir=build ;;
+  PETSc) dir=build-petsc ;;
+  *) echo "usage: scripts/build.sh [Trilinos|PETSc]" >&2; exit 1 ;;
+esac
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBUCKLE_LINEAR_ALGEBRA="$back_end" \
+  > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
+cmake --build "$dir" --target buckle -j "$(nproc)"

@@ -204,7 +204,7 @@ namespace buckle
   }
 
   void
-  Assembler::assemble_pressure_mass(LA::BlockSparseMatrix &matrix, const double scale) const
+  Assembler::assemble_pressure_mass(LA::MPI::BlockSparseMatrix &matrix, const double scale) const
   {
     const FESystem<3> &fe = problem.fe;
     const QGauss<3>    quadrature(fe.degree + 1);
@@ -290,11 +290,11 @@ namespace buckle
   }
 
   template AssemblyReport
-  Assembler::assemble_internal<LA::SparseMatrix>(const BlockVector &,
-                                                 LA::SparseMatrix *,
-                                                 BlockVector &) const;
-  template AssemblyReport
-  Assembler::assemble_internal<LA::BlockSparseMatrix>(const BlockVector &,
-                                                      LA::BlockSparseMatrix *,
+  Assembler::assemble_internal<LA::MPI::SparseMatrix>(const BlockVector &,
+                                                      LA::MPI::SparseMatrix *,
                                                       BlockVector &) const;
+  template AssemblyReport
+  Assembler::assemble_internal<LA::MPI::BlockSparseMatrix>(const BlockVector &,
+                                                           LA::MPI::BlockSparseMatrix *,
+                                                           BlockVector &) const;
 } // namespace buckle

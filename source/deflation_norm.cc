@@ -4,9 +4,7 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
-#include <deal.II/lac/block_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
-#include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <sstream>
 
@@ -54,19 +52,11 @@ namespace buckle
         return;
       }
 
-    const unsigned int           this_rank = Utilities::MPI::this_mpi_process(problem.comm);
     Table<2, DoFTools::Coupling> coupling(4, 4);
     for (unsigned int c = 0; c < 4; ++c)
       for (unsigned int d = 0; d < 4; ++d)
         coupling[c][d] = (c < 3 && c == d) ? DoFTools::always : DoFTools::none;
-    LA::BlockSparsityPattern sp(problem.owned_partitioning,
-                                problem.owned_partitioning,
-                                problem.relevant_partitioning,
-                                problem.comm);
-    DoFTools::make_sparsity_pattern(
-      problem.dof_handler, coupling, sp, problem.constraints, false, this_rank);
-    sp.compress();
-    matrix.reinit(sp);
+    problem.reinit_block_matrix(matrix, coupling);
 
     const bool         with_gradient = parameters.type == "H1";
     const FESystem<3> &fe            = problem.fe;

@@ -133,10 +133,7 @@ namespace buckle
           << " (reference pressure " << material.reference_pressure() << ")\n";
     if (run_parameters.scene != "box")
       pcout << "  loads: " << loads.summary() << "\n";
-    pcout << "  linear solver: " << solver_parameters.type
-          << (solver_parameters.is_direct() ? " (" + solver_parameters.direct_solver + ")" :
-                                              std::string(" (FGMRES + AMG/Schur)"))
-          << "\n  output: " << run_parameters.output_directory << std::endl;
+    pcout << "  linear solver: " << solver_parameters.description() << "\n  output: " << run_parameters.output_directory << std::endl;
 
     OutputWriter writer(output_parameters, comm, run_parameters.output_directory);
     writer.start(prm);

@@ -21,8 +21,9 @@ namespace buckle
     linear_solver =
       std::make_unique<LinearSolver>(parameters, problem, material.shear_modulus());
     direct                        = parameters.is_direct();
-    problem.use_monolithic_matrix = direct;
-    problem.use_block_matrix      = !direct;
+    monolithic                    = LinearSolver::uses_monolithic_jacobian(parameters);
+    problem.use_monolithic_matrix = monolithic;
+    problem.use_block_matrix      = !monolithic;
     solver_prepared               = false;
   }
 
@@ -63,8 +64,8 @@ namespace buckle
     const BlockVector  ghosted = problem.make_ghosted(x);
     AssemblyReport     report;
     if (!with_jacobian)
-      report = assembly.assemble_internal<LA::SparseMatrix>(ghosted, nullptr, residual);
-    else if (direct)
+      report = assembly.assemble_internal<LA::MPI::SparseMatrix>(ghosted, nullptr, residual);
+    else if (monolithic)
       report = assembly.assemble_internal(ghosted, &problem.monolithic_jacobian, residual);
     else
       report = assembly.assemble_internal(ghosted, &problem.block_jacobian, residual);

@@ -6,14 +6,8 @@
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
-#include <deal.II/lac/trilinos_vector.h>
 
-#include <Amesos.h>
-#include <Amesos_BaseSolver.h>
-#include <Epetra_LinearProblem.h>
-#include <Epetra_MultiVector.h>
-#include <Teuchos_ParameterList.hpp>
-
+#include <functional>
 #include <map>
 
 namespace buckle
@@ -34,12 +28,13 @@ namespace buckle
     prm.declare_entry("Direct solver",
                       "Amesos_Mumps",
                       Patterns::Selection("Amesos_Mumps|Amesos_Klu|Amesos_Lapack"),
-                      "Trilinos Amesos package used by the direct solver.");
+                      "Trilinos Amesos package used by the direct solver (Trilinos back "
+                      "end only; the PETSc back end always uses MUMPS).");
     prm.declare_entry("MUMPS ordering",
                       "metis",
                       Patterns::Selection("auto|metis|scotch|amd|pord"),
-                      "Fill-reducing ordering of MUMPS (its ICNTL(7)); the other Amesos "
-                      "solvers ignore it.");
+                      "Fill-reducing ordering of MUMPS (its ICNTL(7)), in both back ends; "
+                      "the other Amesos solvers ignore it.");
     prm.declare_entry("Direct solver on coarse meshes",
                       "true",
                       Patterns::Bool(),
@@ -63,11 +58,14 @@ namespace buckle
     prm.declare_entry("AMG smoother sweeps",
                       "2",
                       Patterns::Integer(1),
-                      "Iterative solver: smoother sweeps per AMG level.");
+                      "Iterative solver: smoother sweeps per AMG level (Trilinos: ML's "
+                      "smoother sweeps; PETSc: GAMG's Chebyshev smoother iterations).");
     prm.declare_entry("AMG aggregation threshold",
                       "1e-4",
                       Patterns::Double(0.0, 1.0),
-                      "Iterative solver: ML aggregation threshold.");
+                      "Iterative solver: the AMG's threshold for dropping weak couplings "
+                      "when aggregating (Trilinos: ML aggregation threshold; PETSc: GAMG "
+                      "threshold).");
     prm.leave_subsection();
   }
 
@@ -75,20 +73,31 @@ namespace buckle
   LinearSolver::Parameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Linear solver");
-    type                  = prm.get("Type");
-    direct_solver         = prm.get("Direct solver");
-    mumps_ordering        = prm.get("MUMPS ordering");
-    relative_tolerance    = prm.get_double("Relative tolerance");
-    max_iterations        = prm.get_integer("Maximum iterations");
-    krylov_restart        = prm.get_integer("Krylov restart");
-    smoother_sweeps       = prm.get_integer("AMG smoother sweeps");
-    aggregation_threshold = prm.get_double("AMG aggregation threshold");
+    type                    = prm.get("Type");
+    direct_solver           = prm.get("Direct solver");
+    mumps_ordering          = prm.get("MUMPS ordering");
+    relative_tolerance      = prm.get_double("Relative tolerance");
+    max_iterations          = prm.get_integer("Maximum iterations");
+    krylov_restart          = prm.get_integer("Krylov restart");
+    smoother_sweeps         = prm.get_integer("AMG smoother sweeps");
+    aggregation_threshold   = prm.get_double("AMG aggregation threshold");
     direct_on_coarse_meshes = prm.get_bool("Direct solver on coarse meshes");
     prm.leave_subsection();
   }
 
+  int
+  LinearSolver::Parameters::mumps_icntl_7() const
+  {
+    const std::map<std::string, int> ordering = {{"auto", 7},
+                                                 {"metis", 5},
+                                                 {"scotch", 3},
+                                                 {"amd", 0},
+                                                 {"pord", 4}};
+    return ordering.at(mumps_ordering);
+  }
+
   LinearSolver::LinearSolver(const Parameters &parameters,
-                             Problem &         problem,
+                             Problem          &problem,
                              const double      shear_modulus)
     : parameters(parameters)
     , problem(problem)
@@ -100,20 +109,16 @@ namespace buckle
   void
   LinearSolver::reset()
   {
-    direct.reset();
-    direct_problem.reset();
-    amg.reset();
+    back_end.reset();
     mass_jacobi.reset();
-    rigid_body_modes.reset();
   }
 
-  void
-  LinearSolver::build_rigid_body_modes()
+  std::vector<double>
+  LinearSolver::rigid_body_modes() const
   {
-    // Translations and rotations of every locally owned displacement DoF, in
-    // the row order of the displacement block.
-    const auto &matrix  = problem.block_jacobian.block(0, 0).trilinos_matrix();
-    rigid_body_modes        = std::make_unique<Epetra_MultiVector>(matrix.RowMap(), 6);
+    const IndexSet     &owned   = problem.owned_partitioning[Problem::u_block];
+    const auto          n_owned = owned.n_elements();
+    std::vector<double> modes(6 * n_owned, 0.0);
 
     std::map<types::global_dof_index, Point<3>> support;
     DoFTools::map_dofs_to_support_points(problem.mapping, problem.dof_handler, support);
@@ -124,16 +129,17 @@ namespace buckle
         const IndexSet dofs = DoFTools::extract_dofs(problem.dof_handler, mask);
         for (const auto i : dofs)
           {
-            const int local = matrix.RowMap().LID(static_cast<int>(i));
-            Assert(local >= 0, ExcInternalError());
-            const Point<3> &X = support.at(i);
-            (*rigid_body_modes)[d][local] = 1.0;
+            Assert(owned.is_element(i), ExcInternalError());
+            const auto      local      = owned.index_within_set(i);
+            const Point<3> &X          = support.at(i);
+            modes[d * n_owned + local] = 1.0;
             // rotations about x, y, z: omega x X
             const double rot[3][3] = {{0, -X[2], X[1]}, {X[2], 0, -X[0]}, {-X[1], X[0], 0}};
             for (unsigned int r = 0; r < 3; ++r)
-              (*rigid_body_modes)[3 + r][local] = rot[r][d];
+              modes[(3 + r) * n_owned + local] = rot[r][d];
           }
       }
+    return modes;
   }
 
   void
@@ -141,49 +147,13 @@ namespace buckle
   {
     if (parameters.is_direct())
       {
-        if (!direct)
-          {
-            auto &matrix = const_cast<Epetra_CrsMatrix &>(
-              problem.monolithic_jacobian.trilinos_matrix());
-            direct_problem = std::make_unique<Epetra_LinearProblem>();
-            direct_problem->SetOperator(&matrix);
-            Amesos factory;
-            direct.reset(factory.Create(parameters.direct_solver, *direct_problem));
-            AssertThrow(direct, ExcMessage(parameters.direct_solver + " is not available"));
-            Teuchos::ParameterList list;
-            const std::map<std::string, int> ordering = {
-              {"auto", 7}, {"metis", 5}, {"scotch", 3}, {"amd", 0}, {"pord", 4}};
-            list.sublist("mumps").set("ICNTL(7)", ordering.at(parameters.mumps_ordering));
-            direct->SetParameters(list);
-            AssertThrow(direct->SymbolicFactorization() == 0,
-                        ExcMessage("symbolic factorisation failed"));
-          }
-        AssertThrow(direct->NumericFactorization() == 0,
-                    ExcMessage("numeric factorisation failed (singular Jacobian?)"));
+        prepare_direct();
         return;
       }
-
-    if (!rigid_body_modes)
-      build_rigid_body_modes();
-
-    LA::PreconditionAMG::AdditionalData data;
-    data.elliptic              = true;
-    data.higher_order_elements = true;
-    data.smoother_sweeps       = parameters.smoother_sweeps;
-    data.aggregation_threshold = parameters.aggregation_threshold;
-    Teuchos::ParameterList              list;
-    std::unique_ptr<Epetra_MultiVector> unused_modes;
-    data.set_parameters(list, unused_modes, problem.block_jacobian.block(0, 0));
-    list.set("PDE equations", 3);
-    list.set("null space: type", "pre-computed");
-    list.set("null space: dimension", rigid_body_modes->NumVectors());
-    list.set("null space: vectors", rigid_body_modes->Values());
-    amg = std::make_unique<LA::PreconditionAMG>();
-    amg->initialize(problem.block_jacobian.block(0, 0), list);
-
+    prepare_amg();
     if (!mass_jacobi)
       {
-        mass_jacobi = std::make_unique<LA::PreconditionJacobi>();
+        mass_jacobi = std::make_unique<LA::MPI::PreconditionJacobi>();
         mass_jacobi->initialize(problem.pressure_mass.block(1, 1));
       }
   }
@@ -197,11 +167,13 @@ namespace buckle
     class BlockPreconditioner
     {
     public:
-      BlockPreconditioner(const LA::BlockSparseMatrix &  jacobian,
-                          const LA::SparseMatrix &        mass,
-                          const LA::PreconditionAMG &     amg,
-                          const LA::PreconditionJacobi &  mass_jacobi,
-                          const double                    shear_modulus)
+      using AMG = std::function<void(LA::MPI::Vector &, const LA::MPI::Vector &)>;
+
+      BlockPreconditioner(const LA::MPI::BlockSparseMatrix  &jacobian,
+                          const LA::MPI::SparseMatrix       &mass,
+                          const AMG                         &amg,
+                          const LA::MPI::PreconditionJacobi &mass_jacobi,
+                          const double                       shear_modulus)
         : jacobian(jacobian)
         , mass(mass)
         , amg(amg)
@@ -214,8 +186,8 @@ namespace buckle
       {
         // pressure: S y_p = r_p with S ~ -M_p / mu
         {
-          SolverControl              control(200, 1e-3 * src.block(1).l2_norm());
-          SolverCG<LA::MPI::Vector>  cg(control);
+          SolverControl             control(200, 1e-3 * src.block(1).l2_norm());
+          SolverCG<LA::MPI::Vector> cg(control);
           dst.block(1) = 0;
           try
             {
@@ -231,16 +203,16 @@ namespace buckle
           LA::MPI::Vector tmp(src.block(0));
           jacobian.block(0, 1).vmult(tmp, dst.block(1));
           rhs -= tmp;
-          amg.vmult(dst.block(0), rhs);
+          amg(dst.block(0), rhs);
         }
       }
 
     private:
-      const LA::BlockSparseMatrix & jacobian;
-      const LA::SparseMatrix &      mass;
-      const LA::PreconditionAMG &   amg;
-      const LA::PreconditionJacobi &mass_jacobi;
-      const double                  shear_modulus;
+      const LA::MPI::BlockSparseMatrix  &jacobian;
+      const LA::MPI::SparseMatrix       &mass;
+      const AMG                         &amg;
+      const LA::MPI::PreconditionJacobi &mass_jacobi;
+      const double                       shear_modulus;
     };
   } // namespace
 
@@ -249,28 +221,22 @@ namespace buckle
   {
     if (parameters.is_direct())
       {
-        LA::MPI::Vector rhs(problem.owned_dofs, problem.comm);
-        LA::MPI::Vector solution(problem.owned_dofs, problem.comm);
-        for (const auto i : problem.owned_dofs)
-          rhs[i] = b(i);
-        rhs.compress(VectorOperation::insert);
-        direct_problem->SetLHS(&solution.trilinos_vector());
-        direct_problem->SetRHS(const_cast<Epetra_FEVector *>(&rhs.trilinos_vector()));
-        AssertThrow(direct->Solve() == 0, ExcMessage("direct solve failed"));
-        for (const auto i : problem.owned_dofs)
-          x(i) = solution[i];
-        x.compress(VectorOperation::insert);
+        solve_direct(b, x);
         problem.constraints.distribute(x);
         return 1;
       }
 
-    const double  target = parameters.relative_tolerance * b.l2_norm();
-    SolverControl control(parameters.max_iterations, target);
-    SolverFGMRES<BlockVector> solver(
-      control, SolverFGMRES<BlockVector>::AdditionalData(parameters.krylov_restart));
+    const double                   target = parameters.relative_tolerance * b.l2_norm();
+    SolverControl                  control(parameters.max_iterations, target);
+    SolverFGMRES<BlockVector>      solver(control,
+                                     SolverFGMRES<BlockVector>::AdditionalData(
+                                       parameters.krylov_restart));
+    const BlockPreconditioner::AMG amg = [this](LA::MPI::Vector &dst, const LA::MPI::Vector &src) {
+      apply_amg(dst, src);
+    };
     const BlockPreconditioner preconditioner(problem.block_jacobian,
                                              problem.pressure_mass.block(1, 1),
-                                             *amg,
+                                             amg,
                                              *mass_jacobi,
                                              shear_modulus);
     x = 0;

@@ -8,7 +8,10 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/lac/block_sparsity_pattern.h>
-#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/lac/sparsity_tools.h>
+#ifndef BUCKLE_USE_PETSC
+#  include <deal.II/lac/trilinos_sparsity_pattern.h>
+#endif
 #include <deal.II/numerics/vector_tools.h>
 
 #include <unistd.h>
@@ -162,8 +165,8 @@ namespace buckle
       }
     constraints.close();
 
-    const unsigned int this_rank = Utilities::MPI::this_mpi_process(comm);
-    Table<2, DoFTools::Coupling> coupling(4, 4);
+    [[maybe_unused]] const unsigned int this_rank = Utilities::MPI::this_mpi_process(comm);
+    Table<2, DoFTools::Coupling>        coupling(4, 4);
     for (unsigned int c = 0; c < 4; ++c)
       for (unsigned int d = 0; d < 4; ++d)
         coupling[c][d] = (c == 3 && d == 3) ? DoFTools::none : DoFTools::always;
@@ -173,34 +176,47 @@ namespace buckle
     pressure_mass.clear();
     if (use_monolithic_matrix)
       {
-        LA::SparsityPattern sp(owned_dofs, owned_dofs, relevant_dofs, comm);
+#ifdef BUCKLE_USE_PETSC
+        // PETSc owns contiguous row ranges only; this numbering gives each
+        // rank a range in the u block and one in the p block.
+        AssertThrow(false, ExcMessage("the PETSc back end has no monolithic Jacobian"));
+#else
+        TrilinosWrappers::SparsityPattern sp(owned_dofs, owned_dofs, relevant_dofs, comm);
         DoFTools::make_sparsity_pattern(dof_handler, coupling, sp, constraints, false, this_rank);
         sp.compress();
         monolithic_jacobian.reinit(sp);
+#endif
       }
     if (use_block_matrix)
       {
-        LA::BlockSparsityPattern sp(owned_partitioning,
-                                    owned_partitioning,
-                                    relevant_partitioning,
-                                    comm);
-        DoFTools::make_sparsity_pattern(dof_handler, coupling, sp, constraints, false, this_rank);
-        sp.compress();
-        block_jacobian.reinit(sp);
-
+        reinit_block_matrix(block_jacobian, coupling);
         Table<2, DoFTools::Coupling> mass_coupling(4, 4);
         for (unsigned int c = 0; c < 4; ++c)
           for (unsigned int d = 0; d < 4; ++d)
             mass_coupling[c][d] = (c == 3 && d == 3) ? DoFTools::always : DoFTools::none;
-        LA::BlockSparsityPattern msp(owned_partitioning,
-                                     owned_partitioning,
-                                     relevant_partitioning,
-                                     comm);
-        DoFTools::make_sparsity_pattern(
-          dof_handler, mass_coupling, msp, constraints, false, this_rank);
-        msp.compress();
-        pressure_mass.reinit(msp);
+        reinit_block_matrix(pressure_mass, mass_coupling);
       }
+  }
+
+  void
+  Problem::reinit_block_matrix(LA::MPI::BlockSparseMatrix &        matrix,
+                               const Table<2, DoFTools::Coupling> &coupling) const
+  {
+    const unsigned int this_rank = Utilities::MPI::this_mpi_process(comm);
+#ifdef BUCKLE_USE_PETSC
+    BlockDynamicSparsityPattern sp(relevant_partitioning);
+    DoFTools::make_sparsity_pattern(dof_handler, coupling, sp, constraints, false, this_rank);
+    SparsityTools::distribute_sparsity_pattern(sp, owned_dofs, comm, relevant_dofs);
+    matrix.reinit(owned_partitioning, sp, comm);
+#else
+    TrilinosWrappers::BlockSparsityPattern sp(owned_partitioning,
+                                              owned_partitioning,
+                                              relevant_partitioning,
+                                              comm);
+    DoFTools::make_sparsity_pattern(dof_handler, coupling, sp, constraints, false, this_rank);
+    sp.compress();
+    matrix.reinit(sp);
+#endif
   }
 
   void

@@ -6,4 +6,9 @@ add_compile_definitions(
   BUCKLE_EXECUTABLE="$<TARGET_FILE:buckle>"
   BUCKLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
-deal_ii_pickup_tests()
+if(BUCKLE_LINEAR_ALGEBRA STREQUAL "PETSc")
+  # A PETSc build runs only the tests of the linear algebra, from petsc/.
+  add_subdirectory(petsc)
+else()
+  deal_ii_pickup_tests()
+endif()

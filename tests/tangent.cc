@@ -124,8 +124,8 @@ end
       buckle::BlockVector xp = x, xm = x, rp = residual, rm = residual;
       xp.add(h, direction);
       xm.add(-h, direction);
-      assembler.assemble_internal<LA::SparseMatrix>(problem.make_ghosted(xp), nullptr, rp);
-      assembler.assemble_internal<LA::SparseMatrix>(problem.make_ghosted(xm), nullptr, rm);
+      assembler.assemble_internal<LA::MPI::SparseMatrix>(problem.make_ghosted(xp), nullptr, rp);
+      assembler.assemble_internal<LA::MPI::SparseMatrix>(problem.make_ghosted(xm), nullptr, rm);
       double diff = 0, norm = 0;
       for (const auto i : problem.owned_dofs)
         if (!problem.constraints.is_constrained(i))

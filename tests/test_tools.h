@@ -15,15 +15,18 @@
 
 namespace buckle_test
 {
-  /** Run a full simulation described by @p prm_text; the log goes nowhere. */
+  /**
+   * Run a full simulation described by @p prm_text; the log goes to @p log
+   * (rank 0), or nowhere.
+   */
   inline buckle::RunSummary
-  run(const std::string &prm_text, MPI_Comm comm = MPI_COMM_WORLD)
+  run(const std::string &prm_text, MPI_Comm comm = MPI_COMM_WORLD, std::ostream *log = nullptr)
   {
     dealii::ParameterHandler prm;
     buckle::Driver::declare_parameters(prm);
     prm.parse_input_from_string(prm_text);
-    std::ostringstream log;
-    buckle::Driver     driver(comm, prm, log);
+    std::ostringstream sink;
+    buckle::Driver     driver(comm, prm, log ? *log : sink);
     return driver.run();
   }
 

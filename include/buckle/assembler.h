@@ -58,7 +58,7 @@ namespace buckle
 
     /** M_p scaled by @p scale into block (1,1) of @p matrix. */
     void
-    assemble_pressure_mass(LA::BlockSparseMatrix &matrix, double scale) const;
+    assemble_pressure_mass(LA::MPI::BlockSparseMatrix &matrix, double scale) const;
 
     /** Pi and its parts at load factor @p load. */
     EnergyParts

@@ -48,8 +48,8 @@ namespace buckle
     description() const;
 
   private:
-    Parameters            parameters;
-    double                scale = 1; // 1 / (n_u or |Omega_0|) if normalised
-    LA::BlockSparseMatrix matrix;    // block (0, 0) used; empty for the Euclidean norm
+    Parameters                 parameters;
+    double                     scale = 1; // 1 / (n_u or |Omega_0|) if normalised
+    LA::MPI::BlockSparseMatrix matrix;    // block (0, 0) used; empty for the Euclidean norm
   };
 } // namespace buckle

@@ -62,7 +62,8 @@ namespace buckle
     const MooneyRivlin &          material;
     Assembler                     assembly;
     std::unique_ptr<LinearSolver> linear_solver;
-    bool                          direct = true;
+    bool                          direct     = true;
+    bool                          monolithic = true; // assemble the monolithic Jacobian
     dealii::TimerOutput &timer;
     BlockVector         residual;
     BlockVector         external_force; // F_ext at full load, once per mesh

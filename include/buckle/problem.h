@@ -1,15 +1,15 @@
 #pragma once
 
+#include <buckle/linear_algebra.h>
+
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/trilinos_block_sparse_matrix.h>
-#include <deal.II/lac/trilinos_parallel_block_vector.h>
-#include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <memory>
 #include <string>
@@ -18,10 +18,6 @@
 namespace buckle
 {
   class Scene;
-
-  /** The linear algebra back end. */
-  namespace LA = dealii::TrilinosWrappers;
-  using BlockVector = LA::MPI::BlockVector;
 
   /**
    * The discrete problem on one mesh: the Taylor-Hood space (Qk displacement,
@@ -79,6 +75,14 @@ namespace buckle
     void
     setup_system();
 
+    /**
+     * Give @p matrix the block (u, p) sparsity of the component couplings in
+     * @p coupling (4 x 4) on the current mesh, constraints condensed.
+     */
+    void
+    reinit_block_matrix(LA::MPI::BlockSparseMatrix &                        matrix,
+                        const dealii::Table<2, dealii::DoFTools::Coupling> &coupling) const;
+
     /** Refine globally once and interpolate @p state onto the new mesh. */
     void
     refine_and_transfer(BlockVector &state);
@@ -116,15 +120,15 @@ namespace buckle
     dealii::AffineConstraints<double>            constraints;
 
     /**
-     * Which matrices setup_system() builds: the monolithic Jacobian (direct
-     * solvers) and/or the block Jacobian with the pressure mass matrix (block
-     * preconditioner).
+     * Which matrices setup_system() builds: the monolithic Jacobian (the
+     * Trilinos direct solvers; not with PETSc) and/or the block Jacobian with
+     * the pressure mass matrix (block preconditioner, PETSc direct solver).
      */
     bool                       use_monolithic_matrix = true;
     bool                       use_block_matrix      = false;
-    LA::SparseMatrix           monolithic_jacobian;
-    LA::BlockSparseMatrix      block_jacobian;
-    LA::BlockSparseMatrix      pressure_mass;
+    LA::MPI::SparseMatrix      monolithic_jacobian;
+    LA::MPI::BlockSparseMatrix block_jacobian;
+    LA::MPI::BlockSparseMatrix pressure_mass;
 
     /** Index of the u block and the p block. */
     static constexpr unsigned int u_block = 0;

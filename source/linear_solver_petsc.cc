@@ -1,0 +1,243 @@
+// The PETSc half of LinearSolver: MUMPS for the direct solver, GAMG (smoothed
+// aggregation with the rigid-body modes as near-null space) for the AMG of
+// the displacement block.
+#include <buckle/linear_solver.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/petsc_solver.h>
+
+#include <petscksp.h>
+#include <petscmat.h>
+
+#include <algorithm>
+#include <string>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  namespace
+  {
+    void
+    check(const PetscErrorCode error)
+    {
+      AssertThrow(error == 0, ExcPETScError(error));
+    }
+
+    /**
+     * The block Jacobian as one parallel AIJ matrix whose rows on each rank
+     * form one contiguous range (the rank's displacement rows, then its
+     * pressure rows), the layout PETSc's direct solvers need; the block
+     * numbering gives a rank one range in each block instead. Built through a
+     * MATNEST of the blocks, and refilled in place for each new Jacobian.
+     */
+    class MonolithicCopy : public PETScWrappers::MatrixBase
+    {
+    public:
+      explicit MonolithicCopy(MPI_Comm comm)
+        : communicator(comm)
+      {}
+
+      ~MonolithicCopy() override
+      {
+        MatDestroy(&nest);
+      }
+
+      void
+      copy_from(const LA::MPI::BlockSparseMatrix &jacobian)
+      {
+        if (!nest)
+          {
+            Mat blocks[4] = {jacobian.block(0, 0),
+                             jacobian.block(0, 1),
+                             jacobian.block(1, 0),
+                             jacobian.block(1, 1)};
+            check(MatCreateNest(communicator, 2, nullptr, 2, nullptr, blocks, &nest));
+            check(MatConvert(nest, MATAIJ, MAT_INITIAL_MATRIX, &matrix));
+          }
+        else
+          check(MatConvert(nest, MATAIJ, MAT_REUSE_MATRIX, &matrix));
+      }
+
+      const MPI_Comm &
+      get_mpi_communicator() const override
+      {
+        return communicator;
+      }
+
+    private:
+      MPI_Comm communicator;
+      Mat      nest = nullptr;
+    };
+
+    /** @p whole (rank-contiguous, as MonolithicCopy) = the blocks of @p blocks. */
+    void
+    gather(const BlockVector &blocks, LA::MPI::Vector &whole)
+    {
+      PetscScalar *start;
+      check(VecGetArray(whole, &start));
+      PetscScalar *w = start;
+      for (unsigned int b = 0; b < blocks.n_blocks(); ++b)
+        {
+          const PetscScalar *v;
+          PetscInt           n;
+          check(VecGetLocalSize(blocks.block(b), &n));
+          check(VecGetArrayRead(blocks.block(b), &v));
+          w = std::copy(v, v + n, w);
+          check(VecRestoreArrayRead(blocks.block(b), &v));
+        }
+      check(VecRestoreArray(whole, &start));
+    }
+
+    /** The blocks of @p blocks = @p whole (rank-contiguous). */
+    void
+    scatter(const LA::MPI::Vector &whole, BlockVector &blocks)
+    {
+      const PetscScalar *start;
+      check(VecGetArrayRead(whole, &start));
+      const PetscScalar *w = start;
+      for (unsigned int b = 0; b < blocks.n_blocks(); ++b)
+        {
+          PetscScalar *v;
+          PetscInt     n;
+          check(VecGetLocalSize(blocks.block(b), &n));
+          check(VecGetArray(blocks.block(b), &v));
+          std::copy(w, w + n, v);
+          w += n;
+          check(VecRestoreArray(blocks.block(b), &v));
+        }
+      check(VecRestoreArrayRead(whole, &start));
+    }
+  } // namespace
+
+  struct LinearSolver::BackEnd
+  {
+    explicit BackEnd(MPI_Comm comm)
+      : monolithic(comm)
+      , mumps(control, comm)
+    {}
+
+    ~BackEnd()
+    {
+      PCDestroy(&amg);
+    }
+
+    // Direct solver: MUMPS on the monolithic copy; PETSc keeps the analysis
+    // (ordering, symbolic factorisation) while the sparsity pattern stays and
+    // factorises again when the matrix has changed.
+    MonolithicCopy                   monolithic;
+    SolverControl                    control;
+    PETScWrappers::SparseDirectMUMPS mumps;
+    IndexSet                         monolithic_rows;
+
+    PC amg = nullptr;
+  };
+
+  std::string
+  LinearSolver::Parameters::description() const
+  {
+    return is_direct() ? type + " (PETSc MUMPS)" : type + " (PETSc: FGMRES + GAMG AMG/Schur)";
+  }
+
+  bool
+  LinearSolver::uses_monolithic_jacobian(const Parameters &)
+  {
+    return false;
+  }
+
+  void
+  LinearSolver::prepare_direct()
+  {
+    if (!back_end)
+      {
+        back_end.reset(new BackEnd(problem.comm));
+        check(PetscOptionsSetValue(nullptr,
+                                   "-mat_mumps_icntl_7",
+                                   std::to_string(parameters.mumps_icntl_7()).c_str()));
+      }
+    back_end->monolithic.copy_from(problem.block_jacobian);
+    if (back_end->monolithic_rows.size() == 0)
+      {
+        PetscInt first, last;
+        check(MatGetOwnershipRange(back_end->monolithic, &first, &last));
+        back_end->monolithic_rows.set_size(problem.n_dofs());
+        back_end->monolithic_rows.add_range(first, last);
+      }
+  }
+
+  void
+  LinearSolver::solve_direct(const BlockVector &b, BlockVector &x)
+  {
+    LA::MPI::Vector rhs(back_end->monolithic_rows, problem.comm);
+    LA::MPI::Vector solution(back_end->monolithic_rows, problem.comm);
+    gather(b, rhs);
+    // The factorisation happens here, in the first solve with a new matrix.
+    back_end->mumps.solve(back_end->monolithic, solution, rhs);
+    scatter(solution, x);
+    x.compress(VectorOperation::insert);
+  }
+
+  void
+  LinearSolver::prepare_amg()
+  {
+    const Mat A = problem.block_jacobian.block(0, 0);
+    if (!back_end)
+      {
+        back_end.reset(new BackEnd(problem.comm));
+
+        // The near-null space, orthonormalised (PETSc asks for it).
+        const std::vector<double> modes   = rigid_body_modes();
+        const std::size_t         n_owned = modes.size() / 6;
+        Vec                       vectors[6];
+        for (unsigned int k = 0; k < 6; ++k)
+          {
+            check(MatCreateVecs(A, &vectors[k], nullptr));
+            PetscScalar *v;
+            check(VecGetArray(vectors[k], &v));
+            for (std::size_t i = 0; i < n_owned; ++i)
+              v[i] = modes[k * n_owned + i];
+            check(VecRestoreArray(vectors[k], &v));
+            for (unsigned int j = 0; j < k; ++j)
+              {
+                PetscScalar dot;
+                check(VecDot(vectors[k], vectors[j], &dot));
+                check(VecAXPY(vectors[k], -dot, vectors[j]));
+              }
+            check(VecNormalize(vectors[k], nullptr));
+          }
+        MatNullSpace near_null_space;
+        check(MatNullSpaceCreate(problem.comm, PETSC_FALSE, 6, vectors, &near_null_space));
+        check(MatSetNearNullSpace(A, near_null_space));
+        check(MatNullSpaceDestroy(&near_null_space));
+        for (auto &v : vectors)
+          check(VecDestroy(&v));
+
+        PC &pc = back_end->amg;
+        check(PCCreate(problem.comm, &pc));
+        check(PCSetOptionsPrefix(pc, "buckle_amg_"));
+        check(PCSetType(pc, PCGAMG));
+        check(PCGAMGSetType(pc, PCGAMGAGG));
+        PetscReal threshold = parameters.aggregation_threshold;
+        check(PCGAMGSetThreshold(pc, &threshold, 1));
+        check(PetscOptionsSetValue(nullptr,
+                                   "-buckle_amg_mg_levels_ksp_max_it",
+                                   std::to_string(parameters.smoother_sweeps).c_str()));
+        check(PCSetFromOptions(pc));
+      }
+    // The hierarchy is built anew for every Jacobian, as with ML.
+    check(PCSetOperators(back_end->amg, A, A));
+    check(PCSetUp(back_end->amg));
+  }
+
+  void
+  LinearSolver::apply_amg(LA::MPI::Vector &dst, const LA::MPI::Vector &src) const
+  {
+    check(PCApply(back_end->amg, src, dst));
+  }
+
+  void
+  LinearSolver::BackEndDeleter::operator()(BackEnd *back_end) const
+  {
+    delete back_end;
+  }
+} // namespace buckle

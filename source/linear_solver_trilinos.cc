@@ -1,0 +1,113 @@
+// The Trilinos half of LinearSolver: Amesos for the direct solver, ML for the
+// AMG of the displacement block.
+#include <buckle/linear_solver.h>
+
+#include <Amesos.h>
+#include <Amesos_BaseSolver.h>
+#include <Epetra_LinearProblem.h>
+#include <Teuchos_ParameterList.hpp>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  struct LinearSolver::BackEnd
+  {
+    // Direct solver: the analysis (ordering, symbolic factorisation) is kept
+    // while the sparsity pattern stays; each Jacobian is factorised anew.
+    std::unique_ptr<Epetra_LinearProblem>              direct_problem;
+    std::unique_ptr<Amesos_BaseSolver>                 direct;
+    std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
+    std::vector<double>                                rigid_body_modes; // ML keeps a pointer
+  };
+
+  std::string
+  LinearSolver::Parameters::description() const
+  {
+    return is_direct() ? type + " (Trilinos " + direct_solver + ")" :
+                         type + " (Trilinos: FGMRES + ML AMG/Schur)";
+  }
+
+  bool
+  LinearSolver::uses_monolithic_jacobian(const Parameters &parameters)
+  {
+    return parameters.is_direct();
+  }
+
+  void
+  LinearSolver::prepare_direct()
+  {
+    if (!back_end)
+      {
+        back_end.reset(new BackEnd());
+        auto &matrix =
+          const_cast<Epetra_CrsMatrix &>(problem.monolithic_jacobian.trilinos_matrix());
+        back_end->direct_problem = std::make_unique<Epetra_LinearProblem>();
+        back_end->direct_problem->SetOperator(&matrix);
+        Amesos factory;
+        back_end->direct.reset(factory.Create(parameters.direct_solver, *back_end->direct_problem));
+        AssertThrow(back_end->direct, ExcMessage(parameters.direct_solver + " is not available"));
+        Teuchos::ParameterList list;
+        list.sublist("mumps").set("ICNTL(7)", parameters.mumps_icntl_7());
+        back_end->direct->SetParameters(list);
+        AssertThrow(back_end->direct->SymbolicFactorization() == 0,
+                    ExcMessage("symbolic factorisation failed"));
+      }
+    AssertThrow(back_end->direct->NumericFactorization() == 0,
+                ExcMessage("numeric factorisation failed (singular Jacobian?)"));
+  }
+
+  void
+  LinearSolver::solve_direct(const BlockVector &b, BlockVector &x)
+  {
+    LA::MPI::Vector rhs(problem.owned_dofs, problem.comm);
+    LA::MPI::Vector solution(problem.owned_dofs, problem.comm);
+    for (const auto i : problem.owned_dofs)
+      rhs[i] = b(i);
+    rhs.compress(VectorOperation::insert);
+    back_end->direct_problem->SetLHS(&solution.trilinos_vector());
+    back_end->direct_problem->SetRHS(const_cast<Epetra_FEVector *>(&rhs.trilinos_vector()));
+    AssertThrow(back_end->direct->Solve() == 0, ExcMessage("direct solve failed"));
+    for (const auto i : problem.owned_dofs)
+      x(i) = solution[i];
+    x.compress(VectorOperation::insert);
+  }
+
+  void
+  LinearSolver::prepare_amg()
+  {
+    if (!back_end)
+      {
+        back_end.reset(new BackEnd());
+        back_end->rigid_body_modes = rigid_body_modes();
+      }
+    const LA::MPI::SparseMatrix &A = problem.block_jacobian.block(0, 0);
+
+    TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic              = true;
+    data.higher_order_elements = true;
+    data.smoother_sweeps       = parameters.smoother_sweeps;
+    data.aggregation_threshold = parameters.aggregation_threshold;
+    Teuchos::ParameterList              list;
+    std::unique_ptr<Epetra_MultiVector> unused_modes;
+    data.set_parameters(list, unused_modes, A);
+    list.set("PDE equations", 3);
+    list.set("null space: type", "pre-computed");
+    list.set("null space: dimension", 6);
+    list.set("null space: vectors", back_end->rigid_body_modes.data());
+    back_end->amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+    back_end->amg->initialize(A, list);
+  }
+
+  void
+  LinearSolver::apply_amg(LA::MPI::Vector &dst, const LA::MPI::Vector &src) const
+  {
+    back_end->amg->vmult(dst, src);
+  }
+
+  void
+  LinearSolver::BackEndDeleter::operator()(BackEnd *back_end) const
+  {
+    delete back_end;
+  }
+} // namespace buckle

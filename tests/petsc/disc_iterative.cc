@@ -1,0 +1,2 @@
+// disc_iterative with the PETSc back end (FGMRES with GAMG).
+#include "../disc_iterative.cc"

@@ -1,0 +1,2 @@
+// disc_parallel with the PETSc back end (MUMPS): np = 1 and np = 2 agree.
+#include "../disc_parallel.cc"
