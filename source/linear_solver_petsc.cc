@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 namespace buckle
 {
@@ -28,8 +29,10 @@ namespace buckle
      * The block Jacobian as one parallel AIJ matrix whose rows on each rank
      * form one contiguous range (the rank's displacement rows, then its
      * pressure rows), the layout PETSc's direct solvers need; the block
-     * numbering gives a rank one range in each block instead. Built through a
-     * MATNEST of the blocks, and refilled in place for each new Jacobian.
+     * numbering gives a rank one range in each block instead. The first copy
+     * goes through a MATNEST of the blocks; later ones overwrite the values
+     * in place, so that the sparsity pattern, and with it MUMPS's analysis,
+     * stays (PETSc's own conversion would preallocate afresh each time).
      */
     class MonolithicCopy : public PETScWrappers::MatrixBase
     {
@@ -38,25 +41,59 @@ namespace buckle
         : communicator(comm)
       {}
 
-      ~MonolithicCopy() override
-      {
-        MatDestroy(&nest);
-      }
-
       void
       copy_from(const LA::MPI::BlockSparseMatrix &jacobian)
       {
-        if (!nest)
+        if (!matrix)
           {
             Mat blocks[4] = {jacobian.block(0, 0),
                              jacobian.block(0, 1),
                              jacobian.block(1, 0),
                              jacobian.block(1, 1)};
+            Mat nest;
             check(MatCreateNest(communicator, 2, nullptr, 2, nullptr, blocks, &nest));
             check(MatConvert(nest, MATAIJ, MAT_INITIAL_MATRIX, &matrix));
+            check(MatDestroy(&nest));
+            check(MatSetOption(matrix, MAT_NEW_NONZERO_LOCATION_ERR, PETSC_TRUE));
+            return;
           }
-        else
-          check(MatConvert(nest, MATAIJ, MAT_REUSE_MATRIX, &matrix));
+
+        // Rank r owns u rows [u_ranges[r], u_ranges[r + 1]) and p rows
+        // [p_ranges[r], p_ranges[r + 1]); its rows here start at
+        // u_ranges[r] + p_ranges[r], u first.
+        const PetscInt *u_ranges, *p_ranges;
+        check(MatGetOwnershipRanges(jacobian.block(0, 0), &u_ranges));
+        check(MatGetOwnershipRanges(jacobian.block(1, 1), &p_ranges));
+        const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
+        auto               whole   = [&](const PetscInt index, const unsigned int block) {
+          const PetscInt *ranges = block == 0 ? u_ranges : p_ranges;
+          const auto owner = std::upper_bound(ranges, ranges + n_ranks + 1, index) - ranges - 1;
+          return index + (block == 0 ? p_ranges[owner] : u_ranges[owner + 1]);
+        };
+
+        std::vector<PetscInt> columns;
+        for (unsigned int i = 0; i < 2; ++i)
+          for (unsigned int j = 0; j < 2; ++j)
+            {
+              const Mat block = jacobian.block(i, j);
+              PetscInt  first, last;
+              check(MatGetOwnershipRange(block, &first, &last));
+              for (PetscInt r = first; r < last; ++r)
+                {
+                  PetscInt           n;
+                  const PetscInt    *block_columns;
+                  const PetscScalar *values;
+                  check(MatGetRow(block, r, &n, &block_columns, &values));
+                  columns.resize(n);
+                  for (PetscInt k = 0; k < n; ++k)
+                    columns[k] = whole(block_columns[k], j);
+                  const PetscInt row = whole(r, i);
+                  check(MatSetValues(matrix, 1, &row, n, columns.data(), values, INSERT_VALUES));
+                  check(MatRestoreRow(block, r, &n, &block_columns, &values));
+                }
+            }
+        check(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY));
+        check(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY));
       }
 
       const MPI_Comm &
@@ -67,7 +104,6 @@ namespace buckle
 
     private:
       MPI_Comm communicator;
-      Mat      nest = nullptr;
     };
 
     /** @p whole (rank-contiguous, as MonolithicCopy) = the blocks of @p blocks. */

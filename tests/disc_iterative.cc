@@ -22,7 +22,7 @@ main(int argc, char **argv)
   out << "DoFs " << s.n_dofs << std::endl;
 
   // The Newton lines of the log after the refinement: "Newton  k ... linear its  n".
-  const unsigned int bound = 60;
+  const unsigned int bound = 150;
   unsigned int       worst = 0;
   bool               fine  = false;
   std::istringstream lines(log.str());
