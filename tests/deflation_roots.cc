@@ -12,22 +12,22 @@
 #include <algorithm>
 #include <functional>
 
-using Vec = dealii::Vector<double>;
+using Roots = dealii::Vector<double>;
 
 namespace
 {
   struct System
   {
-    std::function<Vec(const Vec &)>                residual;
-    std::function<dealii::FullMatrix<double>(const Vec &)> jacobian;
+    std::function<Roots(const Roots &)>                residual;
+    std::function<dealii::FullMatrix<double>(const Roots &)> jacobian;
   };
 
-  Vec
-  newton_step(const System &s, const Vec &x)
+  Roots
+  newton_step(const System &s, const Roots &x)
   {
     dealii::FullMatrix<double> J = s.jacobian(x);
     J.gauss_jordan();
-    Vec F = s.residual(x), dx(x.size());
+    Roots F = s.residual(x), dx(x.size());
     J.vmult(dx, F);
     dx *= -1.0;
     return dx;
@@ -35,13 +35,13 @@ namespace
 
   // Deflated Newton from x; true if converged (|F| < 1e-12) in 100 steps.
   bool
-  deflated_newton(const System &s, const buckle::Deflation<Vec> &deflation, Vec &x)
+  deflated_newton(const System &s, const buckle::Deflation<Roots> &deflation, Roots &x)
   {
     for (unsigned int it = 0; it < 100; ++it)
       {
         if (s.residual(x).l2_norm() < 1e-12)
           return true;
-        Vec dx = newton_step(s, x);
+        Roots dx = newton_step(s, x);
         dx *= deflation.step_scaling(x, dx);
         x += dx;
         if (!std::isfinite(x.l2_norm()) || x.l2_norm() > 1e6)
@@ -50,21 +50,21 @@ namespace
     return false;
   }
 
-  std::vector<Vec>
-  sweep(const System &s, const Vec &start)
+  std::vector<Roots>
+  sweep(const System &s, const Roots &start)
   {
-    buckle::Deflation<Vec> deflation(
-      1.5, 1.0, [](const Vec &a, const Vec &b) { return a * b; },
-      [](const Vec &a, Vec &b) { b = a; });
-    std::vector<Vec> found;
+    buckle::Deflation<Roots> deflation(
+      1.5, 1.0, [](const Roots &a, const Roots &b) { return a * b; },
+      [](const Roots &a, Roots &b) { b = a; });
+    std::vector<Roots> found;
     for (double alpha = 1.0; alpha >= 5e-3; alpha *= 2.0 / 3.0)
       {
         deflation.set_shift(alpha);
-        Vec  guess = found.empty() ? start : found.back();
+        Roots  guess = found.empty() ? start : found.back();
         bool reset = false; // SPEC: on failure, once from the first root, fresh perturbation
         while (true)
           {
-            Vec x = guess;
+            Roots x = guess;
             if (!found.empty())
               for (unsigned int i = 0; i < x.size(); ++i)
                 x[i] += (i % 2 ? -0.05 : 0.05) * (i + 1) * (reset ? -1 : 1);
@@ -94,13 +94,13 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream &                           out = buckle_test::output();
 
-  const System quadratic{[](const Vec &x) {
-                           Vec F(2);
+  const System quadratic{[](const Roots &x) {
+                           Roots F(2);
                            F[0] = x[0] * x[0] - 1;
                            F[1] = x[1] * x[1] - 4;
                            return F;
                          },
-                         [](const Vec &x) {
+                         [](const Roots &x) {
                            dealii::FullMatrix<double> J(2, 2);
                            J(0, 0) = 2 * x[0];
                            J(1, 1) = 2 * x[1];
@@ -109,20 +109,20 @@ main(int argc, char **argv)
 
   // The deflated step against a finite-difference Newton step on G = m F.
   {
-    buckle::Deflation<Vec> deflation(
-      1.5, 0.3, [](const Vec &a, const Vec &b) { return a * b; },
-      [](const Vec &a, Vec &b) { b = a; });
-    Vec k(2);
+    buckle::Deflation<Roots> deflation(
+      1.5, 0.3, [](const Roots &a, const Roots &b) { return a * b; },
+      [](const Roots &a, Roots &b) { b = a; });
+    Roots k(2);
     k[0] = 1;
     k[1] = 2;
     deflation.add_known_solution(k);
     k[0] = -1;
     deflation.add_known_solution(k);
-    Vec x(2);
+    Roots x(2);
     x[0] = 0.7;
     x[1] = 1.3;
-    auto G = [&](const Vec &y) {
-      Vec g = quadratic.residual(y);
+    auto G = [&](const Roots &y) {
+      Roots g = quadratic.residual(y);
       g *= deflation.factor(y);
       return g;
     };
@@ -130,27 +130,27 @@ main(int argc, char **argv)
     const double               h = 1e-7;
     for (unsigned int j = 0; j < 2; ++j)
       {
-        Vec xp = x, xm = x;
+        Roots xp = x, xm = x;
         xp[j] += h;
         xm[j] -= h;
-        const Vec gp = G(xp), gm = G(xm);
+        const Roots gp = G(xp), gm = G(xm);
         for (unsigned int i = 0; i < 2; ++i)
           JG(i, j) = (gp[i] - gm[i]) / (2 * h);
       }
     JG.gauss_jordan();
-    Vec fd(2), g = G(x);
+    Roots fd(2), g = G(x);
     JG.vmult(fd, g);
     fd *= -1.0;
-    Vec step = newton_step(quadratic, x);
+    Roots step = newton_step(quadratic, x);
     step *= deflation.step_scaling(x, step);
-    Vec diff = step;
+    Roots diff = step;
     diff -= fd;
     out << "deflated step vs finite-difference Newton step on G: relative difference "
         << (diff.l2_norm() < 1e-6 * fd.l2_norm() ? "< 1e-6" : "TOO LARGE") << std::endl;
   }
 
-  auto print = [&](const std::string &name, std::vector<Vec> roots) {
-    std::sort(roots.begin(), roots.end(), [](const Vec &a, const Vec &b) {
+  auto print = [&](const std::string &name, std::vector<Roots> roots) {
+    std::sort(roots.begin(), roots.end(), [](const Roots &a, const Roots &b) {
       return a[0] < b[0] || (a[0] == b[0] && a.size() > 1 && a[1] < b[1]);
     });
     out << name << ": " << roots.size() << " roots:";
@@ -164,26 +164,26 @@ main(int argc, char **argv)
     out << std::endl;
   };
 
-  Vec start(2);
+  Roots start(2);
   start[0] = 0.3;
   start[1] = 0.2;
   print("x^2 = 1, y^2 = 4", sweep(quadratic, start));
 
   // (x+2)(x+1)x(x-1)(x-3): five roots.
-  const System quintic{[](const Vec &x) {
-                         Vec F(1);
+  const System quintic{[](const Roots &x) {
+                         Roots F(1);
                          const double t = x[0];
                          F[0]           = (t + 2) * (t + 1) * t * (t - 1) * (t - 3);
                          return F;
                        },
-                       [](const Vec &x) {
+                       [](const Roots &x) {
                          dealii::FullMatrix<double> J(1, 1);
                          const double               t = x[0], h = 1e-7;
                          auto f = [](double s) { return (s + 2) * (s + 1) * s * (s - 1) * (s - 3); };
                          J(0, 0) = (f(t + h) - f(t - h)) / (2 * h);
                          return J;
                        }};
-  Vec s1(1);
+  Roots s1(1);
   s1[0] = 0.4;
   print("quintic", sweep(quintic, s1));
 }

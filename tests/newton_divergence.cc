@@ -4,12 +4,18 @@
 // direction makes |R| grow at every step length; the linear solve returns NaN
 // or throws; the iteration is too slow for the limit. Each solve must fail
 // (never converge), keep the last admissible state and name the cause and the
-// iteration. Second, the program on a small disc whose load it cannot reach:
-// exit status 1, a message naming the load step and the iteration, the last
-// converged state written, and no NaN or inf in any file it wrote.
+// iteration. Second, the output writer given a state, a profile and a table
+// with NaN in them: it refuses the first two (ConvergenceFailure, nothing
+// written) and leaves the non-finite table cell empty. Third, the program on
+// a small disc whose load it cannot reach: exit status 1, a message naming
+// the load step and the iteration, the last converged state written, and no
+// NaN or inf in any file it wrote.
 #include "test_tools.h"
 
+#include <buckle/electrode_loads.h>
 #include <buckle/newton_solver.h>
+#include <buckle/output_writer.h>
+#include <buckle/scene.h>
 
 #include <deal.II/base/index_set.h>
 
@@ -157,11 +163,65 @@ main(int argc, char **argv)
     check("linear", s);
   }
 
+  // The output writer, on the small disc's coarse mesh.
+  namespace fs = std::filesystem;
+  {
+    fs::remove_all("writer");
+    dealii::ParameterHandler prm;
+    buckle::Driver::declare_parameters(prm);
+    prm.parse_input_from_string(buckle_test::small_disc(""));
+    buckle::ElectrodeLoads loads;
+    loads.parse_parameters(prm);
+    const auto      scene = buckle::Scene::create("disc", prm, loads);
+    buckle::Problem problem(MPI_COMM_WORLD, *scene, 2);
+    problem.make_mesh(0);
+    problem.setup_system();
+    buckle::OutputWriter::Parameters parameters;
+    buckle::OutputWriter             writer(parameters, MPI_COMM_WORLD, "writer");
+    writer.start(prm);
+    buckle::BlockVector state = problem.reference_state(4.0);
+    state.block(0)[state.block(0).locally_owned_elements().nth_index_in_set(0)] =
+      std::numeric_limits<double>::quiet_NaN();
+    state.compress(dealii::VectorOperation::insert);
+    auto refused = [](const std::function<void()> &write) {
+      try
+        {
+          write();
+        }
+      catch (const buckle::ConvergenceFailure &e)
+        {
+          return std::string("refused (") + e.what() + ")";
+        }
+      return std::string("WRITTEN");
+    };
+    buckle_test::output() << "\nwriter, state with a NaN: "
+                          << refused([&] {
+                               writer.write_solution(problem, problem.make_ghosted(state),
+                                                     "solution", 0);
+                             })
+                          << ", files " << fs::exists("writer/solution_0000.pvtu")
+                          << fs::exists("writer/solutions.pvd") << std::endl;
+    const std::vector<buckle::ProfilePoint> profile = {
+      {0.0, dealii::Point<3>(0, 0, 0.5)},
+      {1.0, dealii::Point<3>(1, 0, std::numeric_limits<double>::infinity())}};
+    buckle_test::output() << "writer, profile with an inf: "
+                          << refused([&] { writer.write_profile("profile-0000.csv", profile); })
+                          << ", file " << fs::exists("writer/profile-0000.csv") << std::endl;
+    buckle::SolutionRecord record;
+    record.energy.strain = std::numeric_limits<double>::quiet_NaN();
+    record.found_by      = "test";
+    writer.write_solution_table({record});
+    std::ifstream table("writer/solutions.csv");
+    std::string   header, row;
+    std::getline(table, header);
+    std::getline(table, row);
+    buckle_test::output() << "writer, table row with a NaN energy: " << row << std::endl;
+  }
+
   // The program: a small disc under a normal traction of 30 (100 times the
   // default), beyond what the discretisation can carry (det F reaches 0 near
   // tau_n = 10); the load path gives up once its growth factor falls below
   // 1.2, and must say where, keep the last converged state and exit with 1.
-  namespace fs = std::filesystem;
   std::ofstream(fs::path("diverge.prm")) << buckle_test::small_disc(R"(
 subsection Loads
   set Gravity         = 0.1
