@@ -6,36 +6,41 @@ prm/disc.prm with a few entries overridden), parses what the program prints,
 and writes a Markdown table (benchmarks/results/accuracy_cost.md) and a plot
 (benchmarks/results/accuracy_cost.png): DoFs, wall time, peak memory, energy
 Pi, central deflection, their errors against a reference, and the observed
-convergence orders.
+convergence orders. Each run's log is kept as
+benchmarks/results/accuracy_cost-NAME.log; --from-logs rebuilds the table and
+the plot from them without running.
 
-The reference is a Richardson extrapolation of the in-plane ladder (element
-size over the electrode 14.1, 10, 7.1 at one global refinement: ratio sqrt 2)
-when its three energies converge monotonically, otherwise the finest run.
-The orders are the observed orders of that ladder and of global refinement.
+The in-plane sizes are those of the coarse mesh (a global refinement halves
+them and doubles the layers through the thickness); the element size at the
+clamp equals the one over the electrode except in the case that reproduces
+the former default (40 D0 at the clamp), whose clamp elements dominate its
+error. The reference is a Richardson extrapolation of the one-refinement
+ladder (coarse sizes 20, 14.1, 10: ratio sqrt 2) when its energies converge
+monotonically, otherwise the finest run.
 
     python3 benchmarks/accuracy_cost.py [--ranks 2] [--large] [--cases NAME ...]
+                                        [--from-logs]
 
---large adds Q2 with two global refinements (~1e6 DoFs, iterative solver) and
-Q3 with one (direct): minutes to an hour each and 10-20 GiB on this machine.
+--large adds Q2 with two global refinements (~1e6 DoFs, iterative solver: the
+8x larger problem) and Q3 with one (direct): many minutes each and 10-20 GiB
+on this machine.
 """
 import argparse
 import math
 import os
-import platform
-import re
 import shutil
-import subprocess
-import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RESULTS = os.path.join(ROOT, "benchmarks", "results")
+import buckle_runs
+
+RESULTS = buckle_runs.RESULTS
+SQRT2 = math.sqrt(2.0)
 
 
-def case(name, what, refinements=1, degree=2, size=10.0, solver="direct",
+def case(name, what, refinements=1, degree=2, size=10.0, clamp=None, solver="direct",
          relative_tolerance=None, large=False):
-    clamp = 4 * size
+    clamp = size if clamp is None else clamp
     text = (f"subsection Discretisation\n  set Global refinements = {refinements}\n"
             f"  set Polynomial degree = {degree}\nend\n"
             f"subsection Disc\n  set Element size in active region = {size}\n"
@@ -48,64 +53,54 @@ def case(name, what, refinements=1, degree=2, size=10.0, solver="direct",
             "overrides": text, "large": large}
 
 
-SQRT2 = math.sqrt(2.0)
+H14 = 10 * SQRT2
+H7 = 10 / SQRT2
 CASES = [
-    case("q2-r0", "Q2, coarse mesh only", refinements=0),
-    case("q2-r1-h14", "Q2, 1 refinement, in-plane size 14.1", size=10 * SQRT2),
-    case("q2-r1", "Q2, 1 refinement (prm/disc.prm)"),
-    case("q2-r1-h7", "Q2, 1 refinement, in-plane size 7.1", size=10 / SQRT2),
-    case("q3-r0", "Q3, coarse mesh only", refinements=0, degree=3),
-    case("q2-r1-tol1e-4", "Q2, 1 refinement, Newton relative tolerance 1e-4",
-         relative_tolerance=1e-4),
-    case("q2-r1-tol1e-6", "Q2, 1 refinement, Newton relative tolerance 1e-6",
-         relative_tolerance=1e-6),
-    case("q2-r1-tol1e-10", "Q2, 1 refinement, Newton relative tolerance 1e-10",
-         relative_tolerance=1e-10),
-    case("q3-r1", "Q3, 1 refinement", degree=3, large=True),
-    case("q2-r2", "Q2, 2 refinements (iterative)", refinements=2, solver="iterative",
-         large=True),
+    case("q2-r0-h20", "Q2, coarse mesh, h 20", refinements=0, size=20),
+    case("q2-r0-h14", "Q2, coarse mesh, h 14.1", refinements=0, size=H14),
+    case("q2-r0-h10", "Q2, coarse mesh, h 10", refinements=0, size=10),
+    case("q2-r0-h7", "Q2, coarse mesh, h 7.1", refinements=0, size=H7),
+    case("q2-r1-h20", "Q2, 1 refinement, h 20", size=20),
+    case("q2-r1-h14", "Q2, 1 refinement, h 14.1 (prm/disc.prm)", size=H14),
+    case("q2-r1-h10", "Q2, 1 refinement, h 10", size=10),
+    case("q2-r1-h10-c40", "Q2, 1 refinement, h 10, clamp 40 (former default)", size=10,
+         clamp=40),
+    case("q3-r0-h20", "Q3, coarse mesh, h 20", refinements=0, degree=3, size=20),
+    case("q3-r0-h14", "Q3, coarse mesh, h 14.1", refinements=0, degree=3, size=H14),
+    case("q2-r1-h14-tol1e-4", "Q2, 1 refinement, h 14.1, Newton relative tolerance 1e-4",
+         size=H14, relative_tolerance=1e-4),
+    case("q2-r1-h14-tol1e-6", "Q2, 1 refinement, h 14.1, Newton relative tolerance 1e-6",
+         size=H14, relative_tolerance=1e-6),
+    case("q2-r2-h14", "Q2, 2 refinements, h 14.1 (iterative)", refinements=2, size=H14,
+         solver="iterative", large=True),
+    case("q3-r1-h14", "Q3, 1 refinement, h 14.1", degree=3, size=H14, large=True),
 ]
+LADDER = ("q2-r1-h20", "q2-r1-h14", "q2-r1-h10")
+COARSE_LADDER = ("q2-r0-h14", "q2-r0-h10", "q2-r0-h7")
 
 
-def parse(log):
-    def grab(pattern, cast=float):
-        m = re.search(pattern, log)
-        return cast(m.group(1)) if m else None
-
-    return {
-        "dofs": grab(r"DoFs\s+=\s+(\d+)", int),
-        "newton": grab(r"Newton iterations\s+=\s+(\d+)", int),
-        "newton_fine": grab(r"\(final mesh (\d+)\)", int),
-        "wall": grab(r"wall time\s+=\s+([0-9.eE+-]+) s"),
-        "memory": grab(r"peak memory per rank\s+=\s+([0-9.eE+-]+) MiB"),
-        "energy": grab(r"energy Pi\s+=\s+([0-9.eE+-]+)"),
-        "deflection": grab(r"central deflection\s+=\s+([0-9.eE+-]+)"),
-        "residual": grab(r"final residual\s+=\s+([0-9.eE+-]+)"),
-    }
+def log_path(c):
+    return os.path.join(RESULTS, f"accuracy_cost-{c['name']}.log")
 
 
 def run(c, ranks, executable):
     """Run one case; its parsed results (or 'failed')."""
-    log_path = os.path.join(RESULTS, f"accuracy_cost-{c['name']}.log")
-    with tempfile.NamedTemporaryFile("w", suffix=".prm", delete=False) as f:
-        f.write(f"include {os.path.join(ROOT, 'prm', 'disc.prm')}\n"
-                f"set Output directory = output/accuracy-cost-{c['name']}\n"
-                f"subsection Output\n  set Write VTU = false\nend\n" + c["overrides"])
-        name = f.name
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    command = ["mpirun", "-np", str(ranks), "--oversubscribe", executable, name]
-    start = time.time()
-    out = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True)
-    elapsed = time.time() - start
-    os.unlink(name)
-    with open(log_path, "w") as f:
-        f.write(out.stdout + out.stderr)
-    if out.returncode != 0:
-        sys.stderr.write(out.stderr[-2000:])
-        return {"failed": out.returncode, "elapsed": elapsed}
-    r = parse(out.stdout)
-    r["elapsed"] = elapsed
-    return r
+    text = (f"include {os.path.join(buckle_runs.ROOT, 'prm', 'disc.prm')}\n"
+            f"set Output directory = output/accuracy-cost-{c['name']}\n"
+            f"subsection Output\n  set Write VTU = false\nend\n" + c["overrides"])
+    status, log, elapsed = buckle_runs.run(text, ranks, executable, log_path(c))
+    if status != 0:
+        return {"failed": status, "elapsed": elapsed}
+    return buckle_runs.summary(log)
+
+
+def from_log(c):
+    """The parsed results of a case's kept log, or None."""
+    if not os.path.exists(log_path(c)):
+        return None
+    with open(log_path(c)) as f:
+        r = buckle_runs.summary(f.read())
+    return r if r["energy"] is not None else {"failed": "see log", "elapsed": 0.0}
 
 
 def richardson(coarse, medium, fine, ratio):
@@ -123,16 +118,24 @@ def main():
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--large", action="store_true")
     parser.add_argument("--cases", nargs="+", help="run only these (names in the table)")
-    parser.add_argument("--executable", default=os.path.join(ROOT, "build", "buckle"))
+    parser.add_argument("--from-logs", action="store_true",
+                        help="rebuild the table and plot from the kept logs")
+    parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
     args = parser.parse_args()
     os.makedirs(RESULTS, exist_ok=True)
-    # A copy, so that rebuilding during a long benchmark does not change it.
-    executable = os.path.join(tempfile.mkdtemp(), "buckle")
-    shutil.copy(args.executable, executable)
+    if not args.from_logs:
+        # A copy, so that rebuilding during a long benchmark does not change it.
+        executable = os.path.join(tempfile.mkdtemp(), "buckle")
+        shutil.copy(args.executable, executable)
 
     load_before = os.getloadavg()[0]
     rows = []
     for c in CASES:
+        if args.from_logs:
+            r = from_log(c)
+            if r is not None:
+                rows.append((c, r))
+            continue
         if args.cases and c["name"] not in args.cases:
             continue
         if c["large"] and not args.large and not args.cases:
@@ -141,40 +144,41 @@ def main():
         rows.append((c, run(c, args.ranks, executable)))
     done = {c["name"]: r for c, r in rows if "failed" not in r}
 
-    # The reference: Richardson on the in-plane ladder, else the finest run.
-    ladder = [done.get(n) for n in ("q2-r1-h14", "q2-r1", "q2-r1-h7")]
+    # The reference: Richardson on the one-refinement ladder, else the finest run.
     reference, how, orders = {}, "", {}
-    for key in ("energy", "deflection"):
-        if all(ladder):
+    for label, names in (("one refinement", LADDER), ("coarse mesh", COARSE_LADDER)):
+        ladder = [done.get(n) for n in names]
+        if not all(ladder):
+            continue
+        for key in ("energy", "deflection"):
             value, order = richardson(*(r[key] for r in ladder), SQRT2)
-            orders[key] = order
-            if value is not None:
+            orders[f"{key} (in-plane ladder, {label})"] = order
+            if label == "one refinement" and value is not None:
                 reference[key] = value
     if len(reference) == 2:
-        how = ("Richardson extrapolation of the in-plane ladder (sizes 14.1, 10, 7.1 at one "
-               "refinement)")
+        how = ("Richardson extrapolation of the one-refinement ladder (coarse sizes 20, 14.1, "
+               "10, clamp = active)")
     elif done:
         finest = max(done.values(), key=lambda r: r["dofs"])
         reference = {"energy": finest["energy"], "deflection": finest["deflection"]}
         how = f"the finest run ({finest['dofs']} DoFs)"
-    coarse, fine = done.get("q2-r0"), done.get("q2-r1")
+    coarse, fine = done.get("q2-r0-h14"), done.get("q2-r1-h14")
     if coarse and fine and reference:
         for key in ("energy", "deflection"):
             e0, e1 = abs(coarse[key] - reference[key]), abs(fine[key] - reference[key])
             if e0 > 0 and e1 > 0:
-                orders[key + " (global refinement)"] = math.log(e0 / e1) / math.log(2)
+                orders[key + " (global refinement, h 14.1)"] = math.log(e0 / e1) / math.log(2)
 
     def error(r, key):
         if key not in reference or reference[key] == 0:
             return ""
         return f"{abs(r[key] - reference[key]) / abs(reference[key]):.2e}"
 
+    when = ("from the kept logs" if args.from_logs else
+            f"{time.strftime('%Y-%m-%d')}; load average before the runs {load_before:.1f}")
     lines = [
-        f"Accuracy versus cost of `prm/disc.prm` on {os.cpu_count()} cores "
-        f"({platform.processor() or platform.machine()}), {args.ranks} MPI rank(s), "
-        f"{time.strftime('%Y-%m-%d')}; load average before the runs {load_before:.1f}. "
-        f"Command: `python3 benchmarks/accuracy_cost.py"
-        f"{' --large' if args.large else ''}`.",
+        f"Accuracy versus cost of `prm/disc.prm` on {buckle_runs.machine()}, "
+        f"{args.ranks} MPI rank(s), {when}. Command: `{buckle_runs.command_line()}`.",
         "",
         f"Reference: {how}: Pi = {reference.get('energy', float('nan')):.6f}, "
         f"central deflection = {reference.get('deflection', float('nan')):.5f}.",
@@ -194,13 +198,9 @@ def main():
             f"| {r['deflection']:.5f} | {error(r, 'deflection')} |")
     lines.append("")
     for key, order in orders.items():
-        label = key if "(" in key else key + " (in-plane ladder)"
-        lines.append(f"- observed order, {label}: "
+        lines.append(f"- observed order, {key}: "
                      + ("not monotone" if order is None else f"{order:.2f}"))
-    text = "\n".join(lines) + "\n"
-    with open(os.path.join(RESULTS, "accuracy_cost.md"), "w") as f:
-        f.write(text)
-    print(text)
+    buckle_runs.write_report(os.path.join(RESULTS, "accuracy_cost.md"), "\n".join(lines) + "\n")
     plot(rows, reference)
 
 

@@ -1,104 +1,91 @@
 #!/usr/bin/env python3
 """Benchmark prm/disc.prm with each linear solver on 1 and 2 MPI ranks.
 
-Runs the Release build (build/buckle), parses what the program prints and
-writes a Markdown table to benchmarks/results/disc_solvers.md (and stdout):
-DoFs, Newton iterations, wall time, peak memory, energy, central deflection.
+Runs the Release build (build/buckle, or --executable, e.g. build-petsc/buckle
+for the PETSc back end), parses what the program prints and writes a Markdown
+table to benchmarks/results/disc_solvers.md (and stdout): DoFs, Newton
+iterations, wall time, peak memory, energy, central deflection, and for the
+Newton steps on the final mesh (the solver of the row; the load path runs on
+the coarse mesh with the direct solver) the linear iterations per step, the
+mean wall time of a step and how many Jacobian assemblies it costs (a step's
+time over the time of one residual-and-Jacobian evaluation). Each run's log is
+kept in benchmarks/results/disc_solvers-SOLVER-npRANKS.log (with the back end
+in the name when it is not Trilinos).
 
     python3 benchmarks/disc_solvers.py [--prm prm/disc.prm] [--ranks 1 2]
-                                       [--solvers direct iterative]
+        [--solvers direct iterative] [--executable build/buckle] [--output FILE.md]
 """
 import argparse
 import os
-import platform
-import re
-import subprocess
-import sys
-import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+import buckle_runs
 
 
-def parse(log):
-    def grab(pattern, cast=float):
-        m = re.search(pattern, log)
-        return cast(m.group(1)) if m else None
-
-    return {
-        "dofs": grab(r"DoFs\s+=\s+(\d+)", int),
-        "newton": grab(r"Newton iterations\s+=\s+(\d+)", int),
-        "newton_fine": grab(r"\(final mesh (\d+)\)", int),
-        "wall": grab(r"wall time\s+=\s+([0-9.eE+-]+) s"),
-        "memory": grab(r"peak memory per rank\s+=\s+([0-9.eE+-]+) MiB"),
-        "energy": grab(r"energy Pi\s+=\s+([0-9.eE+-]+)"),
-        "deflection": grab(r"central deflection\s+=\s+([0-9.eE+-]+)"),
-        "load_steps": grab(r"reached full load in (\d+) load steps", int),
-        "solver": grab(r"linear solver: (.*)", str),  # names the back end
-    }
-
-
-def run(prm, solver, ranks, executable):
-    with tempfile.NamedTemporaryFile("w", suffix=".prm", delete=False) as f:
-        f.write(f"include {os.path.abspath(prm)}\n"
-                f"set Output directory = output/benchmark-{solver}-np{ranks}\n"
-                f"subsection Linear solver\n  set Type = {solver}\nend\n")
-        name = f.name
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    command = ["mpirun", "-np", str(ranks), "--oversubscribe", executable, name]
-    start = time.time()
-    out = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True)
-    elapsed = time.time() - start
-    os.unlink(name)
-    if out.returncode != 0:
-        sys.stderr.write(out.stdout[-3000:] + out.stderr[-3000:])
-        return {"failed": out.returncode, "elapsed": elapsed}
-    result = parse(out.stdout)
-    result["elapsed"] = elapsed
+def run(prm, solver, ranks, executable, tag):
+    text = (f"include {os.path.abspath(prm)}\n"
+            f"set Output directory = output/benchmark-{solver}-np{ranks}{tag}\n"
+            f"subsection Linear solver\n  set Type = {solver}\nend\n")
+    log_path = os.path.join(buckle_runs.RESULTS, f"disc_solvers-{solver}-np{ranks}{tag}.log")
+    status, log, elapsed = buckle_runs.run(text, ranks, executable, log_path)
+    if status != 0:
+        return {"failed": status, "elapsed": elapsed}
+    result = buckle_runs.summary(log)
+    result["steps"] = buckle_runs.final_mesh_steps(log)
     return result
+
+
+def step_columns(steps):
+    """Linear its per step (min-max), mean step [s], mean step / mean assembly."""
+    if not steps:
+        return "", "", ""
+    its = [s[0] for s in steps]
+    step = sum(s[1] for s in steps) / len(steps)
+    assembly = sum(s[3] for s in steps) / len(steps)
+    ratio = f"{step / assembly:.1f}" if assembly > 0 else ""
+    return f"{min(its)}-{max(its)}", f"{step:.2f}", ratio
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--prm", default=os.path.join(ROOT, "prm", "disc.prm"))
+    parser.add_argument("--prm", default=os.path.join(buckle_runs.ROOT, "prm", "disc.prm"))
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--solvers", nargs="+", default=["direct", "iterative"])
-    parser.add_argument("--executable", default=os.path.join(ROOT, "build", "buckle"))
-    parser.add_argument("--output", default=os.path.join(ROOT, "benchmarks", "results",
+    parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
+    parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS,
                                                          "disc_solvers.md"))
     args = parser.parse_args()
+    build = os.path.basename(os.path.dirname(os.path.abspath(args.executable)))
+    tag = "" if build == "build" else "-" + build
 
     rows = []
     for solver in args.solvers:
         for ranks in args.ranks:
             print(f"running {solver} on {ranks} rank(s) ...", flush=True)
-            rows.append((solver, ranks, run(args.prm, solver, ranks, args.executable)))
+            rows.append((solver, ranks, run(args.prm, solver, ranks, args.executable, tag)))
 
     lines = [
-        f"Benchmark of `{os.path.relpath(args.prm, ROOT)}` on {os.cpu_count()} cores "
-        f"({platform.processor() or platform.machine()}), "
-        f"{time.strftime('%Y-%m-%d')}, command `python3 benchmarks/disc_solvers.py`.",
+        f"Benchmark of `{os.path.relpath(args.prm, buckle_runs.ROOT)}` on "
+        f"{buckle_runs.machine()}, {time.strftime('%Y-%m-%d')}, command "
+        f"`{buckle_runs.command_line()}`.",
         "",
         "| solver | ranks | DoFs | load steps | Newton its (all / final mesh) | wall time [s] "
-        "| peak memory per rank [MiB] | energy Pi | central deflection |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| peak memory per rank [MiB] | energy Pi | central deflection "
+        "| final mesh: linear its per step | s per Newton step | step / assembly |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for solver, ranks, r in rows:
         if "failed" in r:
             lines.append(f"| {solver} | {ranks} | failed (status {r['failed']}) "
-                         f"| | | {r['elapsed']:.1f} | | | |")
+                         f"| | | {r['elapsed']:.1f} | | | | | | |")
             continue
+        its, step, ratio = step_columns(r["steps"])
         lines.append(
             f"| {r['solver'] or solver} | {ranks} | {r['dofs']} | {r['load_steps']} "
-            f"| {r['newton']} / "
-            f"{r['newton_fine']} | {r['wall']:.1f} | {r['memory']:.0f} | {r['energy']:.6f} "
-            f"| {r['deflection']:.5f} |")
-    text = "\n".join(lines) + "\n"
-    os.makedirs(os.path.dirname(args.output), exist_ok=True)
-    with open(args.output, "w") as f:
-        f.write(text)
-    print(text)
+            f"| {r['newton']} / {r['newton_fine']} | {r['wall']:.1f} | {r['memory']:.0f} "
+            f"| {r['energy']:.6f} | {r['deflection']:.5f} | {its} | {step} | {ratio} |")
+    buckle_runs.write_report(args.output, "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

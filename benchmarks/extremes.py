@@ -23,7 +23,6 @@ factor it reached.
 """
 import argparse
 import os
-import platform
 import re
 import shutil
 import subprocess
@@ -31,7 +30,9 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+import buckle_runs
+
+ROOT = buckle_runs.ROOT
 PRM_DIR = os.path.join(ROOT, "prm", "extremes")
 LOG_DIR = os.path.join(ROOT, "benchmarks", "results", "extremes")
 
@@ -424,11 +425,10 @@ def main():
                 f"before, {' '.join(f'{x:.2f}' for x in os.getloadavg())} after")
 
     lines = [
-        f"Extremes study on {os.cpu_count()} cores ({platform.processor() or platform.machine()}), "
+        f"Extremes study on {buckle_runs.machine()}, "
         f"{time.strftime('%Y-%m-%d %H:%M')}, one MPI rank per case, direct solver, coarse "
         f"meshes; {total:.0f} s in all; {when} (a shared machine: wall "
-        f"times are indicative). Command `python3 benchmarks/extremes.py"
-        + (" " + " ".join(sys.argv[1:]) if sys.argv[1:] else "") + "`; cases in "
+        f"times are indicative). Command `{buckle_runs.command_line()}`; cases in "
         "`prm/extremes/`, logs in `benchmarks/results/extremes/`.",
         "",
         "| case | what | converged | Newton its (load steps) | energy Pi | central deflection "
@@ -438,11 +438,7 @@ def main():
     for name, _, description, _, _ in selected:
         lines.append(row(name, description, results[name]))
     lines += ["", "Checks:", ""] + checks(results)
-    text = "\n".join(lines) + "\n"
-    os.makedirs(os.path.dirname(args.output), exist_ok=True)
-    with open(args.output, "w") as f:
-        f.write(text)
-    print(text)
+    buckle_runs.write_report(args.output, "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

@@ -125,8 +125,14 @@ namespace buckle
             return result;
           }
 
+        // Wall time of the step, and of its parts: the linear solve
+        // (preconditioner or factorisation included) and the evaluations of
+        // the line search (residual and Jacobian assembly).
         timer.restart();
-        unsigned int linear = 0;
+        Timer        evaluation_timer; // starts on construction
+        evaluation_timer.reset();
+        unsigned int evaluations = 0;
+        unsigned int linear      = 0;
         try
           {
             linear = system.solve_for_update(dx);
@@ -148,6 +154,7 @@ namespace buckle
                             std::to_string(result.iterations + 1) + " (" + what + ")";
             return result;
           }
+        const double solve_time = timer.wall_time();
         result.linear_iterations += linear;
         if (!std::isfinite(dx.l2_norm()))
           {
@@ -162,7 +169,10 @@ namespace buckle
           {
             trial = x;
             trial.add(step, dx);
+            evaluation_timer.start();
             next = system.evaluate(trial, load, true);
+            evaluation_timer.stop();
+            ++evaluations;
             if (step == 1.0)
               full_step = next;
             if (next.admissible &&
@@ -199,7 +209,9 @@ namespace buckle
             << std::scientific << std::setprecision(3) << current.residual_norm
             << "  step " << std::fixed << std::setprecision(3) << step << "  linear its "
             << std::setw(4) << linear << "  min J " << std::setprecision(4) << current.min_J
-            << "  " << std::setprecision(2) << timer.wall_time() << " s" << std::endl;
+            << "  " << std::setprecision(2) << timer.wall_time() << " s (solve " << solve_time
+            << ", assembly " << evaluation_timer.wall_time() / evaluations << " x "
+            << evaluations << ")" << std::endl;
         log << std::defaultfloat;
 
         const double update = step * dx.block(Problem::u_block).l2_norm();
