@@ -17,23 +17,21 @@ names the variant in the output file names.
 """
 import argparse
 import os
-import platform
 import re
 import shutil
-import subprocess
-import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+import buckle_runs
+
+ROOT = buckle_runs.ROOT
 ROW = re.compile(r"^\s+(\*?)\s*(\d+)\s+(-?[0-9.]+)\s+(-?[0-9.]+)\s+(-?[0-9.]+)\s+"
                  r"(-?[0-9.]+)\s+([0-9.]+)\s+(.*)$")
 
 
 def parse(log):
     def grab(pattern, cast=float):
-        m = re.search(pattern, log)
-        return cast(m.group(1)) if m else None
+        return buckle_runs.grab(log, pattern, cast)
 
     solves = re.findall(r"deflation: alpha \S+, (\d+) iterations", log)
     rows = []
@@ -70,29 +68,23 @@ def overrides(settings):
     return text
 
 
+def log_path(case, tag, refinements):
+    return os.path.join(buckle_runs.RESULTS,
+                        f"deflation_sweep-{case}{tag}-refinements{refinements}.log")
+
+
 def run(case, ranks, refinements, time_limit, executable, settings=(), tag=""):
     prm = os.path.join(ROOT, "prm", "paper", case + ".prm")
-    with tempfile.NamedTemporaryFile("w", suffix=".prm", delete=False) as f:
-        f.write(f"include {prm}\n"
-                f"set Output directory = output/benchmark-sweep-{case}{tag}\n"
-                f"subsection Discretisation\n  set Global refinements = {refinements}\nend\n"
-                f"subsection Deflation\n  set Enabled = true\n"
-                f"  set Time limit = {time_limit}\nend\n" + overrides(settings))
-        name = f.name
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    command = ["mpirun", "-np", str(ranks), "--oversubscribe", executable, name]
-    start = time.time()
-    out = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True)
-    elapsed = time.time() - start
-    os.unlink(name)
-    log_path = os.path.join(ROOT, "benchmarks", "results",
-                            f"deflation_sweep-{case}{tag}-refinements{refinements}.log")
-    with open(log_path, "w") as f:
-        f.write(out.stdout)
-    if out.returncode != 0:
-        sys.stderr.write(out.stdout[-3000:] + out.stderr[-3000:])
-        return {"failed": out.returncode, "elapsed": elapsed}
-    result = parse(out.stdout)
+    text = (f"include {prm}\n"
+            f"set Output directory = output/benchmark-sweep-{case}{tag}\n"
+            f"subsection Discretisation\n  set Global refinements = {refinements}\nend\n"
+            f"subsection Deflation\n  set Enabled = true\n"
+            f"  set Time limit = {time_limit}\nend\n" + overrides(settings))
+    status, log, elapsed = buckle_runs.run(text, ranks, executable,
+                                           log_path(case, tag, refinements))
+    if status != 0:
+        return {"failed": status, "elapsed": elapsed}
+    result = parse(log)
     result["elapsed"] = elapsed
     return result
 
@@ -107,29 +99,35 @@ def main():
     parser.add_argument("--time-limit", type=float, default=900)
     parser.add_argument("--set", nargs="*", default=[], dest="settings")
     parser.add_argument("--tag", default="")
-    parser.add_argument("--executable", default=os.path.join(ROOT, "build", "buckle"))
-    parser.add_argument("--output", default=os.path.join(ROOT, "benchmarks", "results",
+    parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
+    parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS,
                                                          "deflation_sweeps.md"))
+    parser.add_argument("--from-logs", action="store_true",
+                        help="rebuild the table from the kept logs of these cases")
     args = parser.parse_args()
 
-    # A private copy, so that rebuilding during a long benchmark changes nothing.
-    executable = os.path.join(tempfile.mkdtemp(), "buckle")
-    shutil.copy2(args.executable, executable)
-
     results = []
-    for case in args.cases:
-        print(f"running {case} on {args.ranks} rank(s) ...", flush=True)
-        results.append((case, run(case, args.ranks, args.refinements, args.time_limit,
-                                  executable, args.settings, args.tag)))
+    if args.from_logs:
+        for case in args.cases:
+            with open(log_path(case, args.tag, args.refinements)) as f:
+                results.append((case, parse(f.read())))
+    else:
+        # A private copy, so that rebuilding during a long benchmark changes nothing.
+        executable = os.path.join(tempfile.mkdtemp(), "buckle")
+        shutil.copy2(args.executable, executable)
+        for case in args.cases:
+            print(f"running {case} on {args.ranks} rank(s) ...", flush=True)
+            results.append((case, run(case, args.ranks, args.refinements, args.time_limit,
+                                      executable, args.settings, args.tag)))
 
     lines = [
-        f"Deflation sweeps on {os.cpu_count()} cores "
-        f"({platform.processor() or platform.machine()}), {time.strftime('%Y-%m-%d')}, "
-        f"{args.ranks} MPI rank(s), {args.refinements} global refinement(s), sweep time "
+        f"Deflation sweeps on {buckle_runs.machine()}, "
+        + ("table rebuilt from the kept logs, " if args.from_logs else
+           f"{time.strftime('%Y-%m-%d')}, ")
+        + f"{args.ranks} MPI rank(s), {args.refinements} global refinement(s), sweep time "
         f"limit {args.time_limit:g} s"
         + (f", overrides {' '.join(args.settings)}" if args.settings else "")
-        + "; command `python3 benchmarks/deflation_sweeps.py "
-        + " ".join(sys.argv[1:]) + "`.",
+        + f"; command `{buckle_runs.command_line()}`.",
         "",
         "| case | DoFs | wall [s] | deflated solves / iterations | solutions | images / repeats "
         "rejected | first: Pi, ripples | minimum: id, Pi, ripples, wavelength |",
@@ -150,11 +148,7 @@ def main():
         lines.append(f"| {case} | {r['dofs']} | {r['wall']:.0f}{limited} | {r['solves']} / "
                      f"{r['deflated_iterations']} | {len(rows)} | {r['equivalent']} / "
                      f"{r['same']} | {first_text} | {best_text} |")
-    text = "\n".join(lines) + "\n"
-    os.makedirs(os.path.dirname(args.output), exist_ok=True)
-    with open(args.output, "w") as f:
-        f.write(text)
-    print(text)
+    buckle_runs.write_report(args.output, "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":
