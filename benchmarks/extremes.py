@@ -36,7 +36,8 @@ ROOT = buckle_runs.ROOT
 PRM_DIR = os.path.join(ROOT, "prm", "extremes")
 LOG_DIR = os.path.join(ROOT, "benchmarks", "results", "extremes")
 
-# The paper's 3 kV fit case (prm/disc.prm) on its coarse mesh, no VTU.
+# The paper's 3 kV fit case on the coarse mesh of prm/disc.prm's former default
+# (10 D0 over the electrode, 40 D0 at the clamp), no VTU.
 DISC = {
     "": {"Scene": "disc", "Output directory": "output/extremes/NAME"},
     "Material": {"c1": "1", "c2": "1"},
