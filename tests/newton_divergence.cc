@@ -167,18 +167,11 @@ main(int argc, char **argv)
   namespace fs = std::filesystem;
   {
     fs::remove_all("writer");
-    dealii::ParameterHandler prm;
-    buckle::Driver::declare_parameters(prm);
-    prm.parse_input_from_string(buckle_test::small_disc(""));
-    buckle::ElectrodeLoads loads;
-    loads.parse_parameters(prm);
-    const auto      scene = buckle::Scene::create("disc", prm, loads);
-    buckle::Problem problem(MPI_COMM_WORLD, *scene, 2);
-    problem.make_mesh(0);
-    problem.setup_system();
+    buckle_test::SmallDiscProblem disc;
+    buckle::Problem              &problem = *disc.problem;
     buckle::OutputWriter::Parameters parameters;
     buckle::OutputWriter             writer(parameters, MPI_COMM_WORLD, "writer");
-    writer.start(prm);
+    writer.start(disc.prm);
     buckle::BlockVector state = problem.reference_state(4.0);
     state.block(0)[state.block(0).locally_owned_elements().nth_index_in_set(0)] =
       std::numeric_limits<double>::quiet_NaN();

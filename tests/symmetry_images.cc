@@ -75,16 +75,10 @@ namespace
   check(const double gravity)
   {
     std::ostream &           out = buckle_test::output();
-    dealii::ParameterHandler prm;
-    buckle::Driver::declare_parameters(prm);
-    prm.parse_input_from_string(buckle_test::small_disc(
-      "subsection Loads\n set Gravity = " + std::to_string(gravity) + "\nend\n"));
-    buckle::ElectrodeLoads loads;
-    loads.parse_parameters(prm);
-    const auto      scene = buckle::Scene::create("disc", prm, loads);
-    buckle::Problem problem(MPI_COMM_WORLD, *scene, 2);
-    problem.make_mesh(0);
-    problem.setup_system();
+    const buckle_test::SmallDiscProblem disc("subsection Loads\n set Gravity = " +
+                                             std::to_string(gravity) + "\nend\n");
+    buckle::Problem                    &problem = *disc.problem;
+    const auto                         &scene   = disc.scene;
 
     buckle::BlockVector x = problem.make_vector();
     dealii::VectorTools::interpolate(problem.mapping, problem.dof_handler, Field(), x);

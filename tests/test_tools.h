@@ -4,12 +4,16 @@
 #pragma once
 
 #include <buckle/driver.h>
+#include <buckle/electrode_loads.h>
+#include <buckle/problem.h>
+#include <buckle/scene.h>
 
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -80,6 +84,29 @@ subsection Output
 end
 )" + extra;
   }
+
+  /**
+   * The small disc's scene and Q2-Q1 problem on its coarse mesh, set up but
+   * not solved, for tests that work on vectors directly.
+   */
+  struct SmallDiscProblem
+  {
+    explicit SmallDiscProblem(const std::string &extra = "")
+    {
+      buckle::Driver::declare_parameters(prm);
+      prm.parse_input_from_string(small_disc(extra));
+      loads.parse_parameters(prm);
+      scene   = buckle::Scene::create("disc", prm, loads);
+      problem = std::make_unique<buckle::Problem>(MPI_COMM_WORLD, *scene, 2);
+      problem->make_mesh(0);
+      problem->setup_system();
+    }
+
+    dealii::ParameterHandler         prm;
+    buckle::ElectrodeLoads           loads;
+    std::unique_ptr<buckle::Scene>   scene;
+    std::unique_ptr<buckle::Problem> problem;
+  };
   /**
    * A small annulus without gravity whose flat first solution is unstable,
    * with a short deflation sweep (alpha = 1 only).
