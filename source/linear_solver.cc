@@ -7,7 +7,9 @@
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 
+#include <algorithm>
 #include <functional>
+#include <limits>
 #include <map>
 
 namespace buckle
@@ -66,6 +68,35 @@ namespace buckle
                       "Iterative solver: the AMG's threshold for dropping weak couplings "
                       "when aggregating (Trilinos: ML aggregation threshold; PETSc: GAMG "
                       "threshold).");
+    prm.declare_entry("AMG reuse factor",
+                      "2",
+                      Patterns::Double(0.0),
+                      "Iterative solver: for a new Jacobian on the same mesh, keep the AMG "
+                      "hierarchy built for an earlier one while the last FGMRES solve "
+                      "converged within this factor times the iterations it took right "
+                      "after the hierarchy was built (at least 10); otherwise build it "
+                      "anew. Newton's Jacobians change little from step to step, and "
+                      "building the hierarchy costs more than the solve. 0: build it for "
+                      "every Jacobian.");
+    prm.declare_entry("AMG bending modes",
+                      "true",
+                      Patterns::Bool(),
+                      "Iterative solver: add the three constant-curvature bending modes "
+                      "of the sheet (about the mid-plane of the mesh's thickness) to the six "
+                      "rigid-body modes of the AMG's near-null space. Thin sheets bend far "
+                      "more easily than they stretch; without these modes the coarse "
+                      "levels cannot represent bending and FGMRES needs ~10x more "
+                      "iterations (both back ends).");
+    prm.declare_entry("AMG coordinate aggregation threshold",
+                      "0.02",
+                      Patterns::Double(0.0, 1.0),
+                      "Iterative solver, Trilinos back end: aggregate the AMG's nodes on "
+                      "the graph of the distance Laplacian of their coordinates (ML's "
+                      "'aggregation: aux'), dropping couplings weaker than this fraction, "
+                      "so that on the flat elements of a thin sheet nodes are aggregated "
+                      "through the thickness first; 0: aggregate on the matrix graph, "
+                      "whose Q2 couplings make aggregates of ~60 nodes and a two-level "
+                      "method. The PETSc back end ignores it.");
     prm.leave_subsection();
   }
 
@@ -81,6 +112,9 @@ namespace buckle
     krylov_restart          = prm.get_integer("Krylov restart");
     smoother_sweeps         = prm.get_integer("AMG smoother sweeps");
     aggregation_threshold   = prm.get_double("AMG aggregation threshold");
+    bending_modes           = prm.get_bool("AMG bending modes");
+    amg_reuse_factor        = prm.get_double("AMG reuse factor");
+    coordinate_aggregation  = prm.get_double("AMG coordinate aggregation threshold");
     direct_on_coarse_meshes = prm.get_bool("Direct solver on coarse meshes");
     prm.leave_subsection();
   }
@@ -113,15 +147,31 @@ namespace buckle
     mass_jacobi.reset();
   }
 
-  std::vector<double>
-  LinearSolver::rigid_body_modes() const
+  LinearSolver::NearNullSpace
+  LinearSolver::near_null_space() const
   {
-    const IndexSet     &owned   = problem.owned_partitioning[Problem::u_block];
-    const auto          n_owned = owned.n_elements();
-    std::vector<double> modes(6 * n_owned, 0.0);
+    const IndexSet &owned   = problem.owned_partitioning[Problem::u_block];
+    const auto      n_owned = owned.n_elements();
 
     std::map<types::global_dof_index, Point<3>> support;
     DoFTools::map_dofs_to_support_points(problem.mapping, problem.dof_handler, support);
+
+    // the mid-plane: half way through the sheet's thickness
+    double z_min = std::numeric_limits<double>::max(), z_max = -z_min;
+    for (const auto &[i, X] : support)
+      {
+        z_min = std::min(z_min, X[2]);
+        z_max = std::max(z_max, X[2]);
+      }
+    z_min                 = Utilities::MPI::min(z_min, problem.comm);
+    z_max                 = Utilities::MPI::max(z_max, problem.comm);
+    const double z_middle = 0.5 * (z_min + z_max);
+
+    NearNullSpace space;
+    space.dimension = parameters.bending_modes ? 9 : 6;
+    space.modes.assign(space.dimension * n_owned, 0.0);
+    for (auto &c : space.node_coordinates)
+      c.resize(n_owned / 3);
     for (unsigned int d = 0; d < 3; ++d)
       {
         ComponentMask mask(4, false);
@@ -130,16 +180,29 @@ namespace buckle
         for (const auto i : dofs)
           {
             Assert(owned.is_element(i), ExcInternalError());
-            const auto      local      = owned.index_within_set(i);
-            const Point<3> &X          = support.at(i);
-            modes[d * n_owned + local] = 1.0;
+            const auto      local = owned.index_within_set(i);
+            const Point<3> &X     = support.at(i);
+            AssertThrow(local % 3 == d,
+                        ExcMessage("the displacement block must be numbered node by node"));
+            space.node_coordinates[d][local / 3] = X[d];
+
+            space.modes[d * n_owned + local] = 1.0;
             // rotations about x, y, z: omega x X
-            const double rot[3][3] = {{0, -X[2], X[1]}, {X[2], 0, -X[0]}, {-X[1], X[0], 0}};
+            const double rotation[3][3] = {{0, -X[2], X[1]}, {X[2], 0, -X[0]}, {-X[1], X[0], 0}};
             for (unsigned int r = 0; r < 3; ++r)
-              modes[(3 + r) * n_owned + local] = rot[r][d];
+              space.modes[(3 + r) * n_owned + local] = rotation[r][d];
+            if (parameters.bending_modes)
+              {
+                const double x = X[0], y = X[1], z = X[2] - z_middle;
+                const double bending[3][3] = {{-z * x, 0, 0.5 * x * x},
+                                              {-z * y, -z * x, x * y},
+                                              {0, -z * y, 0.5 * y * y}};
+                for (unsigned int r = 0; r < 3; ++r)
+                  space.modes[(6 + r) * n_owned + local] = bending[r][d];
+              }
           }
       }
-    return modes;
+    return space;
   }
 
   void
@@ -150,7 +213,12 @@ namespace buckle
         prepare_direct();
         return;
       }
-    prepare_amg();
+    // Keep the hierarchy of an earlier Jacobian while it still works (see
+    // solve()).
+    const bool reuse = back_end && parameters.amg_reuse_factor > 0 && last_solve_converged;
+    if (!reuse)
+      prepare_amg();
+    amg_is_fresh = !reuse;
     if (!mass_jacobi)
       {
         mass_jacobi = std::make_unique<LA::MPI::PreconditionJacobi>();
@@ -227,11 +295,7 @@ namespace buckle
       }
 
     const double                   target = parameters.relative_tolerance * b.l2_norm();
-    SolverControl                  control(parameters.max_iterations, target);
-    SolverFGMRES<BlockVector>      solver(control,
-                                     SolverFGMRES<BlockVector>::AdditionalData(
-                                       parameters.krylov_restart));
-    const BlockPreconditioner::AMG amg = [this](LA::MPI::Vector &dst, const LA::MPI::Vector &src) {
+    const BlockPreconditioner::AMG amg    = [this](LA::MPI::Vector &dst, const LA::MPI::Vector &src) {
       apply_amg(dst, src);
     };
     const BlockPreconditioner preconditioner(problem.block_jacobian,
@@ -239,16 +303,49 @@ namespace buckle
                                              amg,
                                              *mass_jacobi,
                                              shear_modulus);
-    x = 0;
-    try
+    // FGMRES with at most max_iterations; whether it converged.
+    unsigned int iterations = 0;
+    const auto   fgmres     = [&](const unsigned int max_iterations) {
+      SolverControl             control(max_iterations, target);
+      SolverFGMRES<BlockVector> solver(control,
+                                       SolverFGMRES<BlockVector>::AdditionalData(
+                                         parameters.krylov_restart));
+      x = 0;
+      try
+        {
+          solver.solve(problem.block_jacobian, x, b, preconditioner);
+        }
+      catch (const SolverControl::NoConvergence &)
+        {
+          iterations += control.last_step();
+          return false;
+        }
+      iterations += control.last_step();
+      return true;
+    };
+
+    bool converged = false;
+    if (!amg_is_fresh)
       {
-        solver.solve(problem.block_jacobian, x, b, preconditioner);
+        // A kept hierarchy gets the iterations a fresh one needed, times the
+        // reuse factor; then it is built anew for this Jacobian.
+        const auto limit = static_cast<unsigned int>(
+          parameters.amg_reuse_factor * std::max(fresh_iterations, 10u));
+        converged = fgmres(std::min(limit, parameters.max_iterations));
+        if (!converged)
+          {
+            prepare_amg();
+            amg_is_fresh = true;
+          }
       }
-    catch (const SolverControl::NoConvergence &)
+    if (!converged)
       {
-        // Newton's line search judges the inexact direction.
+        // Newton's line search judges an inexact direction.
+        converged        = fgmres(parameters.max_iterations);
+        fresh_iterations = iterations;
       }
+    last_solve_converged = converged;
     problem.constraints.distribute(x);
-    return control.last_step();
+    return iterations;
   }
 } // namespace buckle

@@ -1,5 +1,5 @@
 // The PETSc half of LinearSolver: MUMPS for the direct solver, GAMG (smoothed
-// aggregation with the rigid-body modes as near-null space) for the AMG of
+// aggregation with the rigid-body and plate-bending modes as near-null space) for the AMG of
 // the displacement block.
 #include <buckle/linear_solver.h>
 #include <buckle/parameters.h>
@@ -234,16 +234,16 @@ namespace buckle
         back_end.reset(new BackEnd(problem.comm));
 
         // The near-null space, orthonormalised (PETSc asks for it).
-        const std::vector<double> modes   = rigid_body_modes();
-        const std::size_t         n_owned = modes.size() / 6;
-        Vec                       vectors[6];
-        for (unsigned int k = 0; k < 6; ++k)
+        const NearNullSpace space   = near_null_space();
+        const std::size_t   n_owned = space.modes.size() / space.dimension;
+        std::vector<Vec>    vectors(space.dimension);
+        for (unsigned int k = 0; k < space.dimension; ++k)
           {
             check(MatCreateVecs(A, &vectors[k], nullptr));
             PetscScalar *v;
             check(VecGetArray(vectors[k], &v));
             for (std::size_t i = 0; i < n_owned; ++i)
-              v[i] = modes[k * n_owned + i];
+              v[i] = space.modes[k * n_owned + i];
             check(VecRestoreArray(vectors[k], &v));
             for (unsigned int j = 0; j < k; ++j)
               {
@@ -254,7 +254,7 @@ namespace buckle
             check(VecNormalize(vectors[k], nullptr));
           }
         MatNullSpace near_null_space;
-        check(MatNullSpaceCreate(problem.comm, PETSC_FALSE, 6, vectors, &near_null_space));
+        check(MatNullSpaceCreate(problem.comm, PETSC_FALSE, space.dimension, vectors.data(), &near_null_space));
         check(MatSetNearNullSpace(A, near_null_space));
         check(MatNullSpaceDestroy(&near_null_space));
         for (auto &v : vectors)

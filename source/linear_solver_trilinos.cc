@@ -19,7 +19,7 @@ namespace buckle
     std::unique_ptr<Epetra_LinearProblem>              direct_problem;
     std::unique_ptr<Amesos_BaseSolver>                 direct;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
-    std::vector<double>                                rigid_body_modes; // ML keeps a pointer
+    NearNullSpace near_null_space; // ML keeps pointers into it
   };
 
   std::string
@@ -84,7 +84,7 @@ namespace buckle
     if (!back_end)
       {
         back_end.reset(new BackEnd());
-        back_end->rigid_body_modes = rigid_body_modes();
+        back_end->near_null_space = near_null_space();
       }
     const LA::MPI::SparseMatrix &A = problem.block_jacobian.block(0, 0);
 
@@ -98,8 +98,17 @@ namespace buckle
     data.set_parameters(list, unused_modes, A);
     list.set("PDE equations", 3);
     list.set("null space: type", "pre-computed");
-    list.set("null space: dimension", 6);
-    list.set("null space: vectors", back_end->rigid_body_modes.data());
+    NearNullSpace &space = back_end->near_null_space;
+    list.set("null space: dimension", static_cast<int>(space.dimension));
+    list.set("null space: vectors", space.modes.data());
+    if (parameters.coordinate_aggregation > 0)
+      {
+        list.set("aggregation: aux: enable", true);
+        list.set("aggregation: aux: threshold", parameters.coordinate_aggregation);
+        list.set("x-coordinates", space.node_coordinates[0].data());
+        list.set("y-coordinates", space.node_coordinates[1].data());
+        list.set("z-coordinates", space.node_coordinates[2].data());
+      }
     back_end->amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
     back_end->amg->initialize(A, list);
   }

@@ -1,5 +1,5 @@
-// The block-preconditioned iterative solver (FGMRES, AMG with rigid-body
-// modes, pressure mass Schur complement) on a small disc: the load path on
+// The block-preconditioned iterative solver (FGMRES, AMG with rigid-body and
+// plate-bending modes, pressure mass Schur complement) on a small disc: the load path on
 // the coarse mesh with the direct solver, then Newton at full load on the
 // refined mesh with the iterative one. Prints the FGMRES iterations of each
 // Newton step there, which must stay bounded, and the solution, which must
@@ -22,7 +22,12 @@ main(int argc, char **argv)
   out << "DoFs " << s.n_dofs << std::endl;
 
   // The Newton lines of the log after the refinement: "Newton  k ... linear its  n".
+  // ML with coordinate aggregation needs 12-19 here, GAMG 45-93.
+#ifdef BUCKLE_USE_PETSC
   const unsigned int bound = 150;
+#else
+  const unsigned int bound = 40;
+#endif
   unsigned int       worst = 0;
   bool               fine  = false;
   std::istringstream lines(log.str());

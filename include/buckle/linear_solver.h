@@ -4,6 +4,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ namespace buckle
       unsigned int krylov_restart          = 200;
       unsigned int smoother_sweeps         = 2;
       double       aggregation_threshold   = 1e-4;
+      bool         bending_modes           = true;
+      double       amg_reuse_factor        = 2.0;
+      double       coordinate_aggregation  = 0.02;
       bool         direct_on_coarse_meshes = true;
 
       static void
@@ -67,7 +71,10 @@ namespace buckle
 
     /**
      * Prepare for a new matrix (after assembly). For the iterative solver,
-     * builds the AMG hierarchy; for the direct solver, factorises.
+     * builds the AMG hierarchy, or keeps the one of an earlier Jacobian
+     * ('AMG reuse factor': solve() builds it anew if FGMRES then needs
+     * more than that factor times the iterations the hierarchy took when it
+     * was built); for the direct solver, factorises.
      */
     void
     prepare();
@@ -82,12 +89,26 @@ namespace buckle
 
   private:
     /**
-     * The translations and rotations at the locally owned displacement DoFs:
-     * mode k of owned row i (in the displacement block's order) at
-     * [k * n_owned + i].
+     * The near-null space of the displacement block for the AMG, at the
+     * locally owned displacement DoFs: mode k of owned row i (in the
+     * displacement block's order) at modes[k * n_owned + i]. The six
+     * translations and rotations, and with 'AMG bending modes' the three
+     * constant-curvature bending modes of a sheet about its mid-plane,
+     *   w = x^2/2, x y, y^2/2  with  u_x = -z' w_x, u_y = -z' w_y
+     * (z' the height above the mid-plane): a thin sheet bends at an energy
+     * (thickness / element size)^2 below that of stretching, which
+     * aggregates made of rigid pieces cannot represent. Also the support
+     * point of each owned node (every third row; the displacement block is
+     * numbered node by node), for aggregation by coordinates.
      */
-    std::vector<double>
-    rigid_body_modes() const;
+    struct NearNullSpace
+    {
+      unsigned int                       dimension = 0;
+      std::vector<double>                modes;
+      std::array<std::vector<double>, 3> node_coordinates;
+    };
+    NearNullSpace
+    near_null_space() const;
 
     // Defined by the back end.
     struct BackEnd;
@@ -111,5 +132,12 @@ namespace buckle
 
     std::unique_ptr<BackEnd, BackEndDeleter>     back_end;
     std::unique_ptr<LA::MPI::PreconditionJacobi> mass_jacobi;
+
+    // For 'AMG reuse factor': whether the hierarchy was built for the
+    // current Jacobian, the FGMRES iterations with it when it was, and
+    // whether the last solve converged.
+    bool         amg_is_fresh         = false;
+    unsigned int fresh_iterations     = 0;
+    bool         last_solve_converged = false;
   };
 } // namespace buckle
