@@ -22,7 +22,7 @@ main(int argc, char **argv)
   out << "DoFs " << s.n_dofs << std::endl;
 
   // The Newton lines of the log after the refinement: "Newton  k ... linear its  n".
-  // ML with coordinate aggregation needs 12-19 here, GAMG 45-93.
+  // ML with coordinate aggregation needs 12-19 here, GAMG 33-136.
 #ifdef BUCKLE_USE_PETSC
   const unsigned int bound = 150;
 #else
