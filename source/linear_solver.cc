@@ -25,8 +25,8 @@ namespace buckle
                       Patterns::Selection("direct|iterative"),
                       "'direct': sparse LU of the whole Jacobian (robust, memory grows "
                       "fast); 'iterative': FGMRES with a block preconditioner (AMG with "
-                      "rigid-body modes on the displacement block, pressure mass matrix "
-                      "for the Schur complement).");
+                      "rigid-body and plate-bending modes on the displacement block, "
+                      "pressure mass matrix for the Schur complement).");
     prm.declare_entry("Direct solver",
                       "Amesos_Mumps",
                       Patterns::Selection("Amesos_Mumps|Amesos_Klu|Amesos_Lapack"),
@@ -70,14 +70,15 @@ namespace buckle
                       "threshold).");
     prm.declare_entry("AMG reuse factor",
                       "2",
-                      Patterns::Double(0.0),
+                      Patterns::Double(0.0, 100.0),
                       "Iterative solver: for a new Jacobian on the same mesh, keep the AMG "
                       "hierarchy built for an earlier one while the last FGMRES solve "
                       "converged within this factor times the iterations it took right "
                       "after the hierarchy was built (at least 10); otherwise build it "
                       "anew. Newton's Jacobians change little from step to step, and "
                       "building the hierarchy costs more than the solve. 0: build it for "
-                      "every Jacobian.");
+                      "every Jacobian. The log's linear iterations of a step count both "
+                      "solves when the kept hierarchy was given up.");
     prm.declare_entry("AMG bending modes",
                       "true",
                       Patterns::Bool(),
@@ -182,9 +183,12 @@ namespace buckle
             Assert(owned.is_element(i), ExcInternalError());
             const auto      local = owned.index_within_set(i);
             const Point<3> &X     = support.at(i);
-            AssertThrow(local % 3 == d,
-                        ExcMessage("the displacement block must be numbered node by node"));
-            space.node_coordinates[d][local / 3] = X[d];
+            // Q2: the three components of each node are consecutive (ML's
+            // 'PDE equations'); inside edges and faces of Q3 and Q4 they are not.
+            if (local % 3 == d)
+              space.node_coordinates[d][local / 3] = X[d];
+            else
+              space.node_by_node = false;
 
             space.modes[d * n_owned + local] = 1.0;
             // rotations about x, y, z: omega x X
@@ -202,6 +206,7 @@ namespace buckle
               }
           }
       }
+    space.node_by_node = Utilities::MPI::min(space.node_by_node ? 1 : 0, problem.comm) == 1;
     return space;
   }
 
@@ -329,9 +334,9 @@ namespace buckle
       {
         // A kept hierarchy gets the iterations a fresh one needed, times the
         // reuse factor; then it is built anew for this Jacobian.
-        const auto limit = static_cast<unsigned int>(
-          parameters.amg_reuse_factor * std::max(fresh_iterations, 10u));
-        converged = fgmres(std::min(limit, parameters.max_iterations));
+        const double limit =
+          std::max(1.0, parameters.amg_reuse_factor * std::max(fresh_iterations, 10u));
+        converged = fgmres(std::min(static_cast<unsigned int>(limit), parameters.max_iterations));
         if (!converged)
           {
             prepare_amg();
@@ -341,8 +346,9 @@ namespace buckle
     if (!converged)
       {
         // Newton's line search judges an inexact direction.
-        converged        = fgmres(parameters.max_iterations);
-        fresh_iterations = iterations;
+        const unsigned int before = iterations;
+        converged                 = fgmres(parameters.max_iterations);
+        fresh_iterations          = iterations - before;
       }
     last_solve_converged = converged;
     problem.constraints.distribute(x);

@@ -272,9 +272,12 @@ namespace buckle
                                    std::to_string(parameters.smoother_sweeps).c_str()));
         check(PCSetFromOptions(pc));
       }
-    // The hierarchy is built anew for every Jacobian, as with ML.
+    // Built for this Jacobian; PCApply must not rebuild it for the next
+    // one (LinearSolver decides when to, see 'AMG reuse factor').
+    check(PCSetReusePreconditioner(back_end->amg, PETSC_FALSE));
     check(PCSetOperators(back_end->amg, A, A));
     check(PCSetUp(back_end->amg));
+    check(PCSetReusePreconditioner(back_end->amg, PETSC_TRUE));
   }
 
   void

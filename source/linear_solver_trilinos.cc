@@ -18,8 +18,8 @@ namespace buckle
     // while the sparsity pattern stays; each Jacobian is factorised anew.
     std::unique_ptr<Epetra_LinearProblem>              direct_problem;
     std::unique_ptr<Amesos_BaseSolver>                 direct;
+    NearNullSpace near_null_space; // ML keeps pointers into it: declared before amg
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
-    NearNullSpace near_null_space; // ML keeps pointers into it
   };
 
   std::string
@@ -101,7 +101,7 @@ namespace buckle
     NearNullSpace &space = back_end->near_null_space;
     list.set("null space: dimension", static_cast<int>(space.dimension));
     list.set("null space: vectors", space.modes.data());
-    if (parameters.coordinate_aggregation > 0)
+    if (parameters.coordinate_aggregation > 0 && space.node_by_node)
       {
         list.set("aggregation: aux: enable", true);
         list.set("aggregation: aux: threshold", parameters.coordinate_aggregation);

@@ -14,8 +14,8 @@ namespace buckle
   /**
    * Solves the Newton systems J dx = b of one Problem: either a sparse direct
    * factorisation (MUMPS by default) of the Jacobian, or FGMRES with a block
-   * upper-triangular preconditioner: one AMG V-cycle (with the six
-   * rigid-body modes as near-null space) for the displacement block and
+   * upper-triangular preconditioner: one AMG V-cycle (its near-null space the
+   * six rigid-body and three plate-bending modes) for the displacement block and
    * -mu M_p^{-1} for the Schur complement. What is common to both back ends
    * is in linear_solver.cc; the direct solver and the AMG of each back end in
    * linear_solver_trilinos.cc (Amesos, ML) and linear_solver_petsc.cc
@@ -98,12 +98,14 @@ namespace buckle
      * (z' the height above the mid-plane): a thin sheet bends at an energy
      * (thickness / element size)^2 below that of stretching, which
      * aggregates made of rigid pieces cannot represent. Also the support
-     * point of each owned node (every third row; the displacement block is
-     * numbered node by node), for aggregation by coordinates.
+     * point of each owned node (every third row), for aggregation by
+     * coordinates, valid if the displacement block is numbered node by node
+     * (Q2; not Q3, Q4).
      */
     struct NearNullSpace
     {
-      unsigned int                       dimension = 0;
+      unsigned int                       dimension    = 0;
+      bool                               node_by_node = true;
       std::vector<double>                modes;
       std::array<std::vector<double>, 3> node_coordinates;
     };
