@@ -315,18 +315,18 @@ namespace buckle
       SolverFGMRES<BlockVector> solver(control,
                                        SolverFGMRES<BlockVector>::AdditionalData(
                                          parameters.krylov_restart));
-      x = 0;
+      x              = 0;
+      bool converged = true;
       try
         {
           solver.solve(problem.block_jacobian, x, b, preconditioner);
         }
       catch (const SolverControl::NoConvergence &)
         {
-          iterations += control.last_step();
-          return false;
+          converged = false;
         }
       iterations += control.last_step();
-      return true;
+      return converged;
     };
 
     bool converged = false;
