@@ -60,13 +60,14 @@ namespace buckle
     prm.declare_entry("AMG smoother sweeps",
                       "2",
                       Patterns::Integer(1),
-                      "Iterative solver: smoother sweeps per AMG level (Trilinos: ML's "
-                      "smoother sweeps; PETSc: GAMG's Chebyshev smoother iterations).");
+                      "Iterative solver: smoother sweeps per AMG level (Trilinos: the "
+                      "degree of ML's Chebyshev smoother; PETSc: Chebyshev iterations "
+                      "with point Jacobi).");
     prm.declare_entry("AMG aggregation threshold",
                       "1e-4",
                       Patterns::Double(0.0, 1.0),
                       "Iterative solver: the AMG's threshold for dropping weak couplings "
-                      "when aggregating (Trilinos: ML aggregation threshold; PETSc: GAMG "
+                      "when aggregating (ML's 'aggregation: threshold', or GAMG's "
                       "threshold).");
     prm.declare_entry("AMG reuse factor",
                       "2",
@@ -91,13 +92,23 @@ namespace buckle
     prm.declare_entry("AMG coordinate aggregation threshold",
                       "0.02",
                       Patterns::Double(0.0, 1.0),
-                      "Iterative solver, Trilinos back end: aggregate the AMG's nodes on "
+                      "Iterative solver, with ML (either back end): aggregate the AMG's nodes on "
                       "the graph of the distance Laplacian of their coordinates (ML's "
                       "'aggregation: aux'), dropping couplings weaker than this fraction, "
                       "so that on the flat elements of a thin sheet nodes are aggregated "
                       "through the thickness first; 0: aggregate on the matrix graph, "
                       "whose Q2 couplings make aggregates of ~60 nodes and a two-level "
-                      "method. The PETSc back end ignores it.");
+                      "method. GAMG ignores it.");
+    prm.declare_entry("PETSc AMG",
+                      "ML",
+                      Patterns::Selection("ML|GAMG"),
+                      "Iterative solver, PETSc back end: the AMG of the displacement "
+                      "block. 'ML': Trilinos ML through PETSc (PCML; PETSc must be built "
+                      "with it, as Debian's is), set up as in the Trilinos back end with "
+                      "the coordinate aggregation. 'GAMG': PETSc's own smoothed "
+                      "aggregation, which aggregates on the matrix graph only; on thin "
+                      "sheets it needs 5-25x the FGMRES iterations of ML. The Trilinos "
+                      "back end ignores it.");
     prm.leave_subsection();
   }
 
@@ -116,6 +127,7 @@ namespace buckle
     bending_modes           = prm.get_bool("AMG bending modes");
     amg_reuse_factor        = prm.get_double("AMG reuse factor");
     coordinate_aggregation  = prm.get_double("AMG coordinate aggregation threshold");
+    petsc_amg               = prm.get("PETSc AMG");
     direct_on_coarse_meshes = prm.get_bool("Direct solver on coarse meshes");
     prm.leave_subsection();
   }

@@ -173,7 +173,8 @@ namespace buckle
   std::string
   LinearSolver::Parameters::description() const
   {
-    return is_direct() ? type + " (PETSc MUMPS)" : type + " (PETSc: FGMRES + GAMG AMG/Schur)";
+    return is_direct() ? type + " (PETSc MUMPS)" :
+                         type + " (PETSc: FGMRES + " + petsc_amg + " AMG/Schur)";
   }
 
   bool
@@ -236,6 +237,12 @@ namespace buckle
         // The near-null space, orthonormalised (PETSc asks for it).
         const NearNullSpace space   = near_null_space();
         const std::size_t   n_owned = space.modes.size() / space.dimension;
+
+        // The AMG aggregates nodes of three displacement DoFs (Q2: they are
+        // consecutive, see NearNullSpace). The Jacobian's sparsity keeps
+        // constrained entries, so that every node's block is whole.
+        if (space.node_by_node)
+          check(MatSetBlockSize(A, 3));
         std::vector<Vec>    vectors(space.dimension);
         for (unsigned int k = 0; k < space.dimension; ++k)
           {
@@ -263,13 +270,45 @@ namespace buckle
         PC &pc = back_end->amg;
         check(PCCreate(problem.comm, &pc));
         check(PCSetOptionsPrefix(pc, "buckle_amg_"));
-        check(PCSetType(pc, PCGAMG));
-        check(PCGAMGSetType(pc, PCGAMGAGG));
-        PetscReal threshold = parameters.aggregation_threshold;
-        check(PCGAMGSetThreshold(pc, &threshold, 1));
-        check(PetscOptionsSetValue(nullptr,
-                                   "-buckle_amg_mg_levels_ksp_max_it",
-                                   std::to_string(parameters.smoother_sweeps).c_str()));
+        const auto option = [](const std::string &name, const std::string &value) {
+          check(PetscOptionsSetValue(nullptr, ("-buckle_amg_" + name).c_str(), value.c_str()));
+        };
+        if (parameters.petsc_amg == "ML")
+          {
+            // Trilinos ML through PETSc, set up as in the Trilinos back end:
+            // uncoupled aggregation, the near-null space above, Chebyshev
+            // smoothing with point Jacobi, a direct solve below 2000 unknowns.
+            check(PCSetType(pc, PCML));
+            option("pc_ml_nullspace", "user");
+            option("pc_ml_CoarsenScheme", "Uncoupled");
+            option("pc_ml_Threshold", std::to_string(parameters.aggregation_threshold));
+            option("pc_ml_maxCoarseSize", "2000");
+            option("mg_levels_ksp_type", "chebyshev");
+            option("mg_levels_pc_type", "jacobi");
+            if (parameters.coordinate_aggregation > 0 && space.node_by_node)
+              {
+                // PETSc 3.18 reads the Aux options only with repartitioning on
+                // (which then may move coarse levels between ranks).
+                option("pc_ml_repartition", "true");
+                option("pc_ml_Aux", "true");
+                option("pc_ml_AuxThreshold", std::to_string(parameters.coordinate_aggregation));
+                const std::size_t      n_nodes = n_owned / 3;
+                std::vector<PetscReal> coordinates(3 * n_nodes);
+                for (std::size_t k = 0; k < n_nodes; ++k)
+                  for (unsigned int d = 0; d < 3; ++d)
+                    coordinates[3 * k + d] = space.node_coordinates[d][k];
+                check(PCSetOperators(pc, A, A)); // PCSetCoordinates reads the block size
+                check(PCSetCoordinates(pc, 3, n_nodes, coordinates.data()));
+              }
+          }
+        else
+          {
+            check(PCSetType(pc, PCGAMG));
+            check(PCGAMGSetType(pc, PCGAMGAGG));
+            PetscReal threshold = parameters.aggregation_threshold;
+            check(PCGAMGSetThreshold(pc, &threshold, 1));
+          }
+        option("mg_levels_ksp_max_it", std::to_string(parameters.smoother_sweeps));
         check(PCSetFromOptions(pc));
       }
     // Built for this Jacobian; PCApply must not rebuild it for the next

@@ -189,7 +189,7 @@ namespace buckle
       }
     if (use_block_matrix)
       {
-        reinit_block_matrix(block_jacobian, coupling);
+        reinit_block_matrix(block_jacobian, coupling, true);
         Table<2, DoFTools::Coupling> mass_coupling(4, 4);
         for (unsigned int c = 0; c < 4; ++c)
           for (unsigned int d = 0; d < 4; ++d)
@@ -200,12 +200,14 @@ namespace buckle
 
   void
   Problem::reinit_block_matrix(LA::MPI::BlockSparseMatrix &        matrix,
-                               const Table<2, DoFTools::Coupling> &coupling) const
+                               const Table<2, DoFTools::Coupling> &coupling,
+                               const bool keep_constrained_entries) const
   {
     const unsigned int this_rank = Utilities::MPI::this_mpi_process(comm);
 #ifdef BUCKLE_USE_PETSC
     BlockDynamicSparsityPattern sp(relevant_partitioning);
-    DoFTools::make_sparsity_pattern(dof_handler, coupling, sp, constraints, false, this_rank);
+    DoFTools::make_sparsity_pattern(
+      dof_handler, coupling, sp, constraints, keep_constrained_entries, this_rank);
     SparsityTools::distribute_sparsity_pattern(sp, owned_dofs, comm, relevant_dofs);
     matrix.reinit(owned_partitioning, sp, comm);
 #else
@@ -213,7 +215,8 @@ namespace buckle
                                               owned_partitioning,
                                               relevant_partitioning,
                                               comm);
-    DoFTools::make_sparsity_pattern(dof_handler, coupling, sp, constraints, false, this_rank);
+    DoFTools::make_sparsity_pattern(
+      dof_handler, coupling, sp, constraints, keep_constrained_entries, this_rank);
     sp.compress();
     matrix.reinit(sp);
 #endif

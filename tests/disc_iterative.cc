@@ -3,7 +3,9 @@
 // the coarse mesh with the direct solver, then Newton at full load on the
 // refined mesh with the iterative one. Prints the FGMRES iterations of each
 // Newton step there, which must stay bounded, and the solution, which must
-// agree with the direct solver's (disc_parallel).
+// agree with the direct solver's (disc_parallel). On two ranks the counts
+// must stay those of one: ML aggregates nodes of three columns, which needs
+// the ghost columns of the displacement block in whole nodes.
 #include "test_tools.h"
 
 #include <regex>
@@ -22,12 +24,9 @@ main(int argc, char **argv)
   out << "DoFs " << s.n_dofs << std::endl;
 
   // The Newton lines of the log after the refinement: "Newton  k ... linear its  n".
-  // ML with coordinate aggregation needs 12-19 here, GAMG 33-136.
-#ifdef BUCKLE_USE_PETSC
-  const unsigned int bound = 150;
-#else
+  // ML with coordinate aggregation needs 11-19 here, on one rank or two, in
+  // either back end (GAMG: 33-136).
   const unsigned int bound = 40;
-#endif
   unsigned int       worst = 0;
   bool               fine  = false;
   std::istringstream lines(log.str());

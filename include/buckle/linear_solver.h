@@ -37,6 +37,7 @@ namespace buckle
       bool         bending_modes           = true;
       double       amg_reuse_factor        = 2.0;
       double       coordinate_aggregation  = 0.02;
+      std::string  petsc_amg               = "ML";
       bool         direct_on_coarse_meshes = true;
 
       static void

@@ -77,11 +77,18 @@ namespace buckle
 
     /**
      * Give @p matrix the block (u, p) sparsity of the component couplings in
-     * @p coupling (4 x 4) on the current mesh, constraints condensed.
+     * @p coupling (4 x 4) on the current mesh, constraints condensed. With
+     * @p keep_constrained_entries the entries of constrained DoFs stay in the
+     * pattern (as zeros), so that every node couples with all three
+     * displacement components of each neighbour: ML's aggregation of nodes
+     * (PDE equations = 3) needs the ghost columns of the displacement block
+     * in whole, aligned nodes. Without it a node on a symmetry plane (one
+     * component constrained) shifts every later ghost column by one.
      */
     void
     reinit_block_matrix(LA::MPI::BlockSparseMatrix &                        matrix,
-                        const dealii::Table<2, dealii::DoFTools::Coupling> &coupling) const;
+                        const dealii::Table<2, dealii::DoFTools::Coupling> &coupling,
+                        bool keep_constrained_entries = false) const;
 
     /** Refine globally once and interpolate @p state onto the new mesh. */
     void

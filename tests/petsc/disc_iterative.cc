@@ -1,2 +1,2 @@
-// disc_iterative with the PETSc back end (FGMRES with GAMG).
+// disc_iterative with the PETSc back end (FGMRES with ML through PETSc).
 #include "../disc_iterative.cc"
