@@ -278,7 +278,9 @@ namespace buckle
             // Trilinos ML through PETSc, set up as in the Trilinos back end:
             // uncoupled aggregation, the near-null space above, Chebyshev
             // smoothing with point Jacobi, a direct solve below 2000 unknowns.
-            check(PCSetType(pc, PCML));
+            AssertThrow(PCSetType(pc, PCML) == 0,
+                        ExcMessage("this PETSc has no ML (PCML): set 'Linear solver/PETSc "
+                                   "AMG = GAMG', or use the Trilinos back end"));
             option("pc_ml_nullspace", "user");
             option("pc_ml_CoarsenScheme", "Uncoupled");
             option("pc_ml_Threshold", std::to_string(parameters.aggregation_threshold));
