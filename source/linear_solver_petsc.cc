@@ -1,6 +1,7 @@
-// The PETSc half of LinearSolver: MUMPS for the direct solver, GAMG (smoothed
-// aggregation with the rigid-body and plate-bending modes as near-null space) for the AMG of
-// the displacement block.
+// The PETSc half of LinearSolver: MUMPS for the direct solver, Trilinos ML
+// through PETSc's PCML or PETSc's GAMG (smoothed aggregation with the
+// rigid-body and plate-bending modes as near-null space) for the AMG of the
+// displacement block.
 #include <buckle/linear_solver.h>
 #include <buckle/parameters.h>
 
@@ -11,6 +12,7 @@
 #include <petscmat.h>
 
 #include <algorithm>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,17 @@ namespace buckle
     check(const PetscErrorCode error)
     {
       AssertThrow(error == 0, ExcPETScError(error));
+    }
+
+    /** Set the PETSc option -buckle_amg_NAME (the AMG's prefix) to @p value. */
+    template <typename T>
+    void
+    set_amg_option(const std::string &name, const T &value)
+    {
+      std::ostringstream text;
+      text.precision(17);
+      text << std::boolalpha << value;
+      check(PetscOptionsSetValue(nullptr, ("-buckle_amg_" + name).c_str(), text.str().c_str()));
     }
 
     /**
@@ -167,7 +180,10 @@ namespace buckle
     PETScWrappers::SparseDirectMUMPS mumps;
     IndexSet                         monolithic_rows;
 
-    PC amg = nullptr;
+    // Iterative solver: the AMG, and the node coordinates for ML's
+    // coordinate aggregation (empty without it).
+    PC                     amg = nullptr;
+    std::vector<PetscReal> node_coordinates;
   };
 
   std::string
@@ -243,7 +259,8 @@ namespace buckle
         // constrained entries, so that every node's block is whole.
         if (space.node_by_node)
           check(MatSetBlockSize(A, 3));
-        std::vector<Vec>    vectors(space.dimension);
+
+        std::vector<Vec> vectors(space.dimension);
         for (unsigned int k = 0; k < space.dimension; ++k)
           {
             check(MatCreateVecs(A, &vectors[k], nullptr));
@@ -267,58 +284,70 @@ namespace buckle
         for (auto &v : vectors)
           check(VecDestroy(&v));
 
-        PC &pc = back_end->amg;
-        check(PCCreate(problem.comm, &pc));
-        check(PCSetOptionsPrefix(pc, "buckle_amg_"));
-        const auto option = [](const std::string &name, const std::string &value) {
-          check(PetscOptionsSetValue(nullptr, ("-buckle_amg_" + name).c_str(), value.c_str()));
-        };
+        // ML's coordinate aggregation: the nodes' coordinates, interleaved.
+        if (parameters.petsc_amg == "ML" && parameters.coordinate_aggregation > 0 &&
+            space.node_by_node)
+          {
+            const std::size_t n_nodes = n_owned / 3;
+            back_end->node_coordinates.resize(3 * n_nodes);
+            for (std::size_t k = 0; k < n_nodes; ++k)
+              for (unsigned int d = 0; d < 3; ++d)
+                back_end->node_coordinates[3 * k + d] = space.node_coordinates[d][k];
+          }
+        const bool aux = !back_end->node_coordinates.empty();
+
+        // The options live in the process's options database: set every one
+        // this AMG relies on, so that no earlier solver's setting carries over.
+        set_amg_option("mg_levels_ksp_max_it", parameters.smoother_sweeps);
         if (parameters.petsc_amg == "ML")
           {
-            // Trilinos ML through PETSc, set up as in the Trilinos back end:
-            // uncoupled aggregation, the near-null space above, Chebyshev
-            // smoothing with point Jacobi, a direct solve below 2000 unknowns.
-            AssertThrow(PCSetType(pc, PCML) == 0,
-                        ExcMessage("this PETSc has no ML (PCML): set 'Linear solver/PETSc "
-                                   "AMG = GAMG', or use the Trilinos back end"));
-            option("pc_ml_nullspace", "user");
-            option("pc_ml_CoarsenScheme", "Uncoupled");
-            option("pc_ml_Threshold", std::to_string(parameters.aggregation_threshold));
-            option("pc_ml_maxCoarseSize", "2000");
-            option("mg_levels_ksp_type", "chebyshev");
-            option("mg_levels_pc_type", "jacobi");
-            if (parameters.coordinate_aggregation > 0 && space.node_by_node)
-              {
-                // PETSc 3.18 reads the Aux options only with repartitioning on
-                // (which then may move coarse levels between ranks).
-                option("pc_ml_repartition", "true");
-                option("pc_ml_Aux", "true");
-                option("pc_ml_AuxThreshold", std::to_string(parameters.coordinate_aggregation));
-                const std::size_t      n_nodes = n_owned / 3;
-                std::vector<PetscReal> coordinates(3 * n_nodes);
-                for (std::size_t k = 0; k < n_nodes; ++k)
-                  for (unsigned int d = 0; d < 3; ++d)
-                    coordinates[3 * k + d] = space.node_coordinates[d][k];
-                check(PCSetOperators(pc, A, A)); // PCSetCoordinates reads the block size
-                check(PCSetCoordinates(pc, 3, n_nodes, coordinates.data()));
-              }
+            // Set up as in the Trilinos back end: uncoupled aggregation, the
+            // near-null space above, Chebyshev smoothing with point Jacobi,
+            // a direct solve below 2000 unknowns.
+            set_amg_option("pc_ml_nullspace", "user");
+            set_amg_option("pc_ml_CoarsenScheme", "Uncoupled");
+            set_amg_option("pc_ml_Threshold", parameters.aggregation_threshold);
+            set_amg_option("pc_ml_maxCoarseSize", 2000);
+            set_amg_option("mg_levels_ksp_type", "chebyshev");
+            set_amg_option("mg_levels_pc_type", "jacobi");
+            // PETSc 3.18 reads the Aux options only with repartitioning on
+            // (which then may move coarse levels between ranks).
+            set_amg_option("pc_ml_repartition", aux);
+            set_amg_option("pc_ml_Aux", aux);
+            set_amg_option("pc_ml_AuxThreshold", parameters.coordinate_aggregation);
           }
-        else
-          {
-            check(PCSetType(pc, PCGAMG));
-            check(PCGAMGSetType(pc, PCGAMGAGG));
-            PetscReal threshold = parameters.aggregation_threshold;
-            check(PCGAMGSetThreshold(pc, &threshold, 1));
-          }
-        option("mg_levels_ksp_max_it", std::to_string(parameters.smoother_sweeps));
-        check(PCSetFromOptions(pc));
       }
+
+    // A new hierarchy for this Jacobian, in a new PC: PCML forgets the
+    // coordinates when it sets up again.
+    check(PCDestroy(&back_end->amg));
+    PC &pc = back_end->amg;
+    check(PCCreate(problem.comm, &pc));
+    check(PCSetOptionsPrefix(pc, "buckle_amg_"));
+    if (parameters.petsc_amg == "ML")
+      {
+        AssertThrow(PCSetType(pc, PCML) == 0,
+                    ExcMessage("this PETSc has no ML (PCML): set 'Linear solver/PETSc "
+                               "AMG = GAMG', or use the Trilinos back end"));
+      }
+    else
+      {
+        check(PCSetType(pc, PCGAMG));
+        check(PCGAMGSetType(pc, PCGAMGAGG));
+        PetscReal threshold = parameters.aggregation_threshold;
+        check(PCGAMGSetThreshold(pc, &threshold, 1));
+      }
+    check(PCSetOperators(pc, A, A));
+    if (!back_end->node_coordinates.empty())
+      check(PCSetCoordinates(pc,
+                             3,
+                             back_end->node_coordinates.size() / 3,
+                             back_end->node_coordinates.data()));
+    check(PCSetFromOptions(pc));
+    check(PCSetUp(pc));
     // Built for this Jacobian; PCApply must not rebuild it for the next
     // one (LinearSolver decides when to, see 'AMG reuse factor').
-    check(PCSetReusePreconditioner(back_end->amg, PETSC_FALSE));
-    check(PCSetOperators(back_end->amg, A, A));
-    check(PCSetUp(back_end->amg));
-    check(PCSetReusePreconditioner(back_end->amg, PETSC_TRUE));
+    check(PCSetReusePreconditioner(pc, PETSC_TRUE));
   }
 
   void

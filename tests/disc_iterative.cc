@@ -3,9 +3,9 @@
 // the coarse mesh with the direct solver, then Newton at full load on the
 // refined mesh with the iterative one. Prints the FGMRES iterations of each
 // Newton step there, which must stay bounded, and the solution, which must
-// agree with the direct solver's (disc_parallel). On two ranks the counts
-// must stay those of one: ML aggregates nodes of three columns, which needs
-// the ghost columns of the displacement block in whole nodes.
+// agree with the direct solver's (disc_parallel). Also run on two ranks, where
+// ML aggregates across ghost columns that must come in whole nodes (with
+// them misaligned this disc needed 14-22 iterations instead of 11-21).
 #include "test_tools.h"
 
 #include <regex>
@@ -23,23 +23,14 @@ main(int argc, char **argv)
   std::ostream &out = buckle_test::output();
   out << "DoFs " << s.n_dofs << std::endl;
 
-  // The Newton lines of the log after the refinement: "Newton  k ... linear its  n".
-  // ML with coordinate aggregation needs 11-19 here, on one rank or two, in
-  // either back end (GAMG: 33-136).
+  // ML with coordinate aggregation needs 11-21 here, on one rank or two, in
+  // either back end (GAMG needed 33-136 with block size 1).
   const unsigned int bound = 40;
   unsigned int       worst = 0;
-  bool               fine  = false;
-  std::istringstream lines(log.str());
-  const std::regex   newton(R"(^\s*Newton\s+(\d+)\s.*linear its\s+(\d+))");
-  for (std::string line; std::getline(lines, line);)
+  for (const auto &[step, iterations] : buckle_test::refined_mesh_linear_iterations(log.str()))
     {
-      fine = fine || line.find("Newton at full load on mesh level 1") != std::string::npos;
-      std::smatch m;
-      if (fine && std::regex_search(line, m, newton))
-        {
-          out << "Newton step " << m[1] << ": " << m[2] << " FGMRES iterations" << std::endl;
-          worst = std::max(worst, static_cast<unsigned int>(std::stoi(m[2])));
-        }
+      out << "Newton step " << step << ": " << iterations << " FGMRES iterations" << std::endl;
+      worst = std::max(worst, iterations);
     }
   out << "at most " << bound << " iterations per step: " << (worst <= bound ? "yes" : "NO")
       << std::endl;

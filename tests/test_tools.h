@@ -14,8 +14,11 @@
 #include <fstream>
 #include <iomanip>
 #include <memory>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace buckle_test
 {
@@ -143,5 +146,26 @@ subsection Deflation
   set Minimum shift      = 0.9
 end
 )" + extra;
+  }
+
+  /**
+   * The (Newton step, linear iterations) of each Newton line in @p log after
+   * the line that starts the steps on mesh level 1 (the refined mesh).
+   */
+  inline std::vector<std::pair<unsigned int, unsigned int>>
+  refined_mesh_linear_iterations(const std::string &log)
+  {
+    std::vector<std::pair<unsigned int, unsigned int>> steps;
+    bool                                               fine = false;
+    std::istringstream                                 lines(log);
+    const std::regex newton(R"(^\s*Newton\s+(\d+)\s.*linear its\s+(\d+))");
+    for (std::string line; std::getline(lines, line);)
+      {
+        fine = fine || line.find("Newton at full load on mesh level 1") != std::string::npos;
+        std::smatch m;
+        if (fine && std::regex_search(line, m, newton))
+          steps.emplace_back(std::stoi(m[1]), std::stoi(m[2]));
+      }
+    return steps;
   }
 } // namespace buckle_test

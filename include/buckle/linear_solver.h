@@ -19,7 +19,7 @@ namespace buckle
    * -mu M_p^{-1} for the Schur complement. What is common to both back ends
    * is in linear_solver.cc; the direct solver and the AMG of each back end in
    * linear_solver_trilinos.cc (Amesos, ML) and linear_solver_petsc.cc
-   * (MUMPS, GAMG), of which CMake compiles the one it selected.
+   * (MUMPS, ML through PCML or GAMG), of which CMake compiles the one it selected.
    */
   class LinearSolver
   {

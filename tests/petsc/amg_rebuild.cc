@@ -1,0 +1,2 @@
+// amg_rebuild with the PETSc back end (ML through PCML, rebuilt every step).
+#include "../amg_rebuild.cc"
