@@ -8,6 +8,7 @@
 #include <deal.II/lac/solver_gmres.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
@@ -70,7 +71,7 @@ namespace buckle
                       "when aggregating (ML's 'aggregation: threshold', or GAMG's "
                       "threshold).");
     prm.declare_entry("AMG reuse factor",
-                      "2",
+                      "3",
                       Patterns::Double(0.0, 100.0),
                       "Iterative solver: for a new Jacobian on the same mesh, keep the AMG "
                       "hierarchy built for an earlier one while the last FGMRES solve "
@@ -79,7 +80,8 @@ namespace buckle
                       "anew. Newton's Jacobians change little from step to step, and "
                       "building the hierarchy costs more than the solve. 0: build it for "
                       "every Jacobian. The log's linear iterations of a step count both "
-                      "solves when the kept hierarchy was given up.");
+                      "solves when the kept hierarchy was given up (the second goes on "
+                      "from the first one's iterate).");
     prm.declare_entry("AMG bending modes",
                       "true",
                       Patterns::Bool(),
@@ -99,6 +101,18 @@ namespace buckle
                       "through the thickness first; 0: aggregate on the matrix graph, "
                       "whose Q2 couplings make aggregates of ~60 nodes and a two-level "
                       "method. GAMG ignores it.");
+    prm.declare_entry("AMG column aggregation",
+                      "true",
+                      Patterns::Bool(),
+                      "Iterative solver, Trilinos back end: the AMG's first coarsening "
+                      "makes each through-thickness column of nodes (the nodes that share "
+                      "their in-plane position) one aggregate, whatever the number of "
+                      "element layers; the coarser levels aggregate as 'AMG coordinate "
+                      "aggregation threshold' says. ML's own aggregation takes only a "
+                      "node's neighbours, which is a whole column for one or two Q2 layers "
+                      "but two or more aggregates per column for more layers, and then "
+                      "FGMRES needs several times the iterations. The PETSc back end "
+                      "ignores it (PCML cannot take user aggregates).");
     prm.declare_entry("PETSc AMG",
                       "ML",
                       Patterns::Selection("ML|GAMG"),
@@ -127,6 +141,7 @@ namespace buckle
     bending_modes           = prm.get_bool("AMG bending modes");
     amg_reuse_factor        = prm.get_double("AMG reuse factor");
     coordinate_aggregation  = prm.get_double("AMG coordinate aggregation threshold");
+    column_aggregation      = prm.get_bool("AMG column aggregation");
     petsc_amg               = prm.get("PETSc AMG");
     direct_on_coarse_meshes = prm.get_bool("Direct solver on coarse meshes");
     prm.leave_subsection();
@@ -219,6 +234,29 @@ namespace buckle
           }
       }
     space.node_by_node = Utilities::MPI::min(space.node_by_node ? 1 : 0, problem.comm) == 1;
+
+    // Columns: nodes with the same (x, y), to a tolerance far below any
+    // in-plane node distance.
+    if (space.node_by_node)
+      {
+        const double tolerance = 1e-6 * (z_max - z_min);
+        std::map<std::pair<long, long>, int> column_of;
+        space.node_column.assign(n_owned / 3, -1);
+        for (unsigned int k = 0; k < n_owned / 3; ++k)
+          {
+            bool free = false;
+            for (unsigned int d = 0; d < 3; ++d)
+              free = free || !problem.constraints.is_constrained(owned.nth_index_in_set(3 * k + d));
+            if (!free)
+              continue;
+            const std::pair<long, long> key(std::lround(space.node_coordinates[0][k] / tolerance),
+                                            std::lround(space.node_coordinates[1][k] / tolerance));
+            const auto [it, is_new] = column_of.emplace(key, space.n_columns);
+            if (is_new)
+              ++space.n_columns;
+            space.node_column[k] = it->second;
+          }
+      }
     return space;
   }
 
@@ -320,15 +358,16 @@ namespace buckle
                                              amg,
                                              *mass_jacobi,
                                              shear_modulus);
-    // FGMRES with at most max_iterations; whether it converged.
+    // FGMRES with at most max_iterations, from the current x; whether it
+    // converged (x is then the last iterate either way).
     unsigned int iterations = 0;
-    const auto   fgmres     = [&](const unsigned int max_iterations) {
+    x                       = 0;
+    const auto fgmres       = [&](const unsigned int max_iterations) {
       SolverControl             control(max_iterations, target);
       SolverFGMRES<BlockVector> solver(control,
                                        SolverFGMRES<BlockVector>::AdditionalData(
                                          parameters.krylov_restart));
-      x              = 0;
-      bool converged = true;
+      bool                      converged = true;
       try
         {
           solver.solve(problem.block_jacobian, x, b, preconditioner);
@@ -345,7 +384,8 @@ namespace buckle
     if (!amg_is_fresh)
       {
         // A kept hierarchy gets the iterations a fresh one needed, times the
-        // reuse factor; then it is built anew for this Jacobian.
+        // reuse factor; then it is built anew for this Jacobian, and FGMRES
+        // goes on from where the kept one left x.
         const double limit =
           std::max(1.0, parameters.amg_reuse_factor * std::max(fresh_iterations, 10u));
         converged = fgmres(std::min(static_cast<unsigned int>(limit), parameters.max_iterations));
@@ -357,10 +397,13 @@ namespace buckle
       }
     if (!converged)
       {
-        // Newton's line search judges an inexact direction.
+        // Newton's line search judges an inexact direction. The reference
+        // for keeping this hierarchy: its iterations, or where it went on from
+        // a kept one's iterate, at least the reference of that one.
         const unsigned int before = iterations;
         converged                 = fgmres(parameters.max_iterations);
-        fresh_iterations          = iterations - before;
+        fresh_iterations =
+          std::max(iterations - before, before > 0 ? fresh_iterations : 0u);
       }
     last_solve_converged = converged;
     problem.constraints.distribute(x);

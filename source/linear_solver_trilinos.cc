@@ -8,9 +8,56 @@
 #include <Epetra_LinearProblem.h>
 #include <Teuchos_ParameterList.hpp>
 
+#include <algorithm>
+#include <string>
+
+// ML's hook for user-defined aggregates (ml_agg_user.h declares it with C++
+// linkage when ML_CPP is defined, but the library exports C symbols).
+typedef struct ML_Operator_Struct ML_Operator;
+extern "C"
+{
+  int
+  ML_SetUserPartitions(int (*user)(ML_Operator *, char *, double, double *, double *, double *, int *, int *));
+  int
+  ML_SetUserLabel(char *(*user)());
+}
+
 namespace buckle
 {
   using namespace dealii;
+
+  namespace
+  {
+    // The columns ML's 'user' aggregation of the finest level takes (ML
+    // calls a plain function: set just around the hierarchy's set-up).
+    const std::vector<int> *user_aggregates   = nullptr;
+    int                     n_user_aggregates = 0;
+
+    int
+    column_aggregates(ML_Operator *,
+                      char *boundary_nodes,
+                      double,
+                      double *,
+                      double *,
+                      double *,
+                      int *partitions,
+                      int *local_nonzeros)
+    {
+      Assert(user_aggregates, ExcInternalError());
+      std::copy(user_aggregates->begin(), user_aggregates->end(), partitions);
+      for (std::size_t k = 0; k < user_aggregates->size(); ++k)
+        boundary_nodes[k] = (*user_aggregates)[k] < 0 ? 'T' : 'F';
+      *local_nonzeros = 0;
+      return n_user_aggregates;
+    }
+
+    char *
+    column_aggregates_label()
+    {
+      static char label[] = "Column aggregation";
+      return label;
+    }
+  } // namespace
 
   struct LinearSolver::BackEnd
   {
@@ -87,7 +134,6 @@ namespace buckle
         back_end->near_null_space = near_null_space();
       }
     const LA::MPI::SparseMatrix &A = problem.block_jacobian.block(0, 0);
-
     TrilinosWrappers::PreconditionAMG::AdditionalData data;
     data.elliptic              = true;
     data.higher_order_elements = true;
@@ -109,8 +155,27 @@ namespace buckle
         list.set("y-coordinates", space.node_coordinates[1].data());
         list.set("z-coordinates", space.node_coordinates[2].data());
       }
+    // Whole through-thickness columns as the first level's aggregates (where
+    // the columns have more than one node).
+    const bool columns =
+      parameters.column_aggregation && space.node_by_node &&
+      Utilities::MPI::sum(space.n_columns, problem.comm) * 2 <
+        Utilities::MPI::sum(static_cast<int>(space.node_column.size()), problem.comm);
+    if (columns)
+      {
+        // ML's user aggregation takes 'PDE equations' for the nodes only
+        // when the finest level has the highest number (ml_agg_user.c).
+        list.set("increasing or decreasing", "decreasing");
+        const int finest = list.get("max levels", 10) - 1;
+        list.set("aggregation: type (level " + std::to_string(finest) + ")", "user");
+        ML_SetUserPartitions(column_aggregates);
+        ML_SetUserLabel(column_aggregates_label);
+        user_aggregates   = &space.node_column;
+        n_user_aggregates = space.n_columns;
+      }
     back_end->amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
     back_end->amg->initialize(A, list);
+    user_aggregates = nullptr;
   }
 
   void

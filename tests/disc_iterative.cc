@@ -5,7 +5,9 @@
 // Newton step there, which must stay bounded, and the solution, which must
 // agree with the direct solver's (disc_parallel). Also run on two ranks, where
 // ML aggregates across ghost columns that must come in whole nodes (with
-// them misaligned this disc needed 14-22 iterations instead of 11-21).
+// them misaligned this disc needed 14-22 iterations instead of 11-21,
+// measured 2026-12-16 before the AMG column aggregation, which brought the
+// counts to 10-15).
 #include "test_tools.h"
 
 #include <regex>
@@ -23,8 +25,8 @@ main(int argc, char **argv)
   std::ostream &out = buckle_test::output();
   out << "DoFs " << s.n_dofs << std::endl;
 
-  // ML with coordinate aggregation needs 11-21 here, on one rank or two, in
-  // either back end (GAMG needed 33-136 with block size 1).
+  // ML needs 10-15 here with the column aggregation (Trilinos), 11-21 without
+  // (PETSc), on one rank or two (GAMG needed 33-136 with block size 1).
   const unsigned int bound = 40;
   unsigned int       worst = 0;
   for (const auto &[step, iterations] : buckle_test::refined_mesh_linear_iterations(log.str()))

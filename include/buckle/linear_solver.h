@@ -35,8 +35,9 @@ namespace buckle
       unsigned int smoother_sweeps         = 2;
       double       aggregation_threshold   = 1e-4;
       bool         bending_modes           = true;
-      double       amg_reuse_factor        = 2.0;
+      double       amg_reuse_factor        = 3.0;
       double       coordinate_aggregation  = 0.02;
+      bool         column_aggregation      = true;
       std::string  petsc_amg               = "ML";
       bool         direct_on_coarse_meshes = true;
 
@@ -101,7 +102,11 @@ namespace buckle
      * aggregates made of rigid pieces cannot represent. Also the support
      * point of each owned node (every third row), for aggregation by
      * coordinates, valid if the displacement block is numbered node by node
-     * (Q2; not Q3, Q4).
+     * (Q2; not Q3, Q4). And the through-thickness column of each owned
+     * node: nodes of one column share their in-plane coordinates x, y (the
+     * meshes are extruded flat sheets); columns are numbered from 0 on each
+     * rank, and a node whose three components are all constrained is in
+     * none (-1).
      */
     struct NearNullSpace
     {
@@ -109,6 +114,8 @@ namespace buckle
       bool                               node_by_node = true;
       std::vector<double>                modes;
       std::array<std::vector<double>, 3> node_coordinates;
+      std::vector<int>                   node_column;
+      int                                n_columns = 0;
     };
     NearNullSpace
     near_null_space() const;
