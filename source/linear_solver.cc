@@ -401,7 +401,9 @@ namespace buckle
         // for keeping this hierarchy: its iterations, or where it went on from
         // a kept one's iterate, at least the reference of that one.
         const unsigned int before = iterations;
-        converged                 = fgmres(parameters.max_iterations);
+        if (!std::isfinite(x.l2_norm()))
+          x = 0;
+        converged = fgmres(parameters.max_iterations);
         fresh_iterations =
           std::max(iterations - before, before > 0 ? fresh_iterations : 0u);
       }

@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <string>
 
-// ML's hook for user-defined aggregates (ml_agg_user.h declares it with C++
-// linkage when ML_CPP is defined, but the library exports C symbols).
+// ML's hook for user-defined aggregates, with the C linkage of the library
+// (ml_agg_user.h gives it C++ linkage where ML_CPP is defined).
 typedef struct ML_Operator_Struct ML_Operator;
 extern "C"
 {
@@ -32,6 +32,7 @@ namespace buckle
     // calls a plain function: set just around the hierarchy's set-up).
     const std::vector<int> *user_aggregates   = nullptr;
     int                     n_user_aggregates = 0;
+    int                     n_user_nonzeros   = 0; // of the node graph, for ML's statistics
 
     int
     column_aggregates(ML_Operator *,
@@ -47,7 +48,7 @@ namespace buckle
       std::copy(user_aggregates->begin(), user_aggregates->end(), partitions);
       for (std::size_t k = 0; k < user_aggregates->size(); ++k)
         boundary_nodes[k] = (*user_aggregates)[k] < 0 ? 'T' : 'F';
-      *local_nonzeros = 0;
+      *local_nonzeros = n_user_nonzeros;
       return n_user_aggregates;
     }
 
@@ -155,12 +156,17 @@ namespace buckle
         list.set("y-coordinates", space.node_coordinates[1].data());
         list.set("z-coordinates", space.node_coordinates[2].data());
       }
-    // Whole through-thickness columns as the first level's aggregates (where
-    // the columns have more than one node).
+    // Whole through-thickness columns as the first level's aggregates, where
+    // a column has more unknowns than the near-null space has modes (one Q2
+    // layer, 3 nodes, does not with the 9 modes: no coarsening).
+    const int free_nodes = static_cast<int>(
+      std::count_if(space.node_column.begin(), space.node_column.end(), [](const int c) {
+        return c >= 0;
+      }));
     const bool columns =
       parameters.column_aggregation && space.node_by_node &&
-      Utilities::MPI::sum(space.n_columns, problem.comm) * 2 <
-        Utilities::MPI::sum(static_cast<int>(space.node_column.size()), problem.comm);
+      Utilities::MPI::sum(static_cast<int>(space.dimension) * space.n_columns, problem.comm) <
+        3 * Utilities::MPI::sum(free_nodes, problem.comm);
     if (columns)
       {
         // ML's user aggregation takes 'PDE equations' for the nodes only
@@ -172,9 +178,18 @@ namespace buckle
         ML_SetUserLabel(column_aggregates_label);
         user_aggregates   = &space.node_column;
         n_user_aggregates = space.n_columns;
+        n_user_nonzeros   = A.trilinos_matrix().NumMyNonzeros() / 9;
       }
     back_end->amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-    back_end->amg->initialize(A, list);
+    try
+      {
+        back_end->amg->initialize(A, list);
+      }
+    catch (...)
+      {
+        user_aggregates = nullptr;
+        throw;
+      }
     user_aggregates = nullptr;
   }
 
