@@ -106,8 +106,9 @@ namespace buckle
                       Patterns::Bool(),
                       "Iterative solver, Trilinos back end: the AMG's first coarsening "
                       "makes each through-thickness column of nodes (the nodes that share "
-                      "their in-plane position) one aggregate, whatever the number of "
-                      "element layers; the coarser levels aggregate as 'AMG coordinate "
+                      "their in-plane position) one aggregate, for two or more Q2 element "
+                      "layers (one layer's 3 nodes hold no more unknowns than the 9 modes); "
+                      "the coarser levels aggregate as 'AMG coordinate "
                       "aggregation threshold' says. ML's own aggregation takes only a "
                       "node's neighbours, which is a whole column for one or two Q2 layers "
                       "but two or more aggregates per column for more layers, and then "
