@@ -243,6 +243,7 @@ namespace buckle
         const double tolerance = 1e-6 * (z_max - z_min);
         std::map<std::pair<long, long>, int> column_of;
         space.node_column.assign(n_owned / 3, -1);
+        int free_nodes = 0;
         for (unsigned int k = 0; k < n_owned / 3; ++k)
           {
             bool free = false;
@@ -250,6 +251,7 @@ namespace buckle
               free = free || !problem.constraints.is_constrained(owned.nth_index_in_set(3 * k + d));
             if (!free)
               continue;
+            ++free_nodes;
             const std::pair<long, long> key(std::lround(space.node_coordinates[0][k] / tolerance),
                                             std::lround(space.node_coordinates[1][k] / tolerance));
             const auto [it, is_new] = column_of.emplace(key, space.n_columns);
@@ -257,6 +259,10 @@ namespace buckle
               ++space.n_columns;
             space.node_column[k] = it->second;
           }
+        // One Q2 layer (3 nodes, 9 unknowns) with the 9 modes would not coarsen.
+        space.columns_coarsen =
+          Utilities::MPI::sum(static_cast<int>(space.dimension) * space.n_columns, problem.comm) <
+          3 * Utilities::MPI::sum(free_nodes, problem.comm);
       }
     return space;
   }
@@ -368,7 +374,7 @@ namespace buckle
       SolverFGMRES<BlockVector> solver(control,
                                        SolverFGMRES<BlockVector>::AdditionalData(
                                          parameters.krylov_restart));
-      bool                      converged = true;
+      bool converged = true;
       try
         {
           solver.solve(problem.block_jacobian, x, b, preconditioner);

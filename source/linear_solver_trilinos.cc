@@ -157,16 +157,8 @@ namespace buckle
         list.set("z-coordinates", space.node_coordinates[2].data());
       }
     // Whole through-thickness columns as the first level's aggregates, where
-    // a column has more unknowns than the near-null space has modes (one Q2
-    // layer, 3 nodes, does not with the 9 modes: no coarsening).
-    const int free_nodes = static_cast<int>(
-      std::count_if(space.node_column.begin(), space.node_column.end(), [](const int c) {
-        return c >= 0;
-      }));
-    const bool columns =
-      parameters.column_aggregation && space.node_by_node &&
-      Utilities::MPI::sum(static_cast<int>(space.dimension) * space.n_columns, problem.comm) <
-        3 * Utilities::MPI::sum(free_nodes, problem.comm);
+    // they coarsen.
+    const bool columns = parameters.column_aggregation && space.columns_coarsen;
     if (columns)
       {
         // ML's user aggregation takes 'PDE equations' for the nodes only

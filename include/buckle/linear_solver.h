@@ -106,7 +106,8 @@ namespace buckle
      * node: nodes of one column share their in-plane coordinates x, y (the
      * meshes are extruded flat sheets); columns are numbered from 0 on each
      * rank, and a node whose three components are all constrained is in
-     * none (-1).
+     * none (-1); whether the columns coarsen, i.e. hold more unknowns than
+     * the near-null space has modes (on all ranks together).
      */
     struct NearNullSpace
     {
@@ -115,7 +116,8 @@ namespace buckle
       std::vector<double>                modes;
       std::array<std::vector<double>, 3> node_coordinates;
       std::vector<int>                   node_column;
-      int                                n_columns = 0;
+      int                                n_columns        = 0;
+      bool                               columns_coarsen = false;
     };
     NearNullSpace
     near_null_space() const;
