@@ -55,6 +55,17 @@ def final_mesh_steps(log):
     return steps
 
 
+def overrides(settings):
+    """prm text for "subsection path/entry=value" items (the scripts' --set)."""
+    text = ""
+    for setting in settings:
+        path, value = setting.split("=", 1)
+        *sections, entry = path.split("/")
+        text += "".join(f"subsection {s}\n" for s in sections)
+        text += f"  set {entry} = {value}\n" + "end\n" * len(sections)
+    return text
+
+
 def run(prm_text, ranks, executable=EXECUTABLE, log_path=None, timeout=None):
     """Run the program on @p prm_text with mpirun; (status, stdout + stderr, elapsed s)."""
     with tempfile.NamedTemporaryFile("w", suffix=".prm", delete=False) as f:

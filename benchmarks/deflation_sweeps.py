@@ -58,16 +58,6 @@ def parse(log):
     }
 
 
-def overrides(settings):
-    text = ""
-    for setting in settings:
-        path, value = setting.split("=", 1)
-        *sections, entry = path.split("/")
-        text += "".join(f"subsection {s}\n" for s in sections)
-        text += f"  set {entry} = {value}\n" + "end\n" * len(sections)
-    return text
-
-
 def log_path(case, tag, refinements):
     return os.path.join(buckle_runs.RESULTS,
                         f"deflation_sweep-{case}{tag}-refinements{refinements}.log")
@@ -79,7 +69,7 @@ def run(case, ranks, refinements, time_limit, executable, settings=(), tag=""):
             f"set Output directory = output/benchmark-sweep-{case}{tag}\n"
             f"subsection Discretisation\n  set Global refinements = {refinements}\nend\n"
             f"subsection Deflation\n  set Enabled = true\n"
-            f"  set Time limit = {time_limit}\nend\n" + overrides(settings))
+            f"  set Time limit = {time_limit}\nend\n" + buckle_runs.overrides(settings))
     status, log, elapsed = buckle_runs.run(text, ranks, executable,
                                            log_path(case, tag, refinements))
     if status != 0:

@@ -58,12 +58,28 @@ namespace buckle
                       "200",
                       Patterns::Integer(1),
                       "Iterative solver: FGMRES restart length.");
+    prm.declare_entry("AMG smoother",
+                      "Chebyshev",
+                      Patterns::Selection("Chebyshev|symmetric Gauss-Seidel"),
+                      "Iterative solver: the smoother on every AMG level but the coarsest. "
+                      "'Chebyshev': a polynomial in the point-Jacobi scaled operator, the "
+                      "cheapest per iteration. 'symmetric Gauss-Seidel': forward and "
+                      "backward sweeps over each rank's rows (ML's; PETSc's SOR with local "
+                      "symmetric sweeps). ML's Chebyshev takes the operator's largest "
+                      "eigenvalue from the estimate that also damps its prolongators, and "
+                      "on some sheets with several element layers it then needs many more "
+                      "iterations than Gauss-Seidel (small disc with four Q2 layers, "
+                      "Trilinos: 64-111 FGMRES iterations per step against 10-14), while "
+                      "on the paper's disc each Gauss-Seidel iteration costs ~3x as much "
+                      "and a Newton step takes longer (default disc, 2 ranks: 3.8 s against "
+                      "2.9 s; its 8x larger mesh: 38 s against 22 s).");
     prm.declare_entry("AMG smoother sweeps",
                       "2",
                       Patterns::Integer(1),
-                      "Iterative solver: smoother sweeps per AMG level (Trilinos: the "
-                      "degree of ML's Chebyshev smoother; PETSc: Chebyshev iterations "
-                      "with point Jacobi).");
+                      "Iterative solver: smoother sweeps per AMG level, before and after "
+                      "the coarse correction (symmetric Gauss-Seidel: forward-backward "
+                      "sweep pairs; Chebyshev: the polynomial's degree in ML, PETSc's "
+                      "Chebyshev iterations).");
     prm.declare_entry("AMG aggregation threshold",
                       "1e-4",
                       Patterns::Double(0.0, 1.0),
@@ -137,6 +153,7 @@ namespace buckle
     relative_tolerance      = prm.get_double("Relative tolerance");
     max_iterations          = prm.get_integer("Maximum iterations");
     krylov_restart          = prm.get_integer("Krylov restart");
+    smoother                = prm.get("AMG smoother");
     smoother_sweeps         = prm.get_integer("AMG smoother sweeps");
     aggregation_threshold   = prm.get_double("AMG aggregation threshold");
     bending_modes           = prm.get_bool("AMG bending modes");

@@ -299,17 +299,27 @@ namespace buckle
         // The options live in the process's options database: set every one
         // this AMG relies on, so that no earlier solver's setting carries over.
         set_amg_option("mg_levels_ksp_max_it", parameters.smoother_sweeps);
+        if (parameters.smoother == "Chebyshev")
+          {
+            set_amg_option("mg_levels_ksp_type", "chebyshev");
+            set_amg_option("mg_levels_pc_type", "jacobi");
+          }
+        else
+          {
+            // Each sweep of the Richardson iteration is one forward and one
+            // backward Gauss-Seidel sweep over the rank's rows.
+            set_amg_option("mg_levels_ksp_type", "richardson");
+            set_amg_option("mg_levels_pc_type", "sor");
+            set_amg_option("mg_levels_pc_sor_local_symmetric", true);
+          }
         if (parameters.petsc_amg == "ML")
           {
             // Set up as in the Trilinos back end: uncoupled aggregation, the
-            // near-null space above, Chebyshev smoothing with point Jacobi,
-            // a direct solve below 2000 unknowns.
+            // near-null space above, a direct solve below 2000 unknowns.
             set_amg_option("pc_ml_nullspace", "user");
             set_amg_option("pc_ml_CoarsenScheme", "Uncoupled");
             set_amg_option("pc_ml_Threshold", parameters.aggregation_threshold);
             set_amg_option("pc_ml_maxCoarseSize", 2000);
-            set_amg_option("mg_levels_ksp_type", "chebyshev");
-            set_amg_option("mg_levels_pc_type", "jacobi");
             // PETSc 3.18 reads the Aux options only with repartitioning on
             // (which then may move coarse levels between ranks).
             set_amg_option("pc_ml_repartition", aux);

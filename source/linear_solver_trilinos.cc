@@ -139,6 +139,7 @@ namespace buckle
     data.elliptic              = true;
     data.higher_order_elements = true;
     data.smoother_sweeps       = parameters.smoother_sweeps;
+    data.smoother_type         = parameters.smoother.c_str(); // ML's names
     data.aggregation_threshold = parameters.aggregation_threshold;
     Teuchos::ParameterList              list;
     std::unique_ptr<Epetra_MultiVector> unused_modes;

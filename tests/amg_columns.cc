@@ -1,34 +1,31 @@
-// The AMG's column aggregation (Trilinos back end) on a small disc with four
-// Q2 element layers through the thickness (two on the coarse mesh, refined
-// once): with it, the first AMG level makes each through-thickness column of
-// nine nodes one aggregate; without it, ML's own aggregation makes two per
-// column. Prints the FGMRES iterations of the refined mesh's Newton steps
-// both ways: with the columns they must stay bounded and be fewer (measured
-// 2026-12-17 on two ranks: 65-114 with, 105-190 without; one rank gives the
-// same to a few iterations). On this small disc the four layers still cost
-// about five times the iterations of two (disc_iterative: 11-21); on the
-// paper's disc the columns bring the 8x larger problem's 63-257 down to 18-38
-// (README). Run on two ranks, where the partition cuts columns.
+// The AMG on a small disc with four Q2 element layers through the thickness
+// (two on the coarse mesh, refined once), the hardest of the test meshes
+// for it. Prints the FGMRES iterations of the refined mesh's Newton steps
+// with the defaults (column aggregation, Chebyshev smoother), without the
+// column aggregation, and with the symmetric Gauss-Seidel smoother.
+// Measured 2026-12-17 on two ranks: 65-114 with the defaults, 105-190
+// without the columns, 9-15 with Gauss-Seidel (ML's Chebyshev bound falls
+// short on this mesh, see 'AMG smoother'); the small disc with two layers
+// takes 10-15 (disc_iterative). Run on two ranks, where the partition cuts
+// columns.
 #include "test_tools.h"
 
 namespace
 {
   /** The worst FGMRES count of the refined mesh's Newton steps, printed. */
   unsigned int
-  worst_iterations(const bool column_aggregation, double &energy)
+  worst_iterations(const std::string &label, const std::string &linear_solver, double &energy)
   {
     std::ostringstream log;
     const auto         s = buckle_test::run(
-      buckle_test::small_disc(std::string("subsection Disc\n  set Layers through thickness = 2\nend\n"
-                                          "subsection Discretisation\n  set Global refinements = 1\nend\n"
-                                          "subsection Linear solver\n  set Type = iterative\n"
-                                          "  set AMG column aggregation = ") +
-                              (column_aggregation ? "true" : "false") + "\nend\n"),
+      buckle_test::small_disc("subsection Disc\n  set Layers through thickness = 2\nend\n"
+                              "subsection Discretisation\n  set Global refinements = 1\nend\n"
+                              "subsection Linear solver\n  set Type = iterative\n" +
+                              linear_solver + "end\n"),
       MPI_COMM_WORLD,
       &log);
     std::ostream &out = buckle_test::output();
-    out << "column aggregation " << (column_aggregation ? "on" : "off") << ", DoFs " << s.n_dofs
-        << ":";
+    out << label << ", DoFs " << s.n_dofs << ":";
     unsigned int worst = 0;
     for (const auto &[step, iterations] : buckle_test::refined_mesh_linear_iterations(log.str()))
       {
@@ -46,13 +43,18 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream                            &out = buckle_test::output();
-  double                                   energy_columns = 0, energy_ml = 0;
-  const unsigned int                       with    = worst_iterations(true, energy_columns);
-  const unsigned int                       without = worst_iterations(false, energy_ml);
-  const unsigned int                       bound   = 160;
-  out << "with columns at most " << bound << " iterations per step: " << (with <= bound ? "yes" : "NO")
+  double                                   energy = 0, energy_ml = 0, energy_gs = 0;
+  const unsigned int defaults = worst_iterations("defaults (columns, Chebyshev)", "", energy);
+  const unsigned int without  = worst_iterations("without the columns",
+                                                "  set AMG column aggregation = false\n",
+                                                energy_ml);
+  const unsigned int gauss_seidel = worst_iterations(
+    "Gauss-Seidel smoother", "  set AMG smoother = symmetric Gauss-Seidel\n", energy_gs);
+  out << "defaults at most 160 iterations per step: " << (defaults <= 160 ? "yes" : "NO")
       << std::endl;
-  out << "fewer than without: " << (with < without ? "yes" : "NO") << std::endl;
-  out << "same Pi to 1e-6: " << (std::abs(energy_columns - energy_ml) <= 1e-6 * std::abs(energy_ml) ? "yes" : "NO")
-      << ", Pi = " << buckle_test::round(energy_columns, 6) << std::endl;
+  out << "fewer than without the columns: " << (defaults < without ? "yes" : "NO") << std::endl;
+  out << "Gauss-Seidel at most 25: " << (gauss_seidel <= 25 ? "yes" : "NO") << std::endl;
+  const auto same = [&](const double e) { return std::abs(e - energy) <= 1e-6 * std::abs(energy); };
+  out << "same Pi to 1e-6: " << (same(energy_ml) && same(energy_gs) ? "yes" : "NO")
+      << ", Pi = " << buckle_test::round(energy, 6) << std::endl;
 }

@@ -32,6 +32,7 @@ namespace buckle
       double       relative_tolerance      = 1e-3;
       unsigned int max_iterations          = 1000;
       unsigned int krylov_restart          = 200;
+      std::string  smoother                = "Chebyshev";
       unsigned int smoother_sweeps         = 2;
       double       aggregation_threshold   = 1e-4;
       bool         bending_modes           = true;
