@@ -120,16 +120,18 @@ namespace buckle
     prm.declare_entry("AMG column aggregation",
                       "true",
                       Patterns::Bool(),
-                      "Iterative solver, Trilinos back end: the AMG's first coarsening "
-                      "makes each through-thickness column of nodes (the nodes that share "
-                      "their in-plane position) one aggregate, for two or more Q2 element "
-                      "layers (one layer's 3 nodes hold no more unknowns than the 9 modes); "
-                      "the coarser levels aggregate as 'AMG coordinate "
-                      "aggregation threshold' says. ML's own aggregation takes only a "
-                      "node's neighbours, which is a whole column for one or two Q2 layers "
-                      "but two or more aggregates per column for more layers, and then "
-                      "FGMRES needs several times the iterations. The PETSc back end "
-                      "ignores it (PCML cannot take user aggregates).");
+                      "Iterative solver, with ML: the AMG's first coarsening makes each "
+                      "through-thickness column of nodes (the nodes that share their "
+                      "in-plane position) one aggregate, for two or more Q2 element layers "
+                      "(one layer's 3 nodes hold no more unknowns than the 9 modes); the "
+                      "coarser levels aggregate as 'AMG coordinate aggregation threshold' "
+                      "says. ML's own aggregation takes only a node's neighbours, which is "
+                      "a whole column for one or two Q2 layers but two or more aggregates "
+                      "per column for more layers, and then FGMRES needs several times the "
+                      "iterations. Trilinos: through ML's user aggregation; PETSc (PCML "
+                      "cannot take user aggregates): a two-level PCMG whose first level "
+                      "this program builds (unsmoothed column prolongator, the smoother of "
+                      "'AMG smoother' on the fine level), with ML on the coarse operator.");
     prm.declare_entry("PETSc AMG",
                       "ML",
                       Patterns::Selection("ML|GAMG"),

@@ -12,6 +12,9 @@
 #include <petscmat.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -158,6 +161,218 @@ namespace buckle
         }
       check(VecRestoreArrayRead(whole, &start));
     }
+
+    /**
+     * The first coarsening of the AMG with 'AMG column aggregation' (PCML
+     * cannot take user aggregates, so the PETSc back end makes this level
+     * itself and hands the coarse operator to ML): aggregates made of whole
+     * through-thickness columns, the tentative prolongator whose block on
+     * an aggregate is the near-null space's modes there, orthonormalised
+     * (B = Q R; where the modes are dependent, as the rotation about the
+     * column's axis is on a column, Q is completed with further orthonormal
+     * vectors), the coarse level's near-null space (the R blocks) and the
+     * aggregates' centres as its node coordinates. Each aggregate has one
+     * coarse unknown per mode; a piece of a column with fewer unknowns than
+     * modes (where the partition cuts a column) joins the rank's nearest
+     * whole column.
+     */
+    struct ColumnLevel
+    {
+      Mat                    prolongator = nullptr;
+      Mat                    coarse      = nullptr; // P^T A P, for the current Jacobian
+      std::vector<Vec>       modes;
+      std::vector<PetscReal> coordinates;
+
+      ColumnLevel() = default;
+      ColumnLevel(const ColumnLevel &) = delete;
+      ColumnLevel &
+      operator=(const ColumnLevel &) = delete;
+      ~ColumnLevel()
+      {
+        MatDestroy(&prolongator);
+        MatDestroy(&coarse);
+        for (auto &v : modes)
+          VecDestroy(&v);
+      }
+    };
+
+    std::unique_ptr<ColumnLevel>
+    make_column_level(const MPI_Comm                            comm,
+                      const Mat                                 A,
+                      const unsigned int                        n_modes,
+                      const std::vector<double>                &modes,
+                      const std::vector<int>                   &node_column,
+                      const std::array<std::vector<double>, 3> &node_coordinates)
+    {
+      const std::size_t n_nodes = node_column.size();
+      const std::size_t n_owned = 3 * n_nodes;
+
+      std::vector<std::vector<unsigned int>> pieces;
+      for (unsigned int k = 0; k < n_nodes; ++k)
+        if (node_column[k] >= 0)
+          {
+            if (static_cast<std::size_t>(node_column[k]) >= pieces.size())
+              pieces.resize(node_column[k] + 1);
+            pieces[node_column[k]].push_back(k);
+          }
+      std::vector<unsigned int> whole;
+      for (unsigned int p = 0; p < pieces.size(); ++p)
+        if (3 * pieces[p].size() >= n_modes)
+          whole.push_back(p);
+      const auto distance2 = [&](const unsigned int a, const unsigned int b) {
+        const double dx = node_coordinates[0][a] - node_coordinates[0][b];
+        const double dy = node_coordinates[1][a] - node_coordinates[1][b];
+        return dx * dx + dy * dy;
+      };
+      for (unsigned int p = 0; p < pieces.size(); ++p)
+        if (!pieces[p].empty() && 3 * pieces[p].size() < n_modes)
+          {
+            AssertThrow(!whole.empty(),
+                        ExcMessage("a rank holds only pieces of columns: set 'Linear "
+                                   "solver/AMG column aggregation = false'"));
+            const unsigned int node    = pieces[p][0];
+            unsigned int       nearest = whole[0];
+            for (const unsigned int q : whole)
+              if (distance2(node, pieces[q][0]) < distance2(node, pieces[nearest][0]))
+                nearest = q;
+            pieces[nearest].insert(pieces[nearest].end(), pieces[p].begin(), pieces[p].end());
+          }
+
+      auto           level   = std::make_unique<ColumnLevel>();
+      const PetscInt n_local = n_modes * whole.size();
+      PetscInt       first_column = 0;
+      check(MPI_Exscan(&n_local, &first_column, 1, MPIU_INT, MPI_SUM, comm));
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        first_column = 0;
+      PetscInt first_row, last_row;
+      check(MatGetOwnershipRange(A, &first_row, &last_row));
+      AssertDimension(static_cast<std::size_t>(last_row - first_row), n_owned);
+
+      Mat &P = level->prolongator;
+      check(MatCreate(comm, &P));
+      check(MatSetSizes(P, n_owned, n_local, PETSC_DETERMINE, PETSC_DETERMINE));
+      check(MatSetBlockSizes(P, 3, n_modes));
+      // MPIAIJ also on one rank, as deal.II's matrices are (MatPtAP needs both alike).
+      check(MatSetType(P, MATMPIAIJ));
+      check(MatMPIAIJSetPreallocation(P, n_modes, nullptr, 0, nullptr));
+
+      level->modes.resize(n_modes);
+      for (auto &v : level->modes)
+        check(VecCreateMPI(comm, n_local, PETSC_DETERMINE, &v));
+      std::vector<PetscScalar *> coarse_modes(n_modes);
+      for (unsigned int j = 0; j < n_modes; ++j)
+        check(VecGetArray(level->modes[j], &coarse_modes[j]));
+      level->coordinates.assign(3 * whole.size(), 0.0);
+
+      for (unsigned int a = 0; a < whole.size(); ++a)
+        {
+          std::vector<unsigned int> rows;
+          for (const unsigned int k : pieces[whole[a]])
+            for (unsigned int d = 0; d < 3; ++d)
+              rows.push_back(3 * k + d);
+          const std::size_t n_rows = rows.size();
+          // Modified Gram-Schmidt, twice, on the modes' rows of this aggregate.
+          std::vector<std::vector<double>> Q(n_modes, std::vector<double>(n_rows));
+          std::vector<std::vector<double>> R(n_modes, std::vector<double>(n_modes, 0.0));
+          unsigned int                     next_unit = 0;
+          for (unsigned int j = 0; j < n_modes; ++j)
+            {
+              std::vector<double> &q = Q[j];
+              double               norm0 = 0;
+              for (std::size_t i = 0; i < n_rows; ++i)
+                {
+                  q[i] = modes[j * n_owned + rows[i]];
+                  norm0 += q[i] * q[i];
+                }
+              norm0 = std::sqrt(norm0);
+              const auto orthogonalise = [&](std::vector<double> &v, const bool record) {
+                for (unsigned int pass = 0; pass < 2; ++pass)
+                  for (unsigned int l = 0; l < j; ++l)
+                    {
+                      double dot = 0;
+                      for (std::size_t i = 0; i < n_rows; ++i)
+                        dot += Q[l][i] * v[i];
+                      for (std::size_t i = 0; i < n_rows; ++i)
+                        v[i] -= dot * Q[l][i];
+                      if (record)
+                        R[l][j] += dot;
+                    }
+                double norm = 0;
+                for (const double x : v)
+                  norm += x * x;
+                return std::sqrt(norm);
+              };
+              double norm = orthogonalise(q, true);
+              if (norm > 1e-10 * norm0 && norm > 0)
+                R[j][j] = norm;
+              else
+                // a dependent mode: complete Q with a unit vector
+                while (true)
+                  {
+                    AssertThrow(next_unit < n_rows, ExcInternalError());
+                    std::fill(q.begin(), q.end(), 0.0);
+                    q[next_unit++] = 1.0;
+                    norm = orthogonalise(q, false);
+                    if (norm > 0.5)
+                      break;
+                  }
+              for (double &x : q)
+                x /= norm;
+            }
+          for (std::size_t i = 0; i < n_rows; ++i)
+            {
+              const PetscInt row = first_row + rows[i];
+              for (unsigned int j = 0; j < n_modes; ++j)
+                {
+                  const PetscInt column = first_column + n_modes * a + j;
+                  check(MatSetValues(P, 1, &row, 1, &column, &Q[j][i], INSERT_VALUES));
+                }
+            }
+          for (unsigned int j = 0; j < n_modes; ++j)
+            for (unsigned int i = 0; i < n_modes; ++i)
+              coarse_modes[j][n_modes * a + i] = R[i][j];
+          for (const unsigned int k : pieces[whole[a]])
+            for (unsigned int d = 0; d < 3; ++d)
+              level->coordinates[3 * a + d] += node_coordinates[d][k] / pieces[whole[a]].size();
+        }
+      check(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
+      check(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
+      for (unsigned int j = 0; j < n_modes; ++j)
+        check(VecRestoreArray(level->modes[j], &coarse_modes[j]));
+      // PETSc asks for an orthonormal near-null space.
+      for (unsigned int k = 0; k < n_modes; ++k)
+        {
+          for (unsigned int j = 0; j < k; ++j)
+            {
+              PetscScalar dot;
+              check(VecDot(level->modes[k], level->modes[j], &dot));
+              check(VecAXPY(level->modes[k], -dot, level->modes[j]));
+            }
+          check(VecNormalize(level->modes[k], nullptr));
+        }
+      return level;
+    }
+
+    /** The smoother of an AMG level, as 'AMG smoother' says. */
+    void
+    set_up_smoother(KSP ksp, const std::string &smoother, const unsigned int sweeps)
+    {
+      PC pc;
+      check(KSPGetPC(ksp, &pc));
+      if (smoother == "Chebyshev")
+        {
+          check(KSPSetType(ksp, KSPCHEBYSHEV));
+          check(KSPChebyshevEstEigSet(ksp, PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE));
+          check(PCSetType(pc, PCJACOBI));
+        }
+      else
+        {
+          check(KSPSetType(ksp, KSPRICHARDSON));
+          check(PCSetType(pc, PCSOR));
+          check(PCSORSetSymmetric(pc, SOR_LOCAL_SYMMETRIC_SWEEP));
+        }
+      check(KSPSetTolerances(ksp, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, sweeps));
+    }
   } // namespace
 
   struct LinearSolver::BackEnd
@@ -170,6 +385,7 @@ namespace buckle
     ~BackEnd()
     {
       PCDestroy(&amg);
+      columns.reset();
     }
 
     // Direct solver: MUMPS on the monolithic copy; PETSc keeps the analysis
@@ -184,6 +400,9 @@ namespace buckle
     // coordinate aggregation (empty without it).
     PC                     amg = nullptr;
     std::vector<PetscReal> node_coordinates;
+    // With the column aggregation (ML only): its first level; amg is then a
+    // two-level PCMG with ML as the coarse solver.
+    std::unique_ptr<ColumnLevel> columns;
   };
 
   std::string
@@ -295,6 +514,14 @@ namespace buckle
                 back_end->node_coordinates[3 * k + d] = space.node_coordinates[d][k];
           }
         const bool aux = !back_end->node_coordinates.empty();
+        if (parameters.petsc_amg == "ML" && parameters.column_aggregation &&
+            space.columns_coarsen)
+          back_end->columns = make_column_level(problem.comm,
+                                                A,
+                                                space.dimension,
+                                                space.modes,
+                                                space.node_column,
+                                                space.node_coordinates);
 
         // The options live in the process's options database: set every one
         // this AMG relies on, so that no earlier solver's setting carries over.
@@ -333,27 +560,59 @@ namespace buckle
     check(PCDestroy(&back_end->amg));
     PC &pc = back_end->amg;
     check(PCCreate(problem.comm, &pc));
-    check(PCSetOptionsPrefix(pc, "buckle_amg_"));
+    PC   ml = pc; // the PC that runs ML or GAMG
+    Mat  ml_operator = A;
+    auto ml_coordinates = &back_end->node_coordinates;
+    if (back_end->columns)
+      {
+        // Two levels: the smoother on A, then P^T A P solved by one ML cycle.
+        ColumnLevel &columns = *back_end->columns;
+        check(MatPtAP(A,
+                      columns.prolongator,
+                      columns.coarse ? MAT_REUSE_MATRIX : MAT_INITIAL_MATRIX,
+                      2.0,
+                      &columns.coarse));
+        MatNullSpace coarse_space;
+        check(MatNullSpaceCreate(
+          problem.comm, PETSC_FALSE, columns.modes.size(), columns.modes.data(), &coarse_space));
+        check(MatSetNearNullSpace(columns.coarse, coarse_space));
+        check(MatNullSpaceDestroy(&coarse_space));
+
+        check(PCSetType(pc, PCMG));
+        check(PCMGSetLevels(pc, 2, nullptr));
+        check(PCMGSetGalerkin(pc, PC_MG_GALERKIN_NONE));
+        check(PCMGSetInterpolation(pc, 1, columns.prolongator));
+        check(PCSetOperators(pc, A, A));
+        KSP smoother, coarse;
+        check(PCMGGetSmoother(pc, 1, &smoother));
+        check(KSPSetOperators(smoother, A, A));
+        set_up_smoother(smoother, parameters.smoother, parameters.smoother_sweeps);
+        check(PCMGGetCoarseSolve(pc, &coarse));
+        check(KSPSetType(coarse, KSPPREONLY));
+        check(KSPSetOperators(coarse, columns.coarse, columns.coarse));
+        check(KSPGetPC(coarse, &ml));
+        ml_operator    = columns.coarse;
+        ml_coordinates = &columns.coordinates;
+      }
+    check(PCSetOptionsPrefix(ml, "buckle_amg_"));
     if (parameters.petsc_amg == "ML")
       {
-        AssertThrow(PCSetType(pc, PCML) == 0,
+        AssertThrow(PCSetType(ml, PCML) == 0,
                     ExcMessage("this PETSc has no ML (PCML): set 'Linear solver/PETSc "
                                "AMG = GAMG', or use the Trilinos back end"));
       }
     else
       {
-        check(PCSetType(pc, PCGAMG));
-        check(PCGAMGSetType(pc, PCGAMGAGG));
+        check(PCSetType(ml, PCGAMG));
+        check(PCGAMGSetType(ml, PCGAMGAGG));
         PetscReal threshold = parameters.aggregation_threshold;
-        check(PCGAMGSetThreshold(pc, &threshold, 1));
+        check(PCGAMGSetThreshold(ml, &threshold, 1));
       }
-    check(PCSetOperators(pc, A, A));
-    if (!back_end->node_coordinates.empty())
-      check(PCSetCoordinates(pc,
-                             3,
-                             back_end->node_coordinates.size() / 3,
-                             back_end->node_coordinates.data()));
-    check(PCSetFromOptions(pc));
+    if (ml == pc)
+      check(PCSetOperators(ml, ml_operator, ml_operator));
+    if (!ml_coordinates->empty())
+      check(PCSetCoordinates(ml, 3, ml_coordinates->size() / 3, ml_coordinates->data()));
+    check(PCSetFromOptions(ml));
     check(PCSetUp(pc));
     // Built for this Jacobian; PCApply must not rebuild it for the next
     // one (LinearSolver decides when to, see 'AMG reuse factor').

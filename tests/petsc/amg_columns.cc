@@ -1,0 +1,3 @@
+// amg_columns with the PETSc back end (the two-level PCMG of the column
+// aggregation, ML through PETSc on its coarse level).
+#include "../amg_columns.cc"
