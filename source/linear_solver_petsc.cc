@@ -224,12 +224,16 @@ namespace buckle
         const double dy = node_coordinates[1][a] - node_coordinates[1][b];
         return dx * dx + dy * dy;
       };
+      bool only_pieces = false;
+      for (const auto &piece : pieces)
+        only_pieces = only_pieces || (whole.empty() && !piece.empty());
+      // on every rank, or the others would wait in the collective calls below
+      AssertThrow(!Utilities::MPI::logical_or(only_pieces, comm),
+                  ExcMessage("a rank holds only pieces of columns: set 'Linear "
+                             "solver/AMG column aggregation = false'"));
       for (unsigned int p = 0; p < pieces.size(); ++p)
         if (!pieces[p].empty() && 3 * pieces[p].size() < n_modes)
           {
-            AssertThrow(!whole.empty(),
-                        ExcMessage("a rank holds only pieces of columns: set 'Linear "
-                                   "solver/AMG column aggregation = false'"));
             const unsigned int node    = pieces[p][0];
             unsigned int       nearest = whole[0];
             for (const unsigned int q : whole)
@@ -274,7 +278,6 @@ namespace buckle
           // Modified Gram-Schmidt, twice, on the modes' rows of this aggregate.
           std::vector<std::vector<double>> Q(n_modes, std::vector<double>(n_rows));
           std::vector<std::vector<double>> R(n_modes, std::vector<double>(n_modes, 0.0));
-          unsigned int                     next_unit = 0;
           for (unsigned int j = 0; j < n_modes; ++j)
             {
               std::vector<double> &q = Q[j];
@@ -306,27 +309,39 @@ namespace buckle
               if (norm > 1e-10 * norm0 && norm > 0)
                 R[j][j] = norm;
               else
-                // a dependent mode: complete Q with a unit vector
-                while (true)
-                  {
-                    AssertThrow(next_unit < n_rows, ExcInternalError());
-                    std::fill(q.begin(), q.end(), 0.0);
-                    q[next_unit++] = 1.0;
-                    norm = orthogonalise(q, false);
-                    if (norm > 0.5)
-                      break;
-                  }
+                {
+                  // A dependent mode: complete Q with the unit vector that
+                  // keeps most of itself when orthogonalised (one exists,
+                  // as the rows outnumber the vectors placed so far).
+                  std::vector<double> best;
+                  norm = 0;
+                  for (std::size_t t = 0; t < n_rows; ++t)
+                    {
+                      std::vector<double> e(n_rows, 0.0);
+                      e[t]                    = 1.0;
+                      const double remaining = orthogonalise(e, false);
+                      if (remaining > norm)
+                        {
+                          norm = remaining;
+                          best.swap(e);
+                        }
+                    }
+                  Assert(norm > 1e-8, ExcInternalError());
+                  q.swap(best);
+                }
               for (double &x : q)
                 x /= norm;
             }
+          std::vector<PetscInt>    columns(n_modes);
+          std::vector<PetscScalar> values(n_modes);
+          for (unsigned int j = 0; j < n_modes; ++j)
+            columns[j] = first_column + n_modes * a + j;
           for (std::size_t i = 0; i < n_rows; ++i)
             {
               const PetscInt row = first_row + rows[i];
               for (unsigned int j = 0; j < n_modes; ++j)
-                {
-                  const PetscInt column = first_column + n_modes * a + j;
-                  check(MatSetValues(P, 1, &row, 1, &column, &Q[j][i], INSERT_VALUES));
-                }
+                values[j] = Q[j][i];
+              check(MatSetValues(P, 1, &row, n_modes, columns.data(), values.data(), INSERT_VALUES));
             }
           for (unsigned int j = 0; j < n_modes; ++j)
             for (unsigned int i = 0; i < n_modes; ++i)
@@ -399,6 +414,7 @@ namespace buckle
     // Iterative solver: the AMG, and the node coordinates for ML's
     // coordinate aggregation (empty without it).
     PC                     amg = nullptr;
+    bool                   aux = false;
     std::vector<PetscReal> node_coordinates;
     // With the column aggregation (ML only): its first level; amg is then a
     // two-level PCMG with ML as the coarse solver.
@@ -503,9 +519,11 @@ namespace buckle
         for (auto &v : vectors)
           check(VecDestroy(&v));
 
-        // ML's coordinate aggregation: the nodes' coordinates, interleaved.
-        if (parameters.petsc_amg == "ML" && parameters.coordinate_aggregation > 0 &&
-            space.node_by_node)
+        // ML's coordinate aggregation: the nodes' coordinates, interleaved
+        // (the condition is the same on all ranks).
+        back_end->aux = parameters.petsc_amg == "ML" && parameters.coordinate_aggregation > 0 &&
+                        space.node_by_node;
+        if (back_end->aux)
           {
             const std::size_t n_nodes = n_owned / 3;
             back_end->node_coordinates.resize(3 * n_nodes);
@@ -513,7 +531,7 @@ namespace buckle
               for (unsigned int d = 0; d < 3; ++d)
                 back_end->node_coordinates[3 * k + d] = space.node_coordinates[d][k];
           }
-        const bool aux = !back_end->node_coordinates.empty();
+        const bool aux = back_end->aux;
         if (parameters.petsc_amg == "ML" && parameters.column_aggregation &&
             space.columns_coarsen)
           back_end->columns = make_column_level(problem.comm,
@@ -610,8 +628,15 @@ namespace buckle
       }
     if (ml == pc)
       check(PCSetOperators(ml, ml_operator, ml_operator));
-    if (!ml_coordinates->empty())
-      check(PCSetCoordinates(ml, 3, ml_coordinates->size() / 3, ml_coordinates->data()));
+    // On all ranks alike (a rank may hold no nodes of the level).
+    if (back_end->aux)
+      {
+        PetscReal none = 0;
+        check(PCSetCoordinates(ml,
+                               3,
+                               ml_coordinates->size() / 3,
+                               ml_coordinates->empty() ? &none : ml_coordinates->data()));
+      }
     check(PCSetFromOptions(ml));
     check(PCSetUp(pc));
     // Built for this Jacobian; PCApply must not rebuild it for the next
