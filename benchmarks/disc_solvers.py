@@ -14,6 +14,10 @@ in the name when it is not Trilinos).
 
     python3 benchmarks/disc_solvers.py [--prm prm/disc.prm] [--ranks 1 2]
         [--solvers direct iterative] [--executable build/buckle] [--output FILE.md]
+        [--set "Disc/Element size in active region=20" ...] [--tag NAME]
+
+--set overrides entries of the prm file (subsection path/entry=value), and
+--tag then names the variant in the log names.
 """
 import argparse
 import os
@@ -22,10 +26,11 @@ import time
 import buckle_runs
 
 
-def run(prm, solver, ranks, executable, tag):
+def run(prm, solver, ranks, executable, tag, settings):
     text = (f"include {os.path.abspath(prm)}\n"
             f"set Output directory = output/benchmark-{solver}-np{ranks}{tag}\n"
-            f"subsection Linear solver\n  set Type = {solver}\nend\n")
+            f"subsection Linear solver\n  set Type = {solver}\nend\n"
+            + buckle_runs.overrides(settings))
     log_path = os.path.join(buckle_runs.RESULTS, f"disc_solvers-{solver}-np{ranks}{tag}.log")
     status, log, elapsed = buckle_runs.run(text, ranks, executable, log_path)
     if status != 0:
@@ -55,15 +60,17 @@ def main():
     parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
     parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS,
                                                          "disc_solvers.md"))
+    parser.add_argument("--set", dest="settings", nargs="*", default=[])
+    parser.add_argument("--tag", default="")
     args = parser.parse_args()
     build = os.path.basename(os.path.dirname(os.path.abspath(args.executable)))
-    tag = "" if build == "build" else "-" + build
+    tag = args.tag + ("" if build == "build" else "-" + build)
 
     rows = []
     for solver in args.solvers:
         for ranks in args.ranks:
             print(f"running {solver} on {ranks} rank(s) ...", flush=True)
-            rows.append((solver, ranks, run(args.prm, solver, ranks, args.executable, tag)))
+            rows.append((solver, ranks, run(args.prm, solver, ranks, args.executable, tag, args.settings)))
 
     lines = [
         f"Benchmark of `{os.path.relpath(args.prm, buckle_runs.ROOT)}` on "
