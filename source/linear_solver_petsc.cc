@@ -162,6 +162,22 @@ namespace buckle
       check(VecRestoreArrayRead(whole, &start));
     }
 
+    /** Orthonormalise @p vectors in turn (PETSc asks for an orthonormal near-null space). */
+    void
+    orthonormalise(std::vector<Vec> &vectors)
+    {
+      for (unsigned int k = 0; k < vectors.size(); ++k)
+        {
+          for (unsigned int j = 0; j < k; ++j)
+            {
+              PetscScalar dot;
+              check(VecDot(vectors[k], vectors[j], &dot));
+              check(VecAXPY(vectors[k], -dot, vectors[j]));
+            }
+          check(VecNormalize(vectors[k], nullptr));
+        }
+    }
+
     /**
      * The first coarsening of the AMG with 'AMG column aggregation' (PCML
      * cannot take user aggregates, so the PETSc back end makes this level
@@ -354,17 +370,7 @@ namespace buckle
       check(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
       for (unsigned int j = 0; j < n_modes; ++j)
         check(VecRestoreArray(level->modes[j], &coarse_modes[j]));
-      // PETSc asks for an orthonormal near-null space.
-      for (unsigned int k = 0; k < n_modes; ++k)
-        {
-          for (unsigned int j = 0; j < k; ++j)
-            {
-              PetscScalar dot;
-              check(VecDot(level->modes[k], level->modes[j], &dot));
-              check(VecAXPY(level->modes[k], -dot, level->modes[j]));
-            }
-          check(VecNormalize(level->modes[k], nullptr));
-        }
+      orthonormalise(level->modes);
       return level;
     }
 
@@ -399,8 +405,7 @@ namespace buckle
 
     ~BackEnd()
     {
-      PCDestroy(&amg);
-      columns.reset();
+      PCDestroy(&amg); // before the members, columns among them
     }
 
     // Direct solver: MUMPS on the monolithic copy; PETSc keeps the analysis
@@ -504,14 +509,8 @@ namespace buckle
             for (std::size_t i = 0; i < n_owned; ++i)
               v[i] = space.modes[k * n_owned + i];
             check(VecRestoreArray(vectors[k], &v));
-            for (unsigned int j = 0; j < k; ++j)
-              {
-                PetscScalar dot;
-                check(VecDot(vectors[k], vectors[j], &dot));
-                check(VecAXPY(vectors[k], -dot, vectors[j]));
-              }
-            check(VecNormalize(vectors[k], nullptr));
           }
+        orthonormalise(vectors);
         MatNullSpace near_null_space;
         check(MatNullSpaceCreate(problem.comm, PETSC_FALSE, space.dimension, vectors.data(), &near_null_space));
         check(MatSetNearNullSpace(A, near_null_space));
@@ -578,29 +577,29 @@ namespace buckle
     check(PCDestroy(&back_end->amg));
     PC &pc = back_end->amg;
     check(PCCreate(problem.comm, &pc));
-    PC   ml = pc; // the PC that runs ML or GAMG
-    Mat  ml_operator = A;
+    check(PCSetOperators(pc, A, A));
+    PC   ml             = pc; // the PC that runs ML or GAMG
     auto ml_coordinates = &back_end->node_coordinates;
     if (back_end->columns)
       {
         // Two levels: the smoother on A, then P^T A P solved by one ML cycle.
         ColumnLevel &columns = *back_end->columns;
-        check(MatPtAP(A,
-                      columns.prolongator,
-                      columns.coarse ? MAT_REUSE_MATRIX : MAT_INITIAL_MATRIX,
-                      2.0,
-                      &columns.coarse));
-        MatNullSpace coarse_space;
-        check(MatNullSpaceCreate(
-          problem.comm, PETSC_FALSE, columns.modes.size(), columns.modes.data(), &coarse_space));
-        check(MatSetNearNullSpace(columns.coarse, coarse_space));
-        check(MatNullSpaceDestroy(&coarse_space));
+        if (columns.coarse)
+          check(MatPtAP(A, columns.prolongator, MAT_REUSE_MATRIX, 2.0, &columns.coarse));
+        else
+          {
+            check(MatPtAP(A, columns.prolongator, MAT_INITIAL_MATRIX, 2.0, &columns.coarse));
+            MatNullSpace coarse_space;
+            check(MatNullSpaceCreate(
+              problem.comm, PETSC_FALSE, columns.modes.size(), columns.modes.data(), &coarse_space));
+            check(MatSetNearNullSpace(columns.coarse, coarse_space));
+            check(MatNullSpaceDestroy(&coarse_space));
+          }
 
         check(PCSetType(pc, PCMG));
         check(PCMGSetLevels(pc, 2, nullptr));
         check(PCMGSetGalerkin(pc, PC_MG_GALERKIN_NONE));
         check(PCMGSetInterpolation(pc, 1, columns.prolongator));
-        check(PCSetOperators(pc, A, A));
         KSP smoother, coarse;
         check(PCMGGetSmoother(pc, 1, &smoother));
         check(KSPSetOperators(smoother, A, A));
@@ -609,7 +608,6 @@ namespace buckle
         check(KSPSetType(coarse, KSPPREONLY));
         check(KSPSetOperators(coarse, columns.coarse, columns.coarse));
         check(KSPGetPC(coarse, &ml));
-        ml_operator    = columns.coarse;
         ml_coordinates = &columns.coordinates;
       }
     check(PCSetOptionsPrefix(ml, "buckle_amg_"));
@@ -626,8 +624,6 @@ namespace buckle
         PetscReal threshold = parameters.aggregation_threshold;
         check(PCGAMGSetThreshold(ml, &threshold, 1));
       }
-    if (ml == pc)
-      check(PCSetOperators(ml, ml_operator, ml_operator));
     // On all ranks alike (a rank may hold no nodes of the level).
     if (back_end->aux)
       {
