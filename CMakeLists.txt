@@ -23,14 +23,17 @@ project(buckle CXX)
 string(TOLOWER "${BUCKLE_LINEAR_ALGEBRA}" BACK_END)
 set(BUCKLE_SOURCES
   source/parameters.cc
+  source/atomic_file.cc
   source/material.cc
   source/electrode_loads.cc
   source/scene.cc
+  source/load_parameter.cc
   source/assembler.cc
   source/problem.cc
   source/linear_solver.cc
   source/linear_solver_${BACK_END}.cc
   source/elasticity_system.cc
+  source/level.cc
   source/newton_solver.cc
   source/load_path.cc
   source/deflation_norm.cc
@@ -39,18 +42,25 @@ set(BUCKLE_SOURCES
   source/parameter_continuation.cc
   source/solution_measures.cc
   source/solution_set.cc
+  source/solution_recorder.cc
+  source/solution_search.cc
   source/symmetry_images.cc
   source/output_writer.cc
+  source/run_summary.cc
   source/driver.cc
+  mesh_generators/grading.cc
   mesh_generators/polar_sheet.cc
-  mesh_generators/circular_scene.cc
-  mesh_generators/disc.cc
-  mesh_generators/annulus.cc
-  mesh_generators/strip.cc
-  mesh_generators/box.cc
   )
+if(BUCKLE_LINEAR_ALGEBRA STREQUAL "PETSc")
+  list(APPEND BUCKLE_SOURCES source/linear_solver_petsc_columns.cc)
+endif()
+# The scenes register themselves (static Scene::Registration objects): a new
+# scene is a new file in scenes/. The library is shared so that every scene's
+# registration runs, referenced or not.
+file(GLOB BUCKLE_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.cc)
+list(APPEND BUCKLE_SOURCES ${BUCKLE_SCENES})
 
-add_library(buckle_lib STATIC ${BUCKLE_SOURCES})
+add_library(buckle_lib SHARED ${BUCKLE_SOURCES})
 target_include_directories(buckle_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 if(BUCKLE_LINEAR_ALGEBRA STREQUAL "PETSc")
   target_compile_definitions(buckle_lib PUBLIC BUCKLE_USE_PETSC)

@@ -27,30 +27,8 @@ namespace buckle
     , core_side(0.6 * first_circle)
     , n_transition(std::max(
         1u, static_cast<unsigned int>(std::round((first_circle - core_side) / core_size))))
-    , ring_radii{first_circle}
+    , ring_radii(first_circle)
   {}
-
-  void
-  PolarSheet::add_uniform(const double to, const unsigned int n)
-  {
-    const double from = ring_radii.back();
-    for (unsigned int k = 1; k <= n; ++k)
-      ring_radii.push_back(from + (to - from) * k / n);
-  }
-
-  void
-  PolarSheet::add_sized(const double to, const double h)
-  {
-    add_uniform(to,
-                std::max(1u, static_cast<unsigned int>(std::ceil((to - ring_radii.back()) / h - 1e-9))));
-  }
-
-  double
-  PolarSheet::last_size() const
-  {
-    return ring_radii.size() > 1 ? ring_radii.back() - ring_radii[ring_radii.size() - 2] :
-                                   ring_radii.back();
-  }
 
   void
   PolarSheet::grow_to_clamp(const double       h_first,
@@ -58,35 +36,13 @@ namespace buckle
                             const double       h_max,
                             const std::string &subsection)
   {
-    const double        start = ring_radii.back();
-    double              h     = h_first;
-    std::vector<double> sizes;
-    double              r = start;
-    while (r < outer_radius - 1e-9 * outer_radius)
-      {
-        h = std::min(h * ratio, h_max);
-        sizes.push_back(h);
-        r += h;
-        ParameterTools::require(
-          sizes.size() <= ParameterTools::max_elements_per_direction,
-          subsection,
-          "Radial growth ratio",
-          "the rings between the electrode and the clamp would number "
-          "more than 1e+06; raise the growth ratio or the element sizes");
-      }
-    if (sizes.size() > 1 && r - outer_radius > 0.5 * sizes.back())
-      {
-        r -= sizes.back();
-        sizes.pop_back();
-      }
-    const double scale = (outer_radius - start) / (r - start);
-    double       acc   = start;
-    for (const double s : sizes)
-      {
-        acc += s * scale;
-        ring_radii.push_back(acc);
-      }
-    ring_radii.back() = outer_radius;
+    ring_radii.grow_to(outer_radius,
+                       h_first,
+                       ratio,
+                       h_max,
+                       subsection,
+                       "Radial growth ratio",
+                       "the rings between the electrode and the clamp");
   }
 
   std::string
@@ -94,7 +50,7 @@ namespace buckle
   {
     std::ostringstream s;
     s << n_angular << " cells per quarter arc, " << n_angular / 2 << "^2 core cells, "
-      << n_transition << " transition rings, " << ring_radii.size() - 1 << " polar rings, "
+      << n_transition << " transition rings, " << ring_radii.faces().size() - 1 << " polar rings, "
       << layers << " layer(s) through the thickness";
     return s.str();
   }
@@ -104,7 +60,7 @@ namespace buckle
   {
     const double n      = n_angular / 2;
     const double copies = domain == "quarter" ? 1 : domain == "half" ? 2 : 4;
-    const double rings  = n_transition + ring_radii.size() - 1;
+    const double rings  = n_transition + ring_radii.faces().size() - 1;
     return copies * layers * (n * n + rings * n_angular);
   }
 
@@ -163,11 +119,11 @@ namespace buckle
       {
         const double t = double(k) / n_transition;
         add_ring([&](unsigned int m) {
-          return Point<2>((1 - t) * square_point[m] + t * circle_point(ring_radii[0], m));
+          return Point<2>((1 - t) * square_point[m] + t * circle_point(ring_radii.faces()[0], m));
         });
       }
-    for (unsigned int k = 1; k < ring_radii.size(); ++k)
-      add_ring([&](unsigned int m) { return circle_point(ring_radii[k], m); });
+    for (unsigned int k = 1; k < ring_radii.faces().size(); ++k)
+      add_ring([&](unsigned int m) { return circle_point(ring_radii.faces()[k], m); });
 
     // Mirror copies for the half and full disc. A reflection reverses the
     // orientation, which swapping the cell's two vertex rows restores.
@@ -209,7 +165,7 @@ namespace buckle
       {
         bool polar = true;
         for (const unsigned int v : cell->vertex_indices())
-          if (std::hypot(cell->vertex(v)[0], cell->vertex(v)[1]) < ring_radii[0] - tol)
+          if (std::hypot(cell->vertex(v)[0], cell->vertex(v)[1]) < ring_radii.faces()[0] - tol)
             polar = false;
         if (polar)
           cell->set_all_manifold_ids(1);

@@ -15,7 +15,6 @@ namespace buckle
   void
   DeflationNorm::Parameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Deflation");
     prm.declare_entry("Norm",
                       "L2",
                       Patterns::Selection("euclidean|L2|H1"),
@@ -30,16 +29,13 @@ namespace buckle
                       "root-mean-square displacements in units of D0, independent of the mesh "
                       "and the domain size, and the shift alpha sets a repulsion range of "
                       "about ((q - 1) / alpha)^(1/q) thicknesses.");
-    prm.leave_subsection();
   }
 
   void
   DeflationNorm::Parameters::parse_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Deflation");
     type      = prm.get("Norm");
     normalise = prm.get_bool("Normalise norm");
-    prm.leave_subsection();
   }
 
   DeflationNorm::DeflationNorm(const Parameters &parameters, const Problem &problem)

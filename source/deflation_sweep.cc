@@ -1,4 +1,5 @@
 #include <buckle/deflation_sweep.h>
+#include <buckle/gram_schmidt.h>
 #include <buckle/parameters.h>
 
 #include <deal.II/base/bounding_box.h>
@@ -19,7 +20,6 @@ namespace buckle
   void
   DeflationSweep::Parameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Deflation");
     prm.declare_entry("Enabled",
                       "false",
                       Patterns::Bool(),
@@ -97,14 +97,12 @@ namespace buckle
                       "50",
                       Patterns::Integer(1),
                       "Stop after this many distinct solutions.");
-    prm.leave_subsection();
     DeflationNorm::Parameters::declare_parameters(prm);
   }
 
   void
   DeflationSweep::Parameters::parse_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Deflation");
     enabled        = prm.get_bool("Enabled");
     power          = prm.get_double("Power");
     initial_shift  = prm.get_double("Initial shift");
@@ -120,7 +118,6 @@ namespace buckle
     time_limit     = prm.get_double("Time limit");
     maximum_step   = prm.get_double("Maximum step");
     log_iterations = prm.get_bool("Log iterations");
-    prm.leave_subsection();
     norm.parse_parameters(prm);
     ParameterTools::require(power > 0, "Deflation", "Power", "must be positive");
     ParameterTools::require(initial_shift > 0, "Deflation", "Initial shift", "must be positive");
@@ -248,15 +245,14 @@ namespace buckle
       return;
     BlockVector rhs(x), y(x);
     auto orthonormalise = [&]() {
-      for (unsigned int j = 0; j < soft.modes.size(); ++j)
-        {
-          for (unsigned int i = 0; i < j; ++i)
-            {
-              deflation.riesz_map(soft.modes[i], rhs);
-              soft.modes[j].add(-(soft.modes[j] * rhs), soft.modes[i]);
-            }
-          soft.modes[j] *= 1.0 / deflation.norm(soft.modes[j]);
-        }
+      GramSchmidt::orthonormalise(
+        soft.modes,
+        [&](const BlockVector &v, const BlockVector &b) {
+          deflation.riesz_map(b, rhs);
+          return v * rhs;
+        },
+        [](BlockVector &v, const double c, const BlockVector &b) { v.add(-c, b); },
+        [&](BlockVector &v) { v *= 1.0 / deflation.norm(v); });
     };
     orthonormalise();
     for (unsigned int k = 0; k < parameters.inverse_iterations; ++k)
@@ -396,7 +392,7 @@ namespace buckle
     return current.residual_norm <= tolerance;
   }
 
-  void
+  DeflationSweep::Statistics
   DeflationSweep::run(NonlinearSystem &               system,
                       const Problem &                 problem,
                       const BlockVector &             first,
@@ -425,6 +421,7 @@ namespace buckle
     const std::vector<SweepCheckpoint::Entry> journal =
       checkpoint ? checkpoint->journal() : std::vector<SweepCheckpoint::Entry>();
     unsigned int replayed = 0;
+    Statistics   statistics;
     for (double alpha = parameters.initial_shift; alpha >= parameters.minimum_shift;
          alpha *= parameters.shift_ratio, ++shift_index)
       {
@@ -435,7 +432,8 @@ namespace buckle
               {
                 log << "  deflation: time limit of " << parameters.time_limit
                     << " s reached, sweep stopped at alpha " << alpha << std::endl;
-                return;
+                statistics.time_limited = true;
+                return statistics;
               }
             timer.restart();
             BlockVector x;
@@ -482,6 +480,13 @@ namespace buckle
                 << (converged ? "converged" : capped ? "residual cap, reset" : "failed")
                 << (from_journal ? " [replayed from the checkpoint]" : "")
                 << " (" << n_new + 1 << " solution(s) kept before this solve)" << std::endl;
+            statistics.solves.push_back(
+              {alpha,
+               found.iterations,
+               found.residual,
+               converged ? "converged" : capped ? "residual cap" : "failed",
+               timer.wall_time(),
+               from_journal});
             if (!converged)
               {
                 if (capped && base_id != 0)
@@ -502,9 +507,10 @@ namespace buckle
                 base    = x;
                 base_id = n_new;
                 if (n_new + 1 >= parameters.max_solutions)
-                  return;
+                  return statistics;
               }
           }
       }
+    return statistics;
   }
 } // namespace buckle

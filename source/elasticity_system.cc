@@ -53,7 +53,8 @@ namespace buckle
   void
   ElasticitySystem::release()
   {
-    linear_solver->reset();
+    if (linear_solver)
+      linear_solver->reset();
     solver_prepared = false;
   }
 

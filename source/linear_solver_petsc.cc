@@ -1,8 +1,10 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // The PETSc half of LinearSolver: MUMPS for the direct solver, Trilinos ML
 // through PETSc's PCML or PETSc's GAMG (smoothed aggregation with the
 // rigid-body and plate-bending modes as near-null space) for the AMG of the
 // displacement block.
 #include <buckle/linear_solver.h>
+#include <buckle/linear_solver_petsc_columns.h>
 #include <buckle/parameters.h>
 
 #include <deal.II/base/mpi.h>
@@ -22,15 +24,10 @@
 namespace buckle
 {
   using namespace dealii;
+  using PETScTools::check;
 
   namespace
   {
-    void
-    check(const PetscErrorCode error)
-    {
-      AssertThrow(error == 0, ExcPETScError(error));
-    }
-
     /** Set the PETSc option -buckle_amg_NAME (the AMG's prefix) to @p value. */
     template <typename T>
     void
@@ -162,216 +159,42 @@ namespace buckle
       check(VecRestoreArrayRead(whole, &start));
     }
 
-    /** Orthonormalise @p vectors in turn (PETSc asks for an orthonormal near-null space). */
-    void
-    orthonormalise(std::vector<Vec> &vectors)
-    {
-      for (unsigned int k = 0; k < vectors.size(); ++k)
-        {
-          for (unsigned int j = 0; j < k; ++j)
-            {
-              PetscScalar dot;
-              check(VecDot(vectors[k], vectors[j], &dot));
-              check(VecAXPY(vectors[k], -dot, vectors[j]));
-            }
-          check(VecNormalize(vectors[k], nullptr));
-        }
-    }
-
     /**
-     * The first coarsening of the AMG with 'AMG column aggregation' (PCML
-     * cannot take user aggregates, so the PETSc back end makes this level
-     * itself and hands the coarse operator to ML): aggregates made of whole
-     * through-thickness columns, the tentative prolongator whose block on
-     * an aggregate is the near-null space's modes there, orthonormalised
-     * (B = Q R; where the modes are dependent, as the rotation about the
-     * column's axis is on a column, Q is completed with further orthonormal
-     * vectors), the coarse level's near-null space (the R blocks) and the
-     * aggregates' centres as its node coordinates. Each aggregate has one
-     * coarse unknown per mode; a piece of a column with fewer unknowns than
-     * modes (where the partition cuts a column) joins the rank's nearest
-     * whole column.
+     * Set every PETSc option the AMG relies on (prefix -buckle_amg_): they
+     * live in the process's options database, so that no earlier solver's
+     * setting may carry over. @p aux: ML's coordinate aggregation is on.
      */
-    struct ColumnLevel
+    void
+    set_amg_options(const LinearSolver::Parameters &parameters, const bool aux)
     {
-      Mat                    prolongator = nullptr;
-      Mat                    coarse      = nullptr; // P^T A P, for the current Jacobian
-      std::vector<Vec>       modes;
-      std::vector<PetscReal> coordinates;
-
-      ColumnLevel() = default;
-      ColumnLevel(const ColumnLevel &) = delete;
-      ColumnLevel &
-      operator=(const ColumnLevel &) = delete;
-      ~ColumnLevel()
+    set_amg_option("mg_levels_ksp_max_it", parameters.smoother_sweeps);
+    if (parameters.smoother == "Chebyshev")
       {
-        MatDestroy(&prolongator);
-        MatDestroy(&coarse);
-        for (auto &v : modes)
-          VecDestroy(&v);
+        set_amg_option("mg_levels_ksp_type", "chebyshev");
+        set_amg_option("mg_levels_pc_type", "jacobi");
       }
-    };
-
-    std::unique_ptr<ColumnLevel>
-    make_column_level(const MPI_Comm                            comm,
-                      const Mat                                 A,
-                      const unsigned int                        n_modes,
-                      const std::vector<double>                &modes,
-                      const std::vector<int>                   &node_column,
-                      const std::array<std::vector<double>, 3> &node_coordinates)
-    {
-      const std::size_t n_nodes = node_column.size();
-      const std::size_t n_owned = 3 * n_nodes;
-
-      std::vector<std::vector<unsigned int>> pieces;
-      for (unsigned int k = 0; k < n_nodes; ++k)
-        if (node_column[k] >= 0)
-          {
-            if (static_cast<std::size_t>(node_column[k]) >= pieces.size())
-              pieces.resize(node_column[k] + 1);
-            pieces[node_column[k]].push_back(k);
-          }
-      std::vector<unsigned int> whole;
-      for (unsigned int p = 0; p < pieces.size(); ++p)
-        if (3 * pieces[p].size() >= n_modes)
-          whole.push_back(p);
-      const auto distance2 = [&](const unsigned int a, const unsigned int b) {
-        const double dx = node_coordinates[0][a] - node_coordinates[0][b];
-        const double dy = node_coordinates[1][a] - node_coordinates[1][b];
-        return dx * dx + dy * dy;
-      };
-      bool only_pieces = false;
-      for (const auto &piece : pieces)
-        only_pieces = only_pieces || (whole.empty() && !piece.empty());
-      // on every rank, or the others would wait in the collective calls below
-      AssertThrow(!Utilities::MPI::logical_or(only_pieces, comm),
-                  ExcMessage("a rank holds only pieces of columns: set 'Linear "
-                             "solver/AMG column aggregation = false'"));
-      for (unsigned int p = 0; p < pieces.size(); ++p)
-        if (!pieces[p].empty() && 3 * pieces[p].size() < n_modes)
-          {
-            const unsigned int node    = pieces[p][0];
-            unsigned int       nearest = whole[0];
-            for (const unsigned int q : whole)
-              if (distance2(node, pieces[q][0]) < distance2(node, pieces[nearest][0]))
-                nearest = q;
-            pieces[nearest].insert(pieces[nearest].end(), pieces[p].begin(), pieces[p].end());
-          }
-
-      auto           level   = std::make_unique<ColumnLevel>();
-      const PetscInt n_local = n_modes * whole.size();
-      PetscInt       first_column = 0;
-      check(MPI_Exscan(&n_local, &first_column, 1, MPIU_INT, MPI_SUM, comm));
-      if (Utilities::MPI::this_mpi_process(comm) == 0)
-        first_column = 0;
-      PetscInt first_row, last_row;
-      check(MatGetOwnershipRange(A, &first_row, &last_row));
-      AssertDimension(static_cast<std::size_t>(last_row - first_row), n_owned);
-
-      Mat &P = level->prolongator;
-      check(MatCreate(comm, &P));
-      check(MatSetSizes(P, n_owned, n_local, PETSC_DETERMINE, PETSC_DETERMINE));
-      check(MatSetBlockSizes(P, 3, n_modes));
-      // MPIAIJ also on one rank, as deal.II's matrices are (MatPtAP needs both alike).
-      check(MatSetType(P, MATMPIAIJ));
-      check(MatMPIAIJSetPreallocation(P, n_modes, nullptr, 0, nullptr));
-
-      level->modes.resize(n_modes);
-      for (auto &v : level->modes)
-        check(VecCreateMPI(comm, n_local, PETSC_DETERMINE, &v));
-      std::vector<PetscScalar *> coarse_modes(n_modes);
-      for (unsigned int j = 0; j < n_modes; ++j)
-        check(VecGetArray(level->modes[j], &coarse_modes[j]));
-      level->coordinates.assign(3 * whole.size(), 0.0);
-
-      for (unsigned int a = 0; a < whole.size(); ++a)
-        {
-          std::vector<unsigned int> rows;
-          for (const unsigned int k : pieces[whole[a]])
-            for (unsigned int d = 0; d < 3; ++d)
-              rows.push_back(3 * k + d);
-          const std::size_t n_rows = rows.size();
-          // Modified Gram-Schmidt, twice, on the modes' rows of this aggregate.
-          std::vector<std::vector<double>> Q(n_modes, std::vector<double>(n_rows));
-          std::vector<std::vector<double>> R(n_modes, std::vector<double>(n_modes, 0.0));
-          for (unsigned int j = 0; j < n_modes; ++j)
-            {
-              std::vector<double> &q = Q[j];
-              double               norm0 = 0;
-              for (std::size_t i = 0; i < n_rows; ++i)
-                {
-                  q[i] = modes[j * n_owned + rows[i]];
-                  norm0 += q[i] * q[i];
-                }
-              norm0 = std::sqrt(norm0);
-              const auto orthogonalise = [&](std::vector<double> &v, const bool record) {
-                for (unsigned int pass = 0; pass < 2; ++pass)
-                  for (unsigned int l = 0; l < j; ++l)
-                    {
-                      double dot = 0;
-                      for (std::size_t i = 0; i < n_rows; ++i)
-                        dot += Q[l][i] * v[i];
-                      for (std::size_t i = 0; i < n_rows; ++i)
-                        v[i] -= dot * Q[l][i];
-                      if (record)
-                        R[l][j] += dot;
-                    }
-                double norm = 0;
-                for (const double x : v)
-                  norm += x * x;
-                return std::sqrt(norm);
-              };
-              double norm = orthogonalise(q, true);
-              if (norm > 1e-10 * norm0 && norm > 0)
-                R[j][j] = norm;
-              else
-                {
-                  // A dependent mode: complete Q with the unit vector that
-                  // keeps most of itself when orthogonalised (one exists,
-                  // as the rows outnumber the vectors placed so far).
-                  std::vector<double> best;
-                  norm = 0;
-                  for (std::size_t t = 0; t < n_rows; ++t)
-                    {
-                      std::vector<double> e(n_rows, 0.0);
-                      e[t]                    = 1.0;
-                      const double remaining = orthogonalise(e, false);
-                      if (remaining > norm)
-                        {
-                          norm = remaining;
-                          best.swap(e);
-                        }
-                    }
-                  Assert(norm > 1e-8, ExcInternalError());
-                  q.swap(best);
-                }
-              for (double &x : q)
-                x /= norm;
-            }
-          std::vector<PetscInt>    columns(n_modes);
-          std::vector<PetscScalar> values(n_modes);
-          for (unsigned int j = 0; j < n_modes; ++j)
-            columns[j] = first_column + n_modes * a + j;
-          for (std::size_t i = 0; i < n_rows; ++i)
-            {
-              const PetscInt row = first_row + rows[i];
-              for (unsigned int j = 0; j < n_modes; ++j)
-                values[j] = Q[j][i];
-              check(MatSetValues(P, 1, &row, n_modes, columns.data(), values.data(), INSERT_VALUES));
-            }
-          for (unsigned int j = 0; j < n_modes; ++j)
-            for (unsigned int i = 0; i < n_modes; ++i)
-              coarse_modes[j][n_modes * a + i] = R[i][j];
-          for (const unsigned int k : pieces[whole[a]])
-            for (unsigned int d = 0; d < 3; ++d)
-              level->coordinates[3 * a + d] += node_coordinates[d][k] / pieces[whole[a]].size();
-        }
-      check(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
-      check(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
-      for (unsigned int j = 0; j < n_modes; ++j)
-        check(VecRestoreArray(level->modes[j], &coarse_modes[j]));
-      orthonormalise(level->modes);
-      return level;
+    else
+      {
+        // Each sweep of the Richardson iteration is one forward and one
+        // backward Gauss-Seidel sweep over the rank's rows.
+        set_amg_option("mg_levels_ksp_type", "richardson");
+        set_amg_option("mg_levels_pc_type", "sor");
+        set_amg_option("mg_levels_pc_sor_local_symmetric", true);
+      }
+    if (parameters.petsc_amg == "ML")
+      {
+        // Set up as in the Trilinos back end: uncoupled aggregation, the
+        // near-null space above, a direct solve below 2000 unknowns.
+        set_amg_option("pc_ml_nullspace", "user");
+        set_amg_option("pc_ml_CoarsenScheme", "Uncoupled");
+        set_amg_option("pc_ml_Threshold", parameters.aggregation_threshold);
+        set_amg_option("pc_ml_maxCoarseSize", 2000);
+        // PETSc 3.18 reads the Aux options only with repartitioning on
+        // (which then may move coarse levels between ranks).
+        set_amg_option("pc_ml_repartition", aux);
+        set_amg_option("pc_ml_Aux", aux);
+        set_amg_option("pc_ml_AuxThreshold", parameters.coordinate_aggregation);
+      }
     }
 
     /** The smoother of an AMG level, as 'AMG smoother' says. */
@@ -423,7 +246,7 @@ namespace buckle
     std::vector<PetscReal> node_coordinates;
     // With the column aggregation (ML only): its first level; amg is then a
     // two-level PCMG with ML as the coarse solver.
-    std::unique_ptr<ColumnLevel> columns;
+    std::unique_ptr<PETScColumnLevel> columns;
   };
 
   std::string
@@ -510,7 +333,7 @@ namespace buckle
               v[i] = space.modes[k * n_owned + i];
             check(VecRestoreArray(vectors[k], &v));
           }
-        orthonormalise(vectors);
+        PETScTools::orthonormalise(vectors);
         MatNullSpace near_null_space;
         check(MatNullSpaceCreate(problem.comm, PETSC_FALSE, space.dimension, vectors.data(), &near_null_space));
         check(MatSetNearNullSpace(A, near_null_space));
@@ -533,43 +356,14 @@ namespace buckle
         const bool aux = back_end->aux;
         if (parameters.petsc_amg == "ML" && parameters.column_aggregation &&
             space.columns_coarsen)
-          back_end->columns = make_column_level(problem.comm,
+          back_end->columns = PETScColumnLevel::make(problem.comm,
                                                 A,
                                                 space.dimension,
                                                 space.modes,
                                                 space.node_column,
                                                 space.node_coordinates);
 
-        // The options live in the process's options database: set every one
-        // this AMG relies on, so that no earlier solver's setting carries over.
-        set_amg_option("mg_levels_ksp_max_it", parameters.smoother_sweeps);
-        if (parameters.smoother == "Chebyshev")
-          {
-            set_amg_option("mg_levels_ksp_type", "chebyshev");
-            set_amg_option("mg_levels_pc_type", "jacobi");
-          }
-        else
-          {
-            // Each sweep of the Richardson iteration is one forward and one
-            // backward Gauss-Seidel sweep over the rank's rows.
-            set_amg_option("mg_levels_ksp_type", "richardson");
-            set_amg_option("mg_levels_pc_type", "sor");
-            set_amg_option("mg_levels_pc_sor_local_symmetric", true);
-          }
-        if (parameters.petsc_amg == "ML")
-          {
-            // Set up as in the Trilinos back end: uncoupled aggregation, the
-            // near-null space above, a direct solve below 2000 unknowns.
-            set_amg_option("pc_ml_nullspace", "user");
-            set_amg_option("pc_ml_CoarsenScheme", "Uncoupled");
-            set_amg_option("pc_ml_Threshold", parameters.aggregation_threshold);
-            set_amg_option("pc_ml_maxCoarseSize", 2000);
-            // PETSc 3.18 reads the Aux options only with repartitioning on
-            // (which then may move coarse levels between ranks).
-            set_amg_option("pc_ml_repartition", aux);
-            set_amg_option("pc_ml_Aux", aux);
-            set_amg_option("pc_ml_AuxThreshold", parameters.coordinate_aggregation);
-          }
+        set_amg_options(parameters, aux);
       }
 
     // A new hierarchy for this Jacobian, in a new PC: PCML forgets the
@@ -583,7 +377,7 @@ namespace buckle
     if (back_end->columns)
       {
         // Two levels: the smoother on A, then P^T A P solved by one ML cycle.
-        ColumnLevel &columns = *back_end->columns;
+        PETScColumnLevel &columns = *back_end->columns;
         if (columns.coarse)
           check(MatPtAP(A, columns.prolongator, MAT_REUSE_MATRIX, 2.0, &columns.coarse));
         else

@@ -205,6 +205,14 @@ namespace buckle
         current = next;
         ++result.iterations;
         result.residual = current.residual_norm;
+        result.steps.push_back({current.residual_norm,
+                                step,
+                                linear,
+                                current.min_J,
+                                timer.wall_time(),
+                                solve_time,
+                                evaluation_timer.wall_time() / evaluations,
+                                evaluations});
         log << "      Newton " << std::setw(3) << result.iterations << "  |R| "
             << std::scientific << std::setprecision(3) << current.residual_norm
             << "  step " << std::fixed << std::setprecision(3) << step << "  linear its "

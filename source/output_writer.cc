@@ -1,3 +1,4 @@
+#include <buckle/atomic_file.h>
 #include <buckle/output_writer.h>
 #include <buckle/parameters.h>
 #include <buckle/scene.h>
@@ -16,28 +17,6 @@
 namespace buckle
 {
   using namespace dealii;
-
-  namespace
-  {
-    /**
-     * Write a file through @p write into a temporary name beside @p path,
-     * then rename it: a run stopped while writing never leaves a half-written
-     * file, only a stale '.tmp'.
-     */
-    template <typename Write>
-    void
-    write_renamed(const std::string &path, const Write &write)
-    {
-      const std::string tmp = path + ".tmp";
-      {
-        std::ofstream out(tmp);
-        write(out);
-        out.flush();
-        AssertThrow(out, ExcMessage("cannot write " + tmp));
-      }
-      std::filesystem::rename(tmp, path);
-    }
-  } // namespace
 
   namespace
   {
@@ -117,7 +96,7 @@ namespace buckle
   {
     if (Utilities::MPI::this_mpi_process(comm) != 0)
       return;
-    write_renamed(dir + "/" + filename, [&](std::ostream &out) { out << content; });
+    write_atomically(dir + "/" + filename, [&](std::ostream &out) { out << content; });
   }
 
   void
@@ -193,7 +172,7 @@ namespace buckle
              Utilities::int_to_string(r, Utilities::needed_digits(std::max(0, int(n_ranks) - 1))) +
              ".vtu";
     };
-    write_renamed(dir + "/" + piece_name(this_rank), [&](std::ostream &out) { data_out.write_vtu(out); });
+    write_atomically(dir + "/" + piece_name(this_rank), [&](std::ostream &out) { data_out.write_vtu(out); });
     MPI_Barrier(comm);
     const std::string pvtu = base + ".pvtu";
     if (this_rank == 0)
@@ -201,7 +180,7 @@ namespace buckle
         std::vector<std::string> pieces;
         for (unsigned int r = 0; r < n_ranks; ++r)
           pieces.push_back(piece_name(r));
-        write_renamed(dir + "/" + pvtu,
+        write_atomically(dir + "/" + pvtu,
                       [&](std::ostream &out) { data_out.write_pvtu_record(out, pieces); });
       }
     pvd_records.emplace_back(pvd_records.size(), pvtu);

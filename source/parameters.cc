@@ -1,4 +1,5 @@
 #include <buckle/parameters.h>
+#include <buckle/scene.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,12 +18,8 @@ namespace buckle
   {
     prm.declare_entry("Scene",
                       "disc",
-                      dealii::Patterns::Selection("disc|annulus|strip|box"),
-                      "Which geometry to simulate: 'disc' (circular electrode on a "
-                      "clamped disc), 'annulus' (annular electrode), 'strip' (long "
-                      "rectangular electrode in a clamped frame, subsection 'Strip') or "
-                      "'box' (verification block with expression loads and an optional "
-                      "exact solution).");
+                      dealii::Patterns::Selection(Scene::names()),
+                      Scene::documentation());
     prm.declare_entry("Output directory",
                       "output/disc",
                       dealii::Patterns::Anything(),

@@ -1,12 +1,10 @@
 #include <buckle/electrode_loads.h>
-#include <buckle/mesh_generators/annulus.h>
-#include <buckle/mesh_generators/box.h>
-#include <buckle/mesh_generators/disc.h>
-#include <buckle/mesh_generators/strip.h>
 #include <buckle/parameters.h>
 #include <buckle/scene.h>
 
 #include <deal.II/base/symmetric_tensor.h>
+
+#include <map>
 
 namespace buckle
 {
@@ -41,13 +39,62 @@ namespace buckle
     return s;
   }
 
+  namespace
+  {
+    struct Entry
+    {
+      std::string               documentation;
+      Scene::Registration::Declare declare;
+      Scene::Registration::Create  create;
+    };
+
+    /** The registered scenes by name (built before main, at static initialisation). */
+    std::map<std::string, Entry> &
+    registry()
+    {
+      static std::map<std::string, Entry> scenes;
+      return scenes;
+    }
+  } // namespace
+
+  Scene::Registration::Registration(const std::string &name,
+                                    const std::string &documentation,
+                                    const Declare &    declare,
+                                    const Create &     create)
+  {
+    registry()[name] = Entry{documentation, declare, create};
+  }
+
+  std::string
+  Scene::names()
+  {
+    std::string list;
+    for (const auto &[name, entry] : registry())
+      list += (list.empty() ? "" : "|") + name;
+    return list;
+  }
+
+  std::string
+  Scene::documentation()
+  {
+    std::string text = "Which geometry to simulate:";
+    for (const auto &[name, entry] : registry())
+      text += " '" + name + "' (" + entry.documentation + ");";
+    text.back() = '.';
+    return text;
+  }
+
+  void
+  Scene::set_electrode_loads(const ElectrodeLoads &)
+  {
+    throw InputError("the scene has no electrode loads to change");
+  }
+
   void
   Scene::declare_parameters(dealii::ParameterHandler &prm)
   {
-    DiscScene::declare_parameters(prm);
-    AnnulusScene::declare_parameters(prm);
-    StripScene::declare_parameters(prm);
-    BoxScene::declare_parameters(prm);
+    for (const auto &[name, entry] : registry())
+      entry.declare(prm);
   }
 
   std::unique_ptr<Scene>
@@ -55,14 +102,9 @@ namespace buckle
                 dealii::ParameterHandler &prm,
                 const ElectrodeLoads &    loads)
   {
-    if (name == "disc")
-      return std::make_unique<DiscScene>(prm, loads);
-    if (name == "annulus")
-      return std::make_unique<AnnulusScene>(prm, loads);
-    if (name == "strip")
-      return std::make_unique<StripScene>(prm, loads);
-    if (name == "box")
-      return std::make_unique<BoxScene>(prm);
-    throw InputError("Scene: unknown scene '" + name + "'");
+    const auto entry = registry().find(name);
+    if (entry == registry().end())
+      throw InputError("Scene: unknown scene '" + name + "'");
+    return entry->second.create(prm, loads);
   }
 } // namespace buckle

@@ -1,5 +1,6 @@
 #include <buckle/parameters.h>
 #include <buckle/scene.h>
+#include <buckle/atomic_file.h>
 #include <buckle/sweep_checkpoint.h>
 
 #include <deal.II/base/mpi.h>
@@ -65,20 +66,6 @@ namespace buckle
           default:
             return "failed";
         }
-    }
-
-    // Write @p content to @p path through a temporary file (rank 0 only).
-    void
-    write_atomically(const std::string &path, const std::string &content)
-    {
-      const std::string tmp = path + ".tmp";
-      {
-        std::ofstream out(tmp);
-        out << content;
-        out.flush();
-        AssertThrow(out, ExcMessage("cannot write " + tmp));
-      }
-      fs::rename(tmp, path);
     }
 
     // The files Triangulation::save(name) writes.

@@ -6,7 +6,7 @@
 // wavelength 2 pi r / 6.
 #include "test_tools.h"
 
-#include <buckle/mesh_generators/annulus.h>
+#include <buckle/scene.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -68,8 +68,9 @@ main(int argc, char **argv)
   prm.parse_input_from_string(small_annulus(""));
   buckle::ElectrodeLoads loads;
   loads.parse_parameters(prm);
-  const buckle::AnnulusScene scene(prm, loads);
-  buckle::Problem            problem(MPI_COMM_WORLD, scene, 2);
+  const auto      annulus = buckle::Scene::create("annulus", prm, loads);
+  const auto &    scene   = *annulus;
+  buckle::Problem problem(MPI_COMM_WORLD, scene, 2);
   problem.make_mesh(1);
   problem.setup_system();
   struct Wave : dealii::Function<3>
@@ -88,7 +89,7 @@ main(int argc, char **argv)
   std::vector<dealii::Point<3>> path;
   double                        length, wavelength;
   scene.ripple_path(720, path, length);
-  const double radius  = scene.ripple_radius();
+  const double radius  = std::hypot(path[0][0], path[0][1]); // r0 + l0/2
   const double ripples = buckle::SolutionMeasures::ripple_count(
     problem, problem.make_ghosted(state), path, length, wavelength);
   out << "u_z = 2 cos(6 theta) - 3: ripples " << ripples << ", wavelength / (2 pi r / 6) = "

@@ -10,7 +10,9 @@
 // InputError naming the entry.
 #include <buckle/elasticity_system.h>
 #include <buckle/load_path.h>
-#include <buckle/mesh_generators/strip.h>
+#include <buckle/scene.h>
+
+#include <deal.II/grid/tria.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/timer.h>
@@ -90,19 +92,27 @@ main(int argc, char **argv)
   prm.parse_input_from_string(small_strip());
   buckle::ElectrodeLoads loads;
   loads.parse_parameters(prm);
-  const buckle::StripScene scene(prm, loads);
+  const auto   strip = buckle::Scene::create("strip", prm, loads);
+  const auto & scene = *strip;
+  // The strip's boundary ids of the top and bottom faces (scenes/strip.cc).
+  const types::boundary_id top = 4, bottom = 3;
 
-  // Mesh and loads.
-  const auto &faces = scene.x_faces();
+  // Mesh and loads: the x coordinates of the coarse mesh's vertices.
+  Triangulation<3> coarse;
+  scene.create_coarse_mesh(coarse);
+  std::vector<double> faces;
+  for (const auto &v : coarse.get_vertices())
+    if (!is_face(faces, v[0]))
+      faces.push_back(v[0]);
   out << faces.size() - 1
       << " cells across the width; band edges 13.5 and 16.5 and electrode edge 15 "
       << (is_face(faces, 13.5) && is_face(faces, 15) && is_face(faces, 16.5) ? "are" : "are NOT")
       << " element faces" << std::endl;
   for (const double x : {5.0, 14.0, 16.0, 20.0})
     {
-      const Tensor<1, 3> t_top = scene.surface_traction(Point<3>(x, 7, 1), buckle::StripScene::top);
+      const Tensor<1, 3> t_top = scene.surface_traction(Point<3>(x, 7, 1), top);
       const Tensor<1, 3> t_bottom =
-        scene.surface_traction(Point<3>(x, 7, 0), buckle::StripScene::bottom);
+        scene.surface_traction(Point<3>(x, 7, 0), bottom);
       out << "x = " << x << ": region " << scene.region(Point<3>(x, 7, 1)) << ", top traction ("
           << buckle_test::round(t_top[0], 6) << ", " << buckle_test::round(t_top[1], 6) << ", "
           << buckle_test::round(t_top[2], 6) << "), bottom (" << buckle_test::round(t_bottom[0], 6)

@@ -6,7 +6,8 @@
 #include "test_tools.h"
 
 #include <buckle/assembler.h>
-#include <buckle/mesh_generators/box.h>
+#include <buckle/electrode_loads.h>
+#include <buckle/scene.h>
 
 #include <random>
 
@@ -88,7 +89,9 @@ subsection Box
   end
 end
 )");
-  BoxScene               scene(prm);
+  ElectrodeLoads         no_loads;
+  const auto             box = Scene::create("box", prm, no_loads);
+  const Scene &          scene = *box;
   MooneyRivlin::Parameters mp;
   mp.parse_parameters(prm);
   const MooneyRivlin material(mp);

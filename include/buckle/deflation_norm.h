@@ -26,6 +26,10 @@ namespace buckle
       std::string type      = "L2";
       bool        normalise = true;
 
+      /**
+       * Entries of subsection 'Deflation', in the subsection @p prm is in
+       * (its owner, SolutionSearch, enters it).
+       */
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void

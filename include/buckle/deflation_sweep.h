@@ -48,6 +48,10 @@ namespace buckle
       bool         log_iterations     = false;
       DeflationNorm::Parameters norm;
 
+      /**
+       * Entries of subsection 'Deflation', in the subsection @p prm is in
+       * (its owner, SolutionSearch, enters it).
+       */
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
@@ -74,6 +78,22 @@ namespace buckle
                    double                           relative_tolerance,
                    const dealii::ConditionalOStream &log);
 
+    /** What a sweep did: each deflated solve, and whether the time limit stopped it. */
+    struct Statistics
+    {
+      struct Solve
+      {
+        double       shift;
+        unsigned int iterations;
+        double       residual;
+        std::string  outcome; // converged, residual cap, failed
+        double       seconds;
+        bool         replayed; // from the checkpoint's journal
+      };
+      std::vector<Solve> solves;
+      bool               time_limited = false;
+    };
+
     /**
      * Says what a converged state is; may add further states to deflate
      * (e.g. the mirror images of a new solution) to its third argument.
@@ -89,7 +109,7 @@ namespace buckle
      * then journals every solve that ends (not one cut short by the time
      * limit).
      */
-    void
+    Statistics
     run(NonlinearSystem &               system,
         const Problem &                 problem,
         const BlockVector &             first,

@@ -1,8 +1,8 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
-#include <buckle/deflation_sweep.h>
 #include <buckle/electrode_loads.h>
-#include <buckle/parameter_continuation.h>
+#include <buckle/level.h>
 #include <buckle/linear_solver.h>
 #include <buckle/load_path.h>
 #include <buckle/material.h>
@@ -10,36 +10,27 @@
 #include <buckle/output_writer.h>
 #include <buckle/parameters.h>
 #include <buckle/problem.h>
+#include <buckle/run_summary.h>
 #include <buckle/scene.h>
-#include <buckle/solution_measures.h>
+#include <buckle/solution_recorder.h>
+#include <buckle/solution_search.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
 
 #include <memory>
-#include <optional>
 #include <ostream>
 
 namespace buckle
 {
-  /** What one run found, for the caller (main, tests, benchmarks). */
-  struct RunSummary
-  {
-    dealii::types::global_dof_index n_dofs            = 0;
-    unsigned int                    n_cells           = 0;
-    unsigned int                    load_steps        = 0;
-    unsigned int                    newton_iterations = 0; // all meshes, all steps
-    unsigned int                    fine_newton_iterations = 0; // on the final mesh
-    SolutionRecord                  solution;  // the first one found
-    std::vector<SolutionRecord>     solutions; // all, in the order found
-    std::optional<ErrorNorms>       errors;
-  };
-
   /**
-   * One run of the program: reads every component's parameters (throwing
-   * InputError before anything is written), builds the scene and the
-   * problem, follows the load path (on the coarse mesh when nested iteration
-   * is on), finishes on the final mesh, and writes the results.
+   * One run of the program, as its stages: set up (every component's
+   * parameters read, throwing InputError before anything is written; the
+   * scene built), follow the load path (on the coarse mesh when nested
+   * iteration is on), finish on the final mesh, record the first solution,
+   * search for more, report. Each stage is one function; the components do
+   * the work.
    */
   class Driver
   {
@@ -50,29 +41,80 @@ namespace buckle
     /** @p prm must hold the parsed input; @p log receives the progress (rank 0). */
     Driver(MPI_Comm comm, dealii::ParameterHandler &prm, std::ostream &log);
 
+    /** Run all stages; the summary is also written to 'summary.json'. */
     RunSummary
     run();
 
   private:
-    MPI_Comm                  comm;
-    dealii::ParameterHandler &prm;
+    /** The log's header: scene, material, loads, solver, output. */
+    void
+    report_setup(const MooneyRivlin &material) const;
+
+    /** The load path on @p level's first mesh; returns the state at full load. */
+    BlockVector
+    follow_load_path(Level &             level,
+                     const MooneyRivlin &material,
+                     OutputWriter &writer,
+                     RunSummary &        summary,
+                     double &            residual) const;
+
+    /** Nested iteration from the load path's mesh to the final one (throws if Newton fails). */
+    void
+    finish_on_final_mesh(Level &             level,
+                         BlockVector &       state,
+                         OutputWriter &writer,
+                         RunSummary &        summary,
+                         double &            residual) const;
+
+    /** The first solution into the table, with its error norms if the scene has an exact one. */
+    void
+    record_first_solution(const Level &      level,
+                          const BlockVector &state,
+                          double             residual,
+                          SolutionRecorder & recorder,
+                          RunSummary &       summary) const;
+
+    /** Deflation and continuation from the first solution. */
+    void
+    search(Level &              level,
+           const MooneyRivlin & material,
+           const BlockVector &  first,
+           const BlockVector &  first_on_path_mesh,
+           SolutionRecorder &   recorder,
+           dealii::TimerOutput &timer,
+           RunSummary &         summary);
+
+    /** Timings, memory and wall time into @p summary, written as summary.json. */
+    void
+    complete_summary(RunSummary &               summary,
+                     const dealii::TimerOutput &timer,
+                     double                     wall_time) const;
+
+    /** The log's results block. */
+    void
+    report_results(const RunSummary &summary) const;
+
+    /** The linear solver of the load path's mesh (direct there if asked). */
+    LinearSolver::Parameters
+    path_solver() const;
+
+    unsigned int
+    path_level() const;
+
+    MPI_Comm                   comm;
+    dealii::ParameterHandler & prm;
     dealii::ConditionalOStream pcout;
 
-    RunParameters                run_parameters;
-    MooneyRivlin::Parameters     material_parameters;
-    ElectrodeLoads               loads;
-    Problem::Parameters          discretisation;
-    NewtonSolver::Parameters     newton_parameters;
-    LoadPath::Parameters         load_path_parameters;
-    LinearSolver::Parameters     solver_parameters;
-    OutputWriter::Parameters     output_parameters;
-    DeflationSweep::Parameters   deflation_parameters;
-    ParameterContinuation::Parameters continuation_parameters;
-    double                       distinct_tolerance = 1e-3;
-    bool                         deflate_images     = true;
-    bool                         search_on_coarse_mesh = true;
-    bool                         resume                = false;
-    double                       search_kappa          = -1; // negative: the given kappa
-    std::unique_ptr<Scene>       scene;
+    RunParameters              run_parameters;
+    MooneyRivlin::Parameters   material_parameters;
+    ElectrodeLoads             loads;
+    Problem::Parameters        discretisation;
+    NewtonSolver::Parameters   newton_parameters;
+    LoadPath::Parameters       load_path_parameters;
+    LinearSolver::Parameters   solver_parameters;
+    OutputWriter::Parameters   output_parameters;
+    SolutionSearch::Parameters search_parameters;
+    std::unique_ptr<Scene>     scene;
+    const NewtonSolver         newton;
   };
 } // namespace buckle

@@ -6,12 +6,27 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
+#include <vector>
 
 namespace buckle
 {
+  /** One accepted Newton step, as the log shows it. */
+  struct NewtonStep
+  {
+    double       residual          = 0; // |R| after the step
+    double       step_length       = 1;
+    unsigned int linear_iterations = 0;
+    double       min_J             = 1;
+    double       seconds           = 0; // the whole step
+    double       solve_seconds     = 0; // the linear solve (with its preconditioner)
+    double       assembly_seconds  = 0; // per evaluation of the line search
+    unsigned int evaluations       = 0; // of the line search
+  };
+
   /** How one Newton solve ended. */
   struct NewtonResult
   {
+    std::vector<NewtonStep> steps;
     bool         converged         = false;
     unsigned int iterations        = 0;
     unsigned int linear_iterations = 0;

@@ -8,6 +8,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,7 +42,9 @@ namespace buckle
    * hexahedral mesh with boundary ids, which boundary parts are held and which
    * are loaded, the loads at full strength, where the electrodes are (for the
    * region marker), and where the central point and midline lie. A new scene
-   * touches only its own mesh generator and its prm files.
+   * is one file in scenes/ that defines its class and registers it with a
+   * static Scene::Registration (name, documentation, parameters, factory);
+   * the 'Scene' entry, the declarations and create() come from the registry.
    */
   class Scene
   {
@@ -150,11 +153,54 @@ namespace buckle
     static Symmetry
     axis_mirror(const std::string &name, const std::array<double, 3> &diagonal, const dealii::Tensor<1, 3> &shift);
 
-    /** Declare the subsections of every scene. */
+    /**
+     * The electrode loads the scene applies, or nullptr if it has none (the
+     * box takes its loads from expressions).
+     */
+    virtual const ElectrodeLoads *
+    electrode_loads() const
+    {
+      return nullptr;
+    }
+
+    /**
+     * Apply @p loads from now on (a load parameter being followed). Only
+     * their strengths (tau_n, tau_t, kappa, rho_g) may differ from the loads
+     * the scene was built with, not the fringe band the mesh resolves.
+     */
+    virtual void
+    set_electrode_loads(const ElectrodeLoads &loads);
+
+    /**
+     * Made once per scene file, at static initialisation: enters the scene
+     * in the registry that declare_parameters(), create() and the 'Scene'
+     * entry use.
+     */
+    struct Registration
+    {
+      using Declare = std::function<void(dealii::ParameterHandler &)>;
+      using Create  = std::function<std::unique_ptr<Scene>(dealii::ParameterHandler &,
+                                                          const ElectrodeLoads &)>;
+      /** @p documentation: a few words for the 'Scene' entry ("annular electrode, ..."). */
+      Registration(const std::string &name,
+                   const std::string &documentation,
+                   const Declare &    declare,
+                   const Create &     create);
+    };
+
+    /** The registered names, as a Patterns::Selection list ("annulus|box|..."). */
+    static std::string
+    names();
+
+    /** The documentation of the 'Scene' entry: each name with its words. */
+    static std::string
+    documentation();
+
+    /** Declare the subsections of every registered scene. */
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
-    /** Build the scene called @p name from its subsection of @p prm. */
+    /** Build the registered scene @p name from its subsection of @p prm. */
     static std::unique_ptr<Scene>
     create(const std::string &       name,
            dealii::ParameterHandler &prm,

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <buckle/mesh_generators/grading.h>
+
 #include <deal.II/base/types.h>
 #include <deal.II/grid/tria.h>
 
@@ -43,13 +45,21 @@ namespace buckle
                double             first_circle,
                double             core_size);
 
-    /** Add rings up to radius @p to in @p n equal steps. */
-    void
-    add_uniform(double to, unsigned int n);
+    /**
+     * The ring radii, from the first circle outwards: the scene adds its
+     * rings here (electrode, fringe band, growth to the clamp).
+     */
+    Grading &
+    rings()
+    {
+      return ring_radii;
+    }
 
-    /** Add rings of about size @p h up to @p to. */
-    void
-    add_sized(double to, double h);
+    const std::vector<double> &
+    radii() const
+    {
+      return ring_radii.faces();
+    }
 
     /**
      * Add rings to the clamp, growing from @p h_first by @p ratio up to
@@ -62,16 +72,6 @@ namespace buckle
                   double             ratio,
                   double             h_max,
                   const std::string &subsection);
-
-    /** Radial size of the last ring added. */
-    double
-    last_size() const;
-
-    const std::vector<double> &
-    radii() const
-    {
-      return ring_radii;
-    }
 
     void
     create(dealii::Triangulation<3> &tria) const;
@@ -90,6 +90,6 @@ namespace buckle
     unsigned int        n_angular;
     double              core_side;
     unsigned int        n_transition;
-    std::vector<double> ring_radii;
+    Grading             ring_radii;
   };
 } // namespace buckle

@@ -1,4 +1,5 @@
-#include <buckle/mesh_generators/circular_scene.h>
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/scenes/circular_scene.h>
 #include <buckle/parameters.h>
 
 #include <algorithm>
@@ -10,7 +11,7 @@ namespace buckle
   using namespace dealii;
 
   CircularScene::CircularScene(const ElectrodeLoads &loads, const std::string &section)
-    : loads(loads)
+    : ElectrodeScene(loads)
     , subsection_name(section)
     , band_elements(std::numeric_limits<unsigned int>::max())
   {}
@@ -18,18 +19,8 @@ namespace buckle
   void
   CircularScene::add_fringe_band(const double edge, const double band_end, const unsigned int elements)
   {
-    unsigned int total = 0;
-    for (const double stop : {edge, band_end})
-      if (stop > sheet->radii().back() + 1e-12)
-        {
-          const unsigned int n = std::max(
-            1u,
-            static_cast<unsigned int>(
-              std::round(elements * (stop - sheet->radii().back()) / loads.fringe_width)));
-          sheet->add_uniform(stop, n);
-          total += n;
-        }
-    band_elements = std::min(band_elements, total);
+    band_elements = std::min(
+      band_elements, sheet->rings().add_band(edge, band_end, loads.fringe_width, elements));
   }
 
   Tensor<1, 3>

@@ -1,9 +1,59 @@
-#include <buckle/mesh_generators/annulus.h>
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/parameters.h>
+#include <buckle/scenes/circular_scene.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
+
+namespace buckle
+{
+  /**
+   * The paper's annular electrode: a clamped disc of diameter L with an
+   * electrode r0 <= r <= R0 (width l0 = R0 - r0) on both faces and a fringe
+   * band at each edge, the inner one pointing radially inward. Quarter disc by
+   * default, half disc for long wavelengths. The polar mesh resolves the
+   * electrode with in-plane size h_a along the arc and across the annulus;
+   * both edges and both bands are element faces.
+   */
+  class AnnulusScene : public CircularScene
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    AnnulusScene(dealii::ParameterHandler &prm, const ElectrodeLoads &loads);
+
+    std::string
+    description() const override;
+
+    /** Ripples are counted along r = r0 + l0/2 over the simulated sector. */
+    bool
+    ripple_path(unsigned int                   samples,
+                std::vector<dealii::Point<3>> &points,
+                double &                       length) const override;
+
+    double
+    ripple_radius() const
+    {
+      return 0.5 * (inner_radius + outer_electrode_radius);
+    }
+
+  private:
+    double
+    edge_distance(const dealii::Point<3> &X, dealii::Tensor<1, 3> &normal) const override;
+
+    double       inner_radius;           // r0
+    double       outer_electrode_radius; // R0
+    double       active_size;
+    double       inner_size;
+    double       clamp_size;
+    double       growth_ratio;
+    unsigned int fringe_elements;
+    unsigned int layers;
+  };
+} // namespace buckle
 
 namespace buckle
 {
@@ -125,21 +175,21 @@ namespace buckle
       std::ceil(inner_lo / inner_size), section, "Element size inside");
     sheet = std::make_unique<PolarSheet>(
       outer_radius, domain, layers, arc_cells, 0.5 * inner_lo, inner_size);
-    sheet->add_sized(inner_lo, inner_size);
+    sheet->rings().add_sized(inner_lo, inner_size);
 
     if (s0 > 0)
       {
         add_fringe_band(inner_radius, inner_hi, fringe_elements);
-        sheet->add_sized(outer_lo, active_size);
+        sheet->rings().add_sized(outer_lo, active_size);
         add_fringe_band(outer_electrode_radius, outer_hi, fringe_elements);
       }
     else
       {
-        sheet->add_sized(inner_radius, active_size);
-        sheet->add_sized(outer_electrode_radius, active_size);
+        sheet->rings().add_sized(inner_radius, active_size);
+        sheet->rings().add_sized(outer_electrode_radius, active_size);
       }
     sheet->grow_to_clamp(
-      std::min(active_size, sheet->last_size()), growth_ratio, clamp_size, section);
+      std::min(active_size, sheet->rings().last_size()), growth_ratio, clamp_size, section);
   }
 
   bool
@@ -195,4 +245,18 @@ namespace buckle
 
 
 
+} // namespace buckle
+
+namespace buckle
+{
+  namespace
+  {
+    const Scene::Registration registration(
+      "annulus",
+      "annular electrode on a clamped disc, subsection 'Annulus'",
+      &AnnulusScene::declare_parameters,
+      [](dealii::ParameterHandler &prm, const ElectrodeLoads &loads) -> std::unique_ptr<Scene> {
+        return std::make_unique<AnnulusScene>(prm, loads);
+      });
+  } // namespace
 } // namespace buckle

@@ -1,11 +1,108 @@
-#include <buckle/mesh_generators/strip.h>
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/electrode_loads.h>
+#include <buckle/mesh_generators/grading.h>
+#include <buckle/scenes/electrode_scene.h>
 #include <buckle/parameters.h>
 
 #include <deal.II/grid/grid_generator.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
+
+namespace buckle
+{
+  /**
+   * The paper's long rectangular strip: the half width 0 <= x <= L0/2 of a
+   * sheet held by a frame at x = L0/2 (clamped), with the electrode
+   * 0 <= x <= l0/2 over the whole height 0 <= y <= H0. The plane x = 0 is a
+   * symmetry plane (u_x = 0); the ends y = 0 and y = H0 hold u_y = 0 (the
+   * paper's periodic symmetry), so the sheet is a portion of a longer one. The
+   * single electrode edge x = l0/2 carries the fringe band, its traction
+   * pointing in +x, towards the frame. The coarse mesh is a tensor product:
+   * uniform along y (symmetric under y -> H0 - y, an even number of cells so
+   * that y = H0/2 is an element face), in x uniform over the electrode, the
+   * band's edges and the electrode edge at element faces, then graded to the
+   * clamp. Boundary ids: 0 clamp, 1 plane x = 0, 2 both ends y = 0 and
+   * y = H0, 3 bottom, 4 top.
+   */
+  class StripScene : public ElectrodeScene
+  {
+  public:
+    enum BoundaryId : dealii::types::boundary_id
+    {
+      clamp      = 0,
+      symmetry_x = 1,
+      ends_y     = 2,
+      bottom     = 3,
+      top        = 4
+    };
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    StripScene(dealii::ParameterHandler &prm, const ElectrodeLoads &loads);
+
+    std::string
+    description() const override;
+    void
+    create_coarse_mesh(dealii::Triangulation<3> &tria) const override;
+    double
+    n_coarse_cells() const override;
+    std::string
+    subsection() const override;
+    std::vector<DirichletCondition>
+    dirichlet_conditions() const override;
+    bool
+    is_loaded_boundary(dealii::types::boundary_id id) const override;
+    dealii::Tensor<1, 3>
+    body_force(const dealii::Point<3> &X) const override;
+    dealii::Tensor<1, 3>
+    surface_traction(const dealii::Point<3> &X, dealii::types::boundary_id id) const override;
+    unsigned int
+    region(const dealii::Point<3> &X) const override;
+
+    /** The mid-surface point x = 0, y = H0/2. */
+    dealii::Point<3>
+    central_point() const override;
+
+    /** The line y = H0/2 of the mid-surface, across the strip's width (x). */
+    bool
+    on_midline(const dealii::Point<3> &X, double &coordinate) const override;
+    void
+    check_resolution(unsigned int global_refinements) const override;
+    /** y -> H0 - y and, without gravity, the mid-plane, with their product. */
+    std::vector<Symmetry>
+    symmetries() const override;
+
+    /** Ripples are counted along the electrode: x = 0 on the mid-surface, 0 <= y <= H0. */
+    bool
+    ripple_path(unsigned int                   samples,
+                std::vector<dealii::Point<3>> &points,
+                double &                       length) const override;
+
+  private:
+    /** Signed distance of @p X to the electrode edge x = l0/2 (negative on it). */
+    double
+    edge_distance(const dealii::Point<3> &X) const;
+
+    double                half_width;           // L0/2
+    double                height;               // H0
+    double                electrode_half_width; // l0/2
+    double                size_along;           // h_y, along the electrode
+    double                size_across;          // h_x, across the active region
+    double                clamp_size;
+    double                growth_ratio;
+    unsigned int          fringe_elements;
+    unsigned int          layers;
+    unsigned int          y_cells       = 0;
+    unsigned int          band_elements = 0; // coarse elements across the fringe band
+    std::vector<double>   x_coordinates;     // element faces in x, 0 ... L0/2
+  };
+} // namespace buckle
 
 namespace buckle
 {
@@ -69,7 +166,7 @@ namespace buckle
   }
 
   StripScene::StripScene(ParameterHandler &prm, const ElectrodeLoads &loads)
-    : loads(loads)
+    : ElectrodeScene(loads)
   {
     prm.enter_subsection(section);
     half_width           = prm.get_double("Half width");
@@ -132,75 +229,29 @@ namespace buckle
 
     // x: the electrode up to the band, the band split at the edge, then
     // geometric growth to the clamp.
-    x_coordinates = {0.0};
+    Grading x(0.0);
     if (s0 > 0)
       {
-        add_uniform(band_lo,
-                    ParameterTools::element_count(std::ceil(band_lo / size_across - 1e-9),
-                                                  section,
-                                                  "Element size across active region"));
-        band_elements = 0;
-        for (const double stop : {electrode_half_width, band_hi})
-          if (stop > x_coordinates.back() + 1e-12 * half_width)
-            {
-              const unsigned int n =
-                std::max(1u,
-                         static_cast<unsigned int>(
-                           std::round(fringe_elements * (stop - x_coordinates.back()) / s0)));
-              add_uniform(stop, n);
-              band_elements += n;
-            }
+        x.add_uniform(band_lo,
+                      ParameterTools::element_count(std::ceil(band_lo / size_across - 1e-9),
+                                                    section,
+                                                    "Element size across active region"));
+        band_elements = x.add_band(electrode_half_width, band_hi, s0, fringe_elements);
       }
     else
-      add_uniform(electrode_half_width,
-                  ParameterTools::element_count(
-                    std::ceil(electrode_half_width / size_across - 1e-9),
-                    section,
-                    "Element size across active region"));
-    const double last = x_coordinates.back() - x_coordinates[x_coordinates.size() - 2];
-    grow_to_clamp(std::min(size_across, last), growth_ratio, clamp_size);
-  }
-
-  void
-  StripScene::add_uniform(const double to, const unsigned int n)
-  {
-    const double from = x_coordinates.back();
-    for (unsigned int k = 1; k <= n; ++k)
-      x_coordinates.push_back(from + (to - from) * k / n);
-  }
-
-  void
-  StripScene::grow_to_clamp(const double h_first, const double ratio, const double h_max)
-  {
-    const double        start = x_coordinates.back();
-    double              h     = h_first;
-    std::vector<double> sizes;
-    double              x = start;
-    while (x < half_width - 1e-9 * half_width)
-      {
-        h = std::min(h * ratio, h_max);
-        sizes.push_back(h);
-        x += h;
-        ParameterTools::require(
-          sizes.size() <= ParameterTools::max_elements_per_direction,
-          section,
-          "Growth ratio",
-          "the cells between the fringe band and the clamp would number "
-          "more than 1e+06; raise the growth ratio or the element sizes");
-      }
-    if (sizes.size() > 1 && x - half_width > 0.5 * sizes.back())
-      {
-        x -= sizes.back();
-        sizes.pop_back();
-      }
-    const double scale = (half_width - start) / (x - start);
-    double       acc   = start;
-    for (const double s : sizes)
-      {
-        acc += s * scale;
-        x_coordinates.push_back(acc);
-      }
-    x_coordinates.back() = half_width;
+      x.add_uniform(electrode_half_width,
+                    ParameterTools::element_count(
+                      std::ceil(electrode_half_width / size_across - 1e-9),
+                      section,
+                      "Element size across active region"));
+    x.grow_to(half_width,
+              std::min(size_across, x.last_size()),
+              growth_ratio,
+              clamp_size,
+              section,
+              "Growth ratio",
+              "the cells between the fringe band and the clamp");
+    x_coordinates = x.faces();
   }
 
   std::string
@@ -367,4 +418,18 @@ namespace buckle
         axis_mirror("mid-plane", {{1, 1, -1}}, Tensor<1, 3>({0, 0, ElectrodeLoads::thickness})));
     return all_products(generators);
   }
+} // namespace buckle
+
+namespace buckle
+{
+  namespace
+  {
+    const Scene::Registration registration(
+      "strip",
+      "long rectangular electrode in a clamped frame, subsection 'Strip'",
+      &StripScene::declare_parameters,
+      [](dealii::ParameterHandler &prm, const ElectrodeLoads &loads) -> std::unique_ptr<Scene> {
+        return std::make_unique<StripScene>(prm, loads);
+      });
+  } // namespace
 } // namespace buckle

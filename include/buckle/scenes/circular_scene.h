@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/electrode_loads.h>
 #include <buckle/mesh_generators/polar_sheet.h>
-#include <buckle/scene.h>
+#include <buckle/scenes/electrode_scene.h>
 
 #include <memory>
 #include <string>
@@ -16,7 +17,7 @@ namespace buckle
    * axis and the midline y = 0. A subclass plans the rings and says where the
    * electrode is through edge_distance(); it must not touch the loads.
    */
-  class CircularScene : public Scene
+  class CircularScene : public ElectrodeScene
   {
   public:
     void
@@ -73,7 +74,6 @@ namespace buckle
     static dealii::Tensor<1, 3>
     radial_direction(const dealii::Point<3> &X);
 
-    const ElectrodeLoads &      loads;
     const std::string           subsection_name;
     double                      outer_radius = 0;
     std::string                 domain       = "quarter";

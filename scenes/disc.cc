@@ -1,10 +1,49 @@
-#include <buckle/mesh_generators/disc.h>
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/parameters.h>
-
+#include <buckle/scenes/circular_scene.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
+
+namespace buckle
+{
+  /**
+   * The paper's circular electrode: a clamped disc of diameter L (outer
+   * cylinder u = 0) with a centred electrode of diameter l0 on both faces.
+   * Simulates a quarter (symmetry planes x = 0 and y = 0), half (y = 0) or the
+   * full disc. The coarse mesh is polar outside a square core: uniform
+   * in-plane size h_a over the electrode, the fringe band and the electrode
+   * edge aligned with element faces, then geometric growth to h_c at the
+   * clamp; elements may be much wider than thick.
+   */
+  class DiscScene : public CircularScene
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    DiscScene(dealii::ParameterHandler &prm, const ElectrodeLoads &loads);
+
+    std::string
+    description() const override;
+
+  private:
+    double
+    edge_distance(const dealii::Point<3> &X, dealii::Tensor<1, 3> &normal) const override;
+
+    void
+    plan_rings();
+
+    double       electrode_radius;
+    double       active_size;
+    double       clamp_size;
+    double       growth_ratio;
+    unsigned int fringe_elements;
+    unsigned int layers;
+  };
+} // namespace buckle
 
 namespace buckle
 {
@@ -118,10 +157,10 @@ namespace buckle
     if (s0 > 0)
       add_fringe_band(electrode_radius, band_hi, fringe_elements);
     else
-      sheet->add_sized(electrode_radius, active_size);
+      sheet->rings().add_sized(electrode_radius, active_size);
 
     sheet->grow_to_clamp(
-      std::min(active_size, sheet->last_size()), growth_ratio, clamp_size, section);
+      std::min(active_size, sheet->rings().last_size()), growth_ratio, clamp_size, section);
   }
 
   std::string
@@ -142,4 +181,18 @@ namespace buckle
     normal = radial_direction(X);
     return std::hypot(X[0], X[1]) - electrode_radius;
   }
+} // namespace buckle
+
+namespace buckle
+{
+  namespace
+  {
+    const Scene::Registration registration(
+      "disc",
+      "circular electrode on a clamped disc, subsection 'Disc'",
+      &DiscScene::declare_parameters,
+      [](dealii::ParameterHandler &prm, const ElectrodeLoads &loads) -> std::unique_ptr<Scene> {
+        return std::make_unique<DiscScene>(prm, loads);
+      });
+  } // namespace
 } // namespace buckle

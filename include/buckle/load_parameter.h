@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#pragma once
+
+#include <buckle/electrode_loads.h>
+
+#include <string>
+
+namespace buckle
+{
+  class ElasticitySystem;
+  class Scene;
+
+  /**
+   * The one knob a continuation turns: the fringing strength kappa (tau_t
+   * follows at fixed tau_n and s0) or the gravity rho_g. It changes the
+   * scene's loads through Scene::set_electrode_loads(), always starting from
+   * the loads of subsection 'Loads' (so the given value restores them
+   * exactly), and has the system solving on them reassemble its external
+   * force. It does not solve.
+   */
+  class LoadParameter
+  {
+  public:
+    /** @p name: "kappa" or "rho_g"; @p given: the loads of subsection 'Loads'. */
+    LoadParameter(const std::string &name, Scene &scene, const ElectrodeLoads &given);
+
+    const std::string &
+    name() const
+    {
+      return parameter_name;
+    }
+
+    /** The value in subsection 'Loads'. */
+    double
+    given_value() const;
+
+    /** Apply @p value, the other loads as given, and update @p system's external force. */
+    void
+    set(double value, ElasticitySystem &system) const;
+
+  private:
+    std::string          parameter_name;
+    Scene &              scene;
+    const ElectrodeLoads given;
+  };
+} // namespace buckle

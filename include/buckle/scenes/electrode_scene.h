@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#pragma once
+
+#include <buckle/electrode_loads.h>
+#include <buckle/scene.h>
+
+namespace buckle
+{
+  /**
+   * A scene loaded by electrodes (disc, annulus, strip): holds its own copy
+   * of the loads, which a load parameter may change in strength through
+   * set_electrode_loads(); the fringe band the mesh was planned for stays.
+   */
+  class ElectrodeScene : public Scene
+  {
+  public:
+    const ElectrodeLoads *
+    electrode_loads() const override
+    {
+      return &loads;
+    }
+
+    /** InputError if @p new_loads move or widen the fringe band. */
+    void
+    set_electrode_loads(const ElectrodeLoads &new_loads) override;
+
+  protected:
+    explicit ElectrodeScene(const ElectrodeLoads &loads)
+      : loads(loads)
+    {}
+
+    ElectrodeLoads loads;
+  };
+} // namespace buckle

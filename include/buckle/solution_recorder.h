@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#pragma once
+
+#include <buckle/level.h>
+#include <buckle/output_writer.h>
+#include <buckle/solution_measures.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+
+#include <vector>
+
+namespace buckle
+{
+  class Scene;
+
+  /**
+   * The record of a run's solutions: measures each one on its level (energy
+   * and its parts, central and maximum deflection, ripples), writes its VTU
+   * and midline profile, and rewrites the solution table with the
+   * minimum-energy row marked, so that a run stopped half way keeps every
+   * solution it had. Decides nothing about which states are solutions.
+   */
+  class SolutionRecorder
+  {
+  public:
+    SolutionRecorder(const Scene &                     scene,
+                     OutputWriter &                    writer,
+                     dealii::TimerOutput &             timer,
+                     const dealii::ConditionalOStream &log);
+
+    /** Measure, write and list @p x (on @p level) as the next solution; returns its record. */
+    SolutionRecord
+    record(const Level &level, const BlockVector &x, SolutionRecord r);
+
+    const std::vector<SolutionRecord> &
+    records() const
+    {
+      return solutions;
+    }
+
+  private:
+    const Scene &                     scene;
+    OutputWriter &                    writer;
+    dealii::TimerOutput &             timer;
+    const dealii::ConditionalOStream &log;
+    std::vector<SolutionRecord>       solutions;
+  };
+} // namespace buckle

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/level.h>
+#include <buckle/material.h>
+#include <buckle/scene.h>
+
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  Level::Level(MPI_Comm            comm,
+               const Scene &       scene,
+               const MooneyRivlin &material,
+               const unsigned int  degree,
+               TimerOutput &       timer)
+    : problem(comm, scene, degree)
+    , system(problem, material, timer)
+    , timer(timer)
+  {}
+
+  void
+  Level::build(const unsigned int refinements, const LinearSolver::Parameters &solver)
+  {
+    {
+      TimerOutput::Scope scope(timer, "mesh");
+      system.release();
+      system.use_linear_solver(solver);
+      problem.make_mesh(refinements);
+      problem.setup_system();
+    }
+    system.setup();
+    n_refinements = refinements;
+  }
+
+  void
+  Level::refine(BlockVector &state, const LinearSolver::Parameters &solver)
+  {
+    {
+      TimerOutput::Scope scope(timer, "mesh");
+      system.release();
+      system.use_linear_solver(solver);
+      problem.refine_and_transfer(state);
+    }
+    system.setup();
+    ++n_refinements;
+  }
+
+  Level::Finish
+  Level::refine_and_solve(BlockVector &                   x,
+                          const unsigned int              final_refinements,
+                          const LinearSolver::Parameters &solver,
+                          const NewtonSolver &            newton,
+                          const ConditionalOStream &      log)
+  {
+    Finish finish;
+    while (n_refinements < final_refinements)
+      {
+        refine(x, solver);
+        log << "  " << description() << std::endl;
+        log << "  Newton at full load on mesh level " << n_refinements << ":" << std::endl;
+        const NewtonResult step = newton.solve(system, x, 1.0);
+        finish.meshes.push_back({n_refinements,
+                                 problem.n_dofs(),
+                                 problem.triangulation.n_global_active_cells(),
+                                 step});
+        finish.iterations += step.iterations;
+        finish.residual              = step.residual;
+        finish.converged             = step.converged;
+        finish.reason                = step.reason;
+        finish.last_level_iterations = step.iterations;
+        if (!step.converged)
+          {
+            finish.failed_level = n_refinements;
+            return finish;
+          }
+      }
+    return finish;
+  }
+
+  std::string
+  Level::description() const
+  {
+    std::ostringstream s;
+    s << "mesh level " << n_refinements << ": " << problem.triangulation.n_global_active_cells()
+      << " cells, " << problem.n_dofs() << " DoFs (" << problem.dofs_per_block[0] << " u + "
+      << problem.dofs_per_block[1] << " p)";
+    return s.str();
+  }
+} // namespace buckle

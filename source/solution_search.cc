@@ -1,0 +1,448 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/parameters.h>
+#include <buckle/scene.h>
+#include <buckle/solution_search.h>
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  void
+  SolutionSearch::Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Deflation");
+    DeflationSweep::Parameters::declare_parameters(prm);
+    prm.declare_entry("Distinct tolerance",
+                      "1e-3",
+                      Patterns::Double(0.0),
+                      "A converged state is a known solution if |u - u_i| <= this times "
+                      "max(|u|, |u_i|) (Euclidean norms of the displacement); the same test "
+                      "against the mirror images of the known solutions (the scene's "
+                      "symmetries) reports a state as equivalent to a known one.");
+    prm.declare_entry("Search on coarse mesh",
+                      "true",
+                      Patterns::Bool(),
+                      "With nested iteration and global refinements, run the deflation "
+                      "sweep and the continuation on the load path's coarse mesh, and "
+                      "finish every new solution found there on the final mesh (refine, "
+                      "Newton) before it is compared, recorded and written: each deflated "
+                      "iteration then costs a coarse solve. False: search on the final mesh.");
+    prm.declare_entry("Resume",
+                      "false",
+                      Patterns::Bool(),
+                      "Continue a stopped sweep: the sweep journals every deflated solve "
+                      "and saves every state it converges to in 'Output directory'/"
+                      "checkpoint as it goes; with true (or the command-line option "
+                      "--resume), a run with the same parameters ('Time limit', "
+                      "'Output directory' and this entry may differ) replays that journal without solving and goes on "
+                      "where it stopped, ending with the same solutions as an "
+                      "uninterrupted run on the same number of ranks. The load path and "
+                      "the finishing of each solution on the final mesh are computed "
+                      "again; a continuation is run again in full. False, or a checkpoint "
+                      "of other parameters: a new sweep (the old checkpoint is removed).");
+    prm.declare_entry("Search at fringing strength",
+                      "",
+                      Patterns::Anything(),
+                      "Empty: the sweep runs at the loads of subsection 'Loads'. A value "
+                      "kappa_s: the first solution is followed (in steps of 'Continuation/"
+                      "Step') to fringing strength kappa_s, the sweep runs there, and every "
+                      "new solution it finds is followed back to the given kappa before it "
+                      "is compared, recorded and written. For branches that are hard to reach "
+                      "at the given kappa: the paper's ripples of the annulus flatten as "
+                      "kappa grows, and at kappa = 0 the axisymmetric state is unstable. "
+                      "Needs a normal traction and a fringe width.");
+    prm.declare_entry("Deflate images",
+                      "true",
+                      Patterns::Bool(),
+                      "Deflate the mirror images of every solution found as well, so that "
+                      "the sweep does not spend iterations finding them again.");
+    prm.leave_subsection();
+    ParameterContinuation::Parameters::declare_parameters(prm);
+  }
+
+  void
+  SolutionSearch::Parameters::parse_parameters(ParameterHandler &    prm,
+                                               const ElectrodeLoads &loads)
+  {
+    prm.enter_subsection("Deflation");
+    sweep.parse_parameters(prm);
+    distinct_tolerance    = prm.get_double("Distinct tolerance");
+    deflate_images        = prm.get_bool("Deflate images");
+    search_on_coarse_mesh = prm.get_bool("Search on coarse mesh");
+    resume                = prm.get_bool("Resume");
+    if (ParameterTools::is_given(prm, "Search at fringing strength"))
+      {
+        search_kappa =
+          ParameterTools::get_finite_double(prm, "Search at fringing strength", "Deflation");
+        ParameterTools::require(search_kappa >= 0,
+                                "Deflation",
+                                "Search at fringing strength",
+                                "must not be negative");
+        ParameterTools::require(loads.tau_n > 0 && loads.fringe_width > 0,
+                                "Deflation",
+                                "Search at fringing strength",
+                                "kappa can only be changed with a normal traction and a "
+                                "fringe width (Loads: tau_n > 0, s0 > 0)");
+      }
+    prm.leave_subsection();
+    continuation.parse_parameters(prm);
+    if (continuation.enabled)
+      {
+        const bool   in_kappa = continuation.parameter == "kappa";
+        const double value0   = in_kappa ? loads.kappa : loads.rho_g;
+        ParameterTools::require(!in_kappa || (loads.tau_n > 0 && loads.fringe_width > 0),
+                                "Continuation",
+                                "Parameter",
+                                "kappa can only be stepped with a normal traction and a "
+                                "fringe width (Loads: tau_n > 0, s0 > 0)");
+        std::ostringstream range;
+        range << "the starting value " << continuation.parameter << " = " << value0
+              << " (subsection 'Loads') lies outside [Minimum, Maximum] = ["
+              << continuation.minimum << ", " << continuation.maximum << "]";
+        ParameterTools::require(value0 >= continuation.minimum &&
+                                  value0 <= continuation.maximum,
+                                "Continuation",
+                                value0 < continuation.minimum ? "Minimum" : "Maximum",
+                                range.str());
+      }
+  }
+
+  SolutionSearch::SolutionSearch(const Parameters &parameters,
+                                 const Context &   context,
+                                 Level &           final_level,
+                                 SolutionRecorder &recorder)
+    : parameters(parameters)
+    , context(context)
+    , final(final_level)
+    , recorder(recorder)
+    , on_coarse_mesh(parameters.search_on_coarse_mesh &&
+                     context.path_level < context.final_level)
+    , silent(std::cout, false)
+  {}
+
+  SolutionSearch::Statistics
+  SolutionSearch::run(const BlockVector &first, const BlockVector &first_on_path_mesh)
+  {
+    const ConditionalOStream &log          = context.log;
+    BlockVector               search_first = first;
+    if (on_coarse_mesh)
+      {
+        coarse = std::make_unique<Level>(
+          context.comm, context.scene, context.material, context.degree, context.timer);
+        coarse->build(context.path_level, context.path_solver);
+        search       = coarse.get();
+        search_first = first_on_path_mesh; // a rebuilt mesh numbers its DoFs the same
+        log << "Searching for further solutions on mesh level " << context.path_level
+            << "; each new one is finished on mesh level " << context.final_level << "."
+            << std::endl;
+      }
+    else
+      search = &final;
+
+    TimerOutput::Scope images_scope(context.timer, "symmetry images");
+    search_set = std::make_unique<SolutionSet>(search->problem,
+                                               context.scene,
+                                               parameters.distinct_tolerance);
+    if (on_coarse_mesh)
+      final_set = std::make_unique<SolutionSet>(final.problem,
+                                                context.scene,
+                                                parameters.distinct_tolerance);
+    for (const auto &name : search_set->symmetry_names())
+      log << "  symmetry: " << name << std::endl;
+    const std::vector<BlockVector> first_images = search_set->add(search_first, 0);
+    if (on_coarse_mesh)
+      final_set->add(first, 0);
+    record_of = {0};
+    images_scope.stop();
+
+    search_norm = std::make_unique<DeflationNorm>(parameters.sweep.norm, search->problem);
+    quiet       = std::make_unique<NewtonSolver>(context.newton_parameters, silent);
+    kappa = std::make_unique<LoadParameter>("kappa", context.scene, context.given_loads);
+    if (parameters.sweep.enabled)
+      sweep(search_first, first_images);
+    if (parameters.continuation.enabled)
+      continuation();
+    return statistics;
+  }
+
+  std::string
+  SolutionSearch::name_of(const unsigned int search_id) const
+  {
+    return record_of[search_id] >= 0 ?
+             "solution " + std::to_string(record_of[search_id]) :
+             "coarse solution " + std::to_string(search_id) + " (not recorded)";
+  }
+
+  void
+  SolutionSearch::say_known(const SolutionSet::Match &m,
+                            const std::string &       where,
+                            const std::string &       who)
+  {
+    if (m.image.empty())
+      {
+        ++statistics.same;
+        context.log << "    " << where << "the same as " << who << std::endl;
+      }
+    else
+      {
+        ++statistics.equivalent;
+        context.log << "    " << where << "equivalent to " << who << " (its " << m.image
+                    << " image)" << std::endl;
+      }
+  }
+
+  double
+  SolutionSearch::distance(const BlockVector &a, const BlockVector &b) const
+  {
+    BlockVector d = a;
+    d -= b;
+    return std::sqrt(search_norm->inner(d, d));
+  }
+
+  bool
+  SolutionSearch::finish_on_final_level(BlockVector &y, SolutionRecord &r)
+  {
+    const BlockVector x = y;
+    final.build(context.path_level, context.path_solver);
+    y = final.problem.make_vector();
+    y = x;
+    const Level::Finish fine = final.refine_and_solve(
+      y, context.final_level, context.final_solver, context.newton, context.log);
+    if (!fine.converged)
+      {
+        ++statistics.not_finished;
+        context.log << "    Newton failed on mesh level " << fine.failed_level << " ("
+                    << fine.reason << "): not recorded" << std::endl;
+        return false;
+      }
+    TimerOutput::Scope       scope(context.timer, "symmetry images");
+    final_set->mesh_rebuilt();
+    const SolutionSet::Match match = final_set->find(y);
+    scope.stop();
+    if (match.found)
+      {
+        say_known(match, "on the final mesh ", "solution " + std::to_string(match.id));
+        return false;
+      }
+    r.newton_iterations += fine.iterations;
+    r.residual = fine.residual;
+    r.found_by += " + nested iteration";
+    return true;
+  }
+
+  std::vector<BlockVector>
+  SolutionSearch::accept(const BlockVector &x, SolutionRecord r)
+  {
+    const ConditionalOStream &log = context.log;
+    TimerOutput::Scope        scope(context.timer, "symmetry images");
+    const SolutionSet::Match  match = search_set->find(x);
+    if (match.found)
+      {
+        say_known(match, on_coarse_mesh ? "on the coarse mesh " : "", name_of(match.id));
+        return std::vector<BlockVector>();
+      }
+    const unsigned int search_id = n_searched++;
+    record_of.push_back(-1);
+    std::vector<BlockVector> images = search_set->add(x, search_id);
+    BlockVector              y      = x;
+    scope.stop();
+    if (on_coarse_mesh)
+      {
+        log << "    new on mesh level " << context.path_level << " (coarse solution "
+            << search_id << "), finishing it on mesh level " << context.final_level << ":"
+            << std::endl;
+        if (!finish_on_final_level(y, r))
+          return images;
+      }
+    r                    = recorder.record(final, y, r);
+    record_of[search_id] = r.id;
+    if (on_coarse_mesh)
+      {
+        TimerOutput::Scope fine_scope(context.timer, "symmetry images");
+        final_set->add(y, r.id);
+      }
+    log << "    new solution " << r.id << ": Pi = " << std::setprecision(8)
+        << r.energy.total() << ", central deflection " << r.central_deflection;
+    if (r.ripples >= 0)
+      log << ", ripples " << r.ripples << ", wavelength " << std::setprecision(4)
+          << r.wavelength;
+    log << std::endl;
+    return images;
+  }
+
+  void
+  SolutionSearch::sweep(const BlockVector &first, const std::vector<BlockVector> &first_images)
+  {
+    const ConditionalOStream &log    = context.log;
+    const double              kappa0 = context.given_loads.kappa;
+    // Optionally the sweep runs at another kappa, its solutions followed back.
+    const bool elsewhere = parameters.search_kappa >= 0 && parameters.search_kappa != kappa0;
+    kappa_parameters           = parameters.continuation;
+    kappa_parameters.parameter = "kappa";
+    BlockVector              sweep_first  = first;
+    std::vector<BlockVector> sweep_images = first_images;
+    if (elsewhere)
+      {
+        log << "Following solution 0 from kappa " << kappa0 << " to kappa "
+            << parameters.search_kappa << " for the sweep:" << std::endl;
+        unsigned int iterations = 0;
+        if (!ParameterContinuation(kappa_parameters, *quiet, log)
+               .follow(search->system,
+                       sweep_first,
+                       kappa0,
+                       parameters.search_kappa,
+                       kappa_callbacks(),
+                       iterations))
+          {
+            kappa->set(kappa0, search->system);
+            throw ConvergenceFailure("could not follow the first solution to kappa " +
+                                     std::to_string(parameters.search_kappa) +
+                                     " (Deflation/Search at fringing strength)");
+          }
+        TimerOutput::Scope scope(context.timer, "symmetry images");
+        elsewhere_set = std::make_unique<SolutionSet>(search->problem,
+                                                      context.scene,
+                                                      parameters.distinct_tolerance);
+        sweep_images  = elsewhere_set->add(sweep_first, 0);
+      }
+    const DeflationSweep::Parameters &p = parameters.sweep;
+    log << "Deflation sweep (alpha from " << p.initial_shift << " by " << p.shift_ratio
+        << " down to " << p.minimum_shift << "):" << std::endl;
+    SweepCheckpoint      checkpoint(context.checkpoint_directory,
+                               context.prm,
+                               parameters.resume,
+                               context.comm,
+                               log.get_stream());
+    const DeflationSweep deflation_sweep(p,
+                                         context.newton_parameters.absolute_tolerance,
+                                         context.newton_parameters.relative_tolerance,
+                                         log);
+    if (elsewhere)
+      log << "  at kappa " << parameters.search_kappa << std::endl;
+    statistics.sweep = deflation_sweep.run(
+      search->system,
+      search->problem,
+      sweep_first,
+      parameters.deflate_images ? sweep_images : std::vector<BlockVector>(),
+      [&](const BlockVector &           x,
+          const DeflationSweep::Found & found,
+          std::vector<BlockVector> &    also_deflate) {
+        SolutionRecord r;
+        r.newton_iterations = found.iterations;
+        r.residual          = found.residual;
+        r.found_by          = "deflation";
+        r.shift             = found.shift;
+        if (elsewhere)
+          return classify_elsewhere(x, r, also_deflate);
+        // Only a recorded solution becomes the next base; one that is new on
+        // the coarse mesh but not on the final one is still deflated (with
+        // its images).
+        const std::size_t before     = recorder.records().size();
+        const auto        new_images = accept(x, r);
+        if (parameters.deflate_images)
+          also_deflate = new_images;
+        return recorder.records().size() > before ? DeflationSweep::Verdict::new_solution :
+                                                    DeflationSweep::Verdict::known;
+      },
+      &checkpoint);
+    if (elsewhere)
+      kappa->set(kappa0, search->system);
+  }
+
+  ParameterContinuation::Callbacks
+  SolutionSearch::kappa_callbacks()
+  {
+    ParameterContinuation::Callbacks steps;
+    steps.set_parameter = [this](const double k) { kappa->set(k, search->system); };
+    steps.distance      = [this](const BlockVector &a, const BlockVector &b) {
+      return distance(a, b);
+    };
+    return steps;
+  }
+
+  DeflationSweep::Verdict
+  SolutionSearch::classify_elsewhere(const BlockVector &       x,
+                                     SolutionRecord            r,
+                                     std::vector<BlockVector> &also_deflate)
+  {
+    const ConditionalOStream &log     = context.log;
+    const double              kappa0  = context.given_loads.kappa;
+    const double              kappa_s = parameters.search_kappa;
+    TimerOutput::Scope        scope(context.timer, "symmetry images");
+    const SolutionSet::Match  m = elsewhere_set->find(x);
+    if (m.found)
+      {
+        log << "    at kappa " << kappa_s << " "
+            << (m.image.empty() ? "the same as" : "equivalent to") << " state " << m.id
+            << " found there" << std::endl;
+        return DeflationSweep::Verdict::known;
+      }
+    // New at kappa_s: follow it to the given kappa and accept it there; it is
+    // the sweep's next base whatever it becomes there.
+    const unsigned int id     = n_elsewhere++;
+    const auto         images = elsewhere_set->add(x, id);
+    scope.stop();
+    if (parameters.deflate_images)
+      also_deflate = images;
+    log << "    new at kappa " << kappa_s << " (state " << id
+        << " there), following it to kappa " << kappa0 << ":" << std::endl;
+    BlockVector  y          = x;
+    unsigned int iterations = 0;
+    const bool   followed   = ParameterContinuation(kappa_parameters, *quiet, log)
+                            .follow(search->system, y, kappa_s, kappa0, kappa_callbacks(),
+                                    iterations);
+    kappa->set(kappa0, search->system);
+    if (followed)
+      {
+        r.newton_iterations += iterations;
+        r.residual = search->system.evaluate(y, 1.0, false).residual_norm;
+        std::ostringstream how;
+        how << "deflation at kappa " << kappa_s << " + kappa continuation";
+        r.found_by = how.str();
+        accept(y, r);
+      }
+    kappa->set(kappa_s, search->system);
+    return DeflationSweep::Verdict::new_solution;
+  }
+
+  void
+  SolutionSearch::continuation()
+  {
+    const ParameterContinuation::Parameters &p = parameters.continuation;
+    context.log << "Continuation in " << p.parameter << " (steps of " << p.step << " within ["
+                << p.minimum << ", " << p.maximum << "]):" << std::endl;
+    const LoadParameter parameter(p.parameter, context.scene, context.given_loads);
+    const double        value0 = parameter.given_value();
+    ParameterContinuation::Callbacks callbacks;
+    callbacks.set_parameter = [&](const double value) { parameter.set(value, search->system); };
+    callbacks.distance      = [this](const BlockVector &a, const BlockVector &b) {
+      return distance(a, b);
+    };
+    callbacks.found = [&](const BlockVector & x,
+                          const std::string & how,
+                          const unsigned int  iterations,
+                          const unsigned int  start) {
+      SolutionRecord r;
+      r.newton_iterations = iterations;
+      r.found_by          = how + " from " + name_of(start);
+      r.residual          = search->system.evaluate(x, 1.0, false).residual_norm;
+      accept(x, r);
+    };
+    try
+      {
+        ParameterContinuation(p, *quiet, context.log)
+          .run(search->system, search_set->solutions(), value0, callbacks);
+      }
+    catch (...)
+      {
+        context.scene.set_electrode_loads(context.given_loads);
+        throw;
+      }
+    parameter.set(value0, search->system);
+  }
+} // namespace buckle
