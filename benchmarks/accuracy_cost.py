@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
 """Accuracy versus cost for prm/disc.prm: a ladder of resolutions and Newton tolerances.
 
 Runs the Release build on each resolution of the ladder below (every run is
-prm/disc.prm with a few entries overridden), parses what the program prints,
-and writes a Markdown table (benchmarks/results/accuracy_cost.md) and a plot
+prm/disc.prm with a few entries overridden), reads the run summary it writes
+(output/accuracy-cost-NAME/summary.json), and writes a Markdown table (benchmarks/results/accuracy_cost.md) and a plot
 (benchmarks/results/accuracy_cost.png): DoFs, wall time, peak memory, energy
 Pi, central deflection, their errors against a reference, and the observed
 convergence orders. Each run's log is kept as
 benchmarks/results/accuracy_cost-NAME.log; --from-logs rebuilds the table and
-the plot from them without running.
+the plot from them without running (parsing the logs, which predate
+summary.json).
 
 The in-plane sizes are those of the coarse mesh (a global refinement halves
 them and doubles the layers through the thickness); the element size at the
@@ -84,22 +86,32 @@ def log_path(c):
 
 
 def run(c, ranks, executable):
-    """Run one case; its parsed results (or 'failed')."""
+    """Run one case; its results from its summary.json (or 'failed')."""
+    output = f"output/accuracy-cost-{c['name']}"
     text = (f"include {os.path.join(buckle_runs.ROOT, 'prm', 'disc.prm')}\n"
-            f"set Output directory = output/accuracy-cost-{c['name']}\n"
+            f"set Output directory = {output}\n"
             f"subsection Output\n  set Write VTU = false\nend\n" + c["overrides"])
-    status, log, elapsed = buckle_runs.run(text, ranks, executable, log_path(c))
+    status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path(c),
+                                           output_directory=output)
     if status != 0:
         return {"failed": status, "elapsed": elapsed}
-    return buckle_runs.summary(log)
+    s = buckle_runs.read_summary(output)
+    if not buckle_runs.completed(s):
+        return {"failed": "no summary.json" if s is None else s["exit_reason"],
+                "elapsed": elapsed}
+    return buckle_runs.results(s)
 
 
 def from_log(c):
-    """The parsed results of a case's kept log, or None."""
+    """The results of a case's kept log, or None.
+
+    --from-logs only: the kept logs predate summary.json (and the output directories may hold a
+    later run's), so this parses the log's results block.
+    """
     if not os.path.exists(log_path(c)):
         return None
     with open(log_path(c)) as f:
-        r = buckle_runs.summary(f.read())
+        r = buckle_runs.parse_log(f.read())
     return r if r["energy"] is not None else {"failed": "see log", "elapsed": 0.0}
 
 

@@ -1,9 +1,14 @@
-"""What the benchmark scripts share: running the program, reading its log, writing a report.
+# SPDX-License-Identifier: LGPL-2.1-or-later
+"""What the benchmark scripts share: running the program, reading its summary.json, writing a report.
 
 Each script imports this module (it lives beside them) and runs the Release
 build of buckle on a parameter file made of an `include` of a prm file plus a
-few overridden entries.
+few overridden entries. The numbers come from the run summary the program
+writes, OUTPUT_DIRECTORY/summary.json (read_summary() and the accessors
+below); the log (stdout) is kept as the record, and parse_log() reads the
+logs kept from before summary.json existed.
 """
+import json
 import os
 import platform
 import re
@@ -17,14 +22,142 @@ RESULTS = os.path.join(ROOT, "benchmarks", "results")
 EXECUTABLE = os.path.join(ROOT, "build", "buckle")
 
 
+SUMMARY = "summary.json"
+
+
+# --- summary.json: what the scripts read from a run -------------------------------------------
+#
+# The program writes OUTPUT_DIRECTORY/summary.json (the prm entry `Output directory`, relative
+# to the repository root) at the end of every run, also when it fails to converge; an input
+# error exits before writing it. Non-finite numbers are null (None here).
+
+def summary_path(output_directory):
+    """Where a run with @p output_directory (relative to ROOT, or absolute) writes summary.json."""
+    return os.path.join(ROOT, output_directory, SUMMARY)
+
+
+def remove_summary(output_directory):
+    """Remove a stale summary.json of an earlier run, so that it is never read for this one."""
+    try:
+        os.remove(summary_path(output_directory))
+    except FileNotFoundError:
+        pass
+
+
+def read_summary(output_directory):
+    """The parsed summary.json of the run with @p output_directory, or None if it is missing."""
+    path = summary_path(output_directory)
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except FileNotFoundError:
+        return None
+    except ValueError as e:  # cut short (it is written atomically, so this should not happen)
+        sys.stderr.write(f"{path}: not valid JSON ({e})\n")
+        return None
+
+
+def completed(s):
+    """True if summary @p s is of a run that completed (not failed, not missing)."""
+    return s is not None and s.get("exit_reason") == "completed"
+
+
+def first_solution(s):
+    """The first solution of summary @p s (the load path's, finished on the final mesh), or {}."""
+    return s.get("solution") or {}
+
+
+def results(s):
+    """The results of summary @p s under the names the scripts use (None where missing)."""
+    first = first_solution(s)
+    return {
+        "dofs": s.get("dofs") or None,  # 0 until the final mesh is solved (a failed run)
+        "newton": s.get("newton_iterations"),
+        "newton_fine": s.get("final_mesh_newton_iterations"),
+        "wall": s.get("wall_time"),
+        "memory": s.get("peak_memory_per_rank_mib"),
+        "energy": first.get("energy"),
+        "deflection": first.get("central_deflection"),
+        "residual": first.get("residual"),
+        "load_steps": s.get("load_steps"),
+        "solver": s.get("linear_solver"),  # names the back end
+    }
+
+
+def newton_steps(mesh):
+    """(linear its, step s, solve s, assembly s per evaluation) of each Newton step of a
+    meshes[] entry of a summary."""
+    return [(st["linear_iterations"], st["seconds"], st["solve_seconds"], st["assembly_seconds"])
+            for st in mesh.get("newton_steps", [])]
+
+
+def final_mesh_steps(s):
+    """newton_steps() of the final mesh of summary @p s: the Newton steps after the last
+    refinement (none without a refinement: the load path's steps are not listed)."""
+    meshes = s.get("meshes") or []
+    return newton_steps(meshes[-1]) if len(meshes) > 1 else []
+
+
+def refined_meshes(s):
+    """{level: (DoFs, newton_steps())} of each refined mesh of the nested iteration of
+    summary @p s that has Newton steps (the first solution's, at full load)."""
+    return {m["level"]: (m["dofs"], newton_steps(m)) for m in (s.get("meshes") or [])[1:]
+            if m.get("newton_steps")}
+
+
+def search(s):
+    """The "search" object of summary @p s ({} when neither deflation nor continuation ran)."""
+    return s.get("search") or {}
+
+
+def deflated_solves(s):
+    """The deflated solves of summary @p s: dicts with shift, iterations, residual, outcome,
+    seconds, replayed (also the ones replayed from a checkpoint, as the log lists them)."""
+    return search(s).get("deflated_solves") or []
+
+
+def solutions_by_energy(s):
+    """The solutions of summary @p s, lowest energy first (as the log's table; a null energy
+    last)."""
+    return sorted(s.get("solutions") or [],
+                  key=lambda x: (x.get("energy") is None, x.get("energy") or 0.0))
+
+
+def minimum_solution(s):
+    """The solution of summary @p s marked as the one of minimum energy, or None."""
+    return next((x for x in s.get("solutions") or [] if x.get("minimum_energy")), None)
+
+
+def failed_load_steps(s):
+    """The load_path entries of summary @p s that did not converge (retried with a smaller
+    load, or the one the run stopped at)."""
+    return [x for x in s.get("load_path") or [] if not x.get("converged")]
+
+
+def largest_converged_load(s):
+    """The largest load factor of a converged load step of summary @p s (0 if none)."""
+    return max((x["load"] for x in s.get("load_path") or [] if x.get("converged")),
+               default=0.0)
+
+
+def newton_attempts(s):
+    """Newton iterations attempted in the run of summary @p s: those of every attempted load
+    step plus every Newton step listed on the refined meshes."""
+    return (sum(x.get("newton_iterations") or 0 for x in s.get("load_path") or [])
+            + sum(len(m.get("newton_steps") or []) for m in s.get("meshes") or []))
+
+
+# --- the log: only for logs kept from before summary.json (the scripts' --from-logs) ------------
+
 def grab(log, pattern, cast=float):
     """The first group of @p pattern in @p log, cast, or None."""
     m = re.search(pattern, log)
     return cast(m.group(1)) if m else None
 
 
-def summary(log):
-    """The results block and the first lines of a run's log."""
+def parse_log(log):
+    """results() read from a log's results block and first lines instead of summary.json: for
+    the logs kept from before the program wrote summary.json (--from-logs)."""
     return {
         "dofs": grab(log, r"DoFs\s+=\s+(\d+)", int),
         "newton": grab(log, r"Newton iterations\s+=\s+(\d+)", int),
@@ -39,22 +172,6 @@ def summary(log):
     }
 
 
-NEWTON_LINE = re.compile(r"^\s*Newton\s+\d+\s.*linear its\s+(\d+).*\s([0-9.]+) s "
-                         r"\(solve ([0-9.]+), assembly ([0-9.]+) x (\d+)\)")
-
-
-def final_mesh_steps(log):
-    """Newton steps after the last refinement: (linear its, step s, solve s, assembly s) each."""
-    part = log.split("Newton at full load on mesh level")[-1]
-    steps = []
-    for line in part.splitlines():
-        m = NEWTON_LINE.match(line)
-        if m:
-            steps.append((int(m.group(1)), float(m.group(2)), float(m.group(3)),
-                          float(m.group(4))))
-    return steps
-
-
 def overrides(settings):
     """prm text for "subsection path/entry=value" items (the scripts' --set)."""
     text = ""
@@ -66,8 +183,15 @@ def overrides(settings):
     return text
 
 
-def run(prm_text, ranks, executable=EXECUTABLE, log_path=None, timeout=None):
-    """Run the program on @p prm_text with mpirun; (status, stdout + stderr, elapsed s)."""
+def run(prm_text, ranks, executable=EXECUTABLE, log_path=None, timeout=None,
+        output_directory=None):
+    """Run the program on @p prm_text with mpirun; (status, stdout + stderr, elapsed s).
+
+    Give the run's `Output directory` as @p output_directory to remove a stale summary.json
+    there first; then read_summary(output_directory) reads this run's.
+    """
+    if output_directory is not None:
+        remove_summary(output_directory)
     with tempfile.NamedTemporaryFile("w", suffix=".prm", delete=False) as f:
         f.write(prm_text)
         name = f.name

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
 """Benchmark the search for many equilibria on the paper's cases.
 
 Runs each case's prm file (default: the annuli with l0 = 20, 53 1/3, 80 and the
@@ -6,7 +7,11 @@ strip) with the deflation sweep, on a given number of MPI ranks and mesh
 level, with a wall-time limit per sweep, and writes a Markdown table to
 benchmarks/results/deflation_sweeps.md (and stdout): DoFs, wall time, deflated
 solves and Newton iterations, solutions found, and the minimum-energy
-solution (its id, energy, ripple count, wavelength) against the first one.
+solution (its id, energy, ripple count, wavelength) against the first one,
+all read from the run summary the program writes
+(output/benchmark-sweep-CASE[TAG]/summary.json). Each run's log is kept as
+benchmarks/results/deflation_sweep-CASE[TAG]-refinementsN.log; --from-logs
+rebuilds the table from them (parsing the logs, which predate summary.json).
 
     python3 benchmarks/deflation_sweeps.py [--cases annulus-l0-20 strip ...]
         [--ranks 2] [--refinements 0] [--time-limit 900]
@@ -30,6 +35,8 @@ ROW = re.compile(r"^\s+(\*?)\s*(\d+)\s+(-?[0-9.]+)\s+(-?[0-9.]+)\s+(-?[0-9.]+)\s
 
 
 def parse(log):
+    """The results of a kept log: --from-logs only, for the logs from before summary.json (the
+    output directories may hold a later run's summary); runs read from_summary()."""
     def grab(pattern, cast=float):
         return buckle_runs.grab(log, pattern, cast)
 
@@ -58,6 +65,39 @@ def parse(log):
     }
 
 
+def number(x):
+    """A number of summary.json; NaN for null (non-finite, or not counted for the scene)."""
+    return float("nan") if x is None else x
+
+
+def from_summary(s):
+    """What parse() reads from a log, from a run's summary.json."""
+    r = buckle_runs.results(s)
+    search = buckle_runs.search(s)
+    solves = buckle_runs.deflated_solves(s)
+    rows = [{"minimum": bool(x.get("minimum_energy")), "id": x["id"],
+             "energy": number(x.get("energy")), "deflection": number(x.get("central_deflection")),
+             "ripples": number(x.get("ripples")), "wavelength": number(x.get("wavelength")),
+             "alpha": number(x.get("shift")), "found_by": x.get("found_by", "")}
+            for x in buckle_runs.solutions_by_energy(s)]
+    return {
+        "dofs": r["dofs"],
+        "wall": r["wall"],
+        "memory": r["memory"],
+        "solves": len(solves),
+        "deflated_iterations": sum(x["iterations"] for x in solves),
+        "newton_path": r["newton"],
+        "equivalent": search.get("equivalent", 0),
+        "same": search.get("same", 0),
+        "time_limited": bool(search.get("time_limited")),
+        "rows": rows,
+    }
+
+
+def output_directory(case, tag):
+    return f"output/benchmark-sweep-{case}{tag}"
+
+
 def log_path(case, tag, refinements):
     return os.path.join(buckle_runs.RESULTS,
                         f"deflation_sweep-{case}{tag}-refinements{refinements}.log")
@@ -65,16 +105,22 @@ def log_path(case, tag, refinements):
 
 def run(case, ranks, refinements, time_limit, executable, settings=(), tag=""):
     prm = os.path.join(ROOT, "prm", "paper", case + ".prm")
+    output = output_directory(case, tag)
     text = (f"include {prm}\n"
-            f"set Output directory = output/benchmark-sweep-{case}{tag}\n"
+            f"set Output directory = {output}\n"
             f"subsection Discretisation\n  set Global refinements = {refinements}\nend\n"
             f"subsection Deflation\n  set Enabled = true\n"
             f"  set Time limit = {time_limit}\nend\n" + buckle_runs.overrides(settings))
-    status, log, elapsed = buckle_runs.run(text, ranks, executable,
-                                           log_path(case, tag, refinements))
+    status, _, elapsed = buckle_runs.run(text, ranks, executable,
+                                         log_path(case, tag, refinements),
+                                         output_directory=output)
     if status != 0:
         return {"failed": status, "elapsed": elapsed}
-    result = parse(log)
+    s = buckle_runs.read_summary(output)
+    if not buckle_runs.completed(s):
+        return {"failed": "no summary.json" if s is None else s["exit_reason"],
+                "elapsed": elapsed}
+    result = from_summary(s)
     result["elapsed"] = elapsed
     return result
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
 """Benchmark prm/disc.prm with each linear solver on 1 and 2 MPI ranks.
 
 Runs the Release build (build/buckle, or --executable, e.g. build-petsc/buckle
@@ -27,16 +28,22 @@ import buckle_runs
 
 
 def run(prm, solver, ranks, executable, tag, settings):
+    output = f"output/benchmark-{solver}-np{ranks}{tag}"
     text = (f"include {os.path.abspath(prm)}\n"
-            f"set Output directory = output/benchmark-{solver}-np{ranks}{tag}\n"
+            f"set Output directory = {output}\n"
             f"subsection Linear solver\n  set Type = {solver}\nend\n"
             + buckle_runs.overrides(settings))
     log_path = os.path.join(buckle_runs.RESULTS, f"disc_solvers-{solver}-np{ranks}{tag}.log")
-    status, log, elapsed = buckle_runs.run(text, ranks, executable, log_path)
+    status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path,
+                                           output_directory=output)
     if status != 0:
         return {"failed": status, "elapsed": elapsed}
-    result = buckle_runs.summary(log)
-    result["steps"] = buckle_runs.final_mesh_steps(log)
+    s = buckle_runs.read_summary(output)
+    if not buckle_runs.completed(s):
+        return {"failed": "no summary.json" if s is None else s["exit_reason"],
+                "elapsed": elapsed}
+    result = buckle_runs.results(s)
+    result["steps"] = buckle_runs.final_mesh_steps(s)
     return result
 
 

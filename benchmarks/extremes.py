@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
 """The extremes study (issue 5): run every case of prm/extremes/ and tabulate.
 
 Each case is a parameter file prm/extremes/NAME.prm, generated from one of two
@@ -9,7 +10,9 @@ each file with a private copy of build/buckle on one rank, keeps its log in
 benchmarks/results/extremes/NAME.log, and writes a Markdown table to
 benchmarks/results/extremes.md (and stdout): converged or not, Newton
 iterations and load steps, energy, central deflection, DoFs, wall time and
-what the program said (exit status and its last error line), followed by the
+what the program said (exit status and its last error line), the numbers read
+from the run summary the program writes (output/extremes/NAME/summary.json,
+also written when a run fails to converge), followed by the
 checks the issue asks for (zero load, linear response to tiny loads, one
 versus several load steps, the largest load that converges, mesh
 sensitivity).
@@ -19,7 +22,8 @@ sensitivity).
 
 The load ladder (cases load-x*) runs in order of increasing load and stops
 after the first rung that fails; the failing run reports the largest load
-factor it reached.
+factor it reached. --from-logs rebuilds the table from the kept logs (parsing
+them: they predate summary.json).
 """
 import argparse
 import os
@@ -35,6 +39,12 @@ import buckle_runs
 ROOT = buckle_runs.ROOT
 PRM_DIR = os.path.join(ROOT, "prm", "extremes")
 LOG_DIR = os.path.join(ROOT, "benchmarks", "results", "extremes")
+
+
+def output_directory(name):
+    """A case's `Output directory` (the bases' output/extremes/NAME)."""
+    return os.path.join("output", "extremes", name)
+
 
 # The paper's 3 kV fit case on the coarse mesh of prm/disc.prm's former default
 # (10 D0 over the electrode, 40 D0 at the clamp), no VTU.
@@ -169,6 +179,8 @@ def render(name, description, base, settings):
 
 
 def parse(stdout, stderr):
+    """What from_summary() reads, from a kept log: --from-logs only, for the logs from before
+    summary.json (the output directories may hold a later run's summary)."""
     def grab(pattern, text=stdout, cast=float):
         m = re.search(pattern, text)
         return cast(m.group(1)) if m else None
@@ -200,9 +212,52 @@ def parse(stdout, stderr):
     return result
 
 
+def last_step_failure(stdout):
+    """The log's line of the last failed load step, e.g. "load step 4 (load factor 1.3e-01)
+    failed: diverging ...": summary.json has the failed steps but not why they failed, so this
+    one line still comes from the log."""
+    failed = [l for l in stdout.splitlines() if re.match(r"^\s+load step \d+ .*failed:", l)]
+    return failed[-1].strip() if failed else ""
+
+
+def from_summary(s, stdout):
+    """The results of a run from its summary.json @p s (None: all missing), under parse()'s
+    names; only last_step_failure (a text) is taken from its log @p stdout."""
+    if s is None:
+        s = {}
+    r = buckle_runs.results(s)
+    solves = buckle_runs.deflated_solves(s)
+    load_path = s.get("load_path") or []
+    result = {
+        "dofs": r["dofs"],
+        "newton": r["newton"],
+        # the log's "reached full load in N load steps" line: only once the path got there
+        "load_steps": r["load_steps"] if r["load_steps"] else None,
+        "energy": r["energy"],
+        "deflection": r["deflection"],
+        "wall": r["wall"],
+        "largest_load": buckle_runs.largest_converged_load(s) if load_path else None,
+        "attempted_steps": len(load_path),
+        "newton_attempted": buckle_runs.newton_attempts(s),
+        "solves": len(solves),
+        "deflated_iterations": sum(x["iterations"] for x in solves),
+        "new": max(len(s.get("solutions") or []) - 1, 0),
+        "equivalent": buckle_runs.search(s).get("equivalent", 0),
+        "retried": len(buckle_runs.failed_load_steps(s)),
+        "last_step_failure": last_step_failure(stdout),
+    }
+    minimum = buckle_runs.minimum_solution(s)
+    if minimum:
+        result["min_energy"] = minimum.get("energy")
+        result["min_deflection"] = minimum.get("central_deflection")
+        result["min_ripples"] = minimum.get("ripples")
+    return result
+
+
 def run(name, executable, timeout):
     prm = os.path.join(PRM_DIR, name + ".prm")
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    buckle_runs.remove_summary(output_directory(name))
     start = time.time()
     try:
         out = subprocess.run([executable, prm], cwd=ROOT, env=env, capture_output=True,
@@ -216,14 +271,17 @@ def run(name, executable, timeout):
     with open(os.path.join(LOG_DIR, name + ".log"), "w") as f:
         f.write(stdout + f"\n--- stderr ---\n{stderr}--- exit status {status} after "
                 f"{elapsed:.1f} s ---\n")
-    return summarise(name, stdout, stderr, status, elapsed)
+    result = from_summary(buckle_runs.read_summary(output_directory(name)), stdout)
+    return summarise(name, result, stderr, status, elapsed)
 
 
-def summarise(name, stdout, stderr, status, elapsed):
-    result = parse(stdout, stderr)
+def summarise(name, result, stderr, status, elapsed):
+    """@p result plus the exit status, time and what the program said: the last line of its
+    stderr (a text, and also there when no summary.json was written: an input error, a crash,
+    the timeout)."""
     result.update(status=status, elapsed=elapsed,
                   said=(stderr.strip().splitlines() or [""])[-1])
-    result["output_clean"] = output_is_clean(os.path.join(ROOT, "output", "extremes", name))
+    result["output_clean"] = output_is_clean(os.path.join(ROOT, output_directory(name)))
     return result
 
 
@@ -235,7 +293,8 @@ def from_log(name):
     m = re.search(r"--- exit status (\S+) after ([0-9.]+) s ---", rest)
     stderr = rest[:m.start()] if m else rest
     status = (int(m.group(1)) if m.group(1).isdigit() else m.group(1)) if m else None
-    return summarise(name, stdout, stderr, status, float(m.group(2)) if m else 0.0)
+    return summarise(name, parse(stdout, stderr), stderr, status,
+                     float(m.group(2)) if m else 0.0)
 
 
 NON_FINITE = re.compile(r"(?<![A-Za-z])(nan|inf|infinity)(?![A-Za-z])", re.I)
@@ -243,12 +302,14 @@ NON_FINITE = re.compile(r"(?<![A-Za-z])(nan|inf|infinity)(?![A-Za-z])", re.I)
 
 def output_is_clean(directory):
     """True if no text file the run wrote holds a NaN or inf (the VTU pieces hold
-    compressed binary data; the program checks those before writing them)."""
+    compressed binary data; the program checks those before writing them). summary.json is
+    not scanned: it writes non-finite numbers as null, repeats what the CSV files hold, and its
+    exit_reason is a message, free text."""
     if not os.path.isdir(directory):
         return True
     for dirpath, _, files in os.walk(directory):
         for name in files:
-            if name == "parameters.prm" or name.endswith(".vtu"):
+            if name in ("parameters.prm", buckle_runs.SUMMARY) or name.endswith(".vtu"):
                 continue
             with open(os.path.join(dirpath, name), errors="replace") as f:
                 if NON_FINITE.search(f.read()):
@@ -344,7 +405,7 @@ def checks(results):
             reached = (r["largest_load"] or 0) * factor
             lines.append(f"- load ladder: the largest rung that converged is loads x "
                          f"{max(converged) if converged else 0:g}; at x {factor:g} the load path "
-                         f"stopped at load factor {r['largest_load']:g} of it, i.e. loads x "
+                         f"stopped at load factor {r['largest_load'] or 0:g} of it, i.e. loads x "
                          f"{reached:.4g} (gravity {reached * 3.6e-4:.4g}, tau_n "
                          f"{reached * 0.18:.4g}) is the largest load that converged")
             if r["last_step_failure"]:

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
 """How the iterative solver's cost grows with one global refinement of prm/disc.prm.
 
 Runs prm/disc.prm with two global refinements and the iterative solver (the
@@ -10,7 +11,8 @@ to benchmarks/results/refinement_growth.md (and stdout): per mesh level the
 DoFs, the FGMRES iterations per Newton step, the mean step and assembly
 times; then the growth of the worst iteration count and of the mean step
 time from level 1 to level 2, the peak memory per rank, the wall time and
-the energy. Each run's log is kept as
+the energy, all read from the run summary the program writes
+(output/refinement-growth-BUILD[TAG]/summary.json). Each run's log is kept as
 benchmarks/results/refinement_growth-BUILD[TAG].log.
 
     python3 benchmarks/refinement_growth.py [--executables build/buckle build-petsc/buckle]
@@ -18,31 +20,9 @@ benchmarks/results/refinement_growth-BUILD[TAG].log.
 """
 import argparse
 import os
-import re
 import time
 
 import buckle_runs
-
-LEVEL = re.compile(r"Newton at full load on mesh level (\d+)")
-DOFS = re.compile(r"mesh level (\d+): \d+ cells, (\d+) DoFs")
-
-
-def levels(log):
-    """{level: [(linear its, step s, solve s, assembly s), ...]} of the full-load Newton steps."""
-    result, level = {}, None
-    for line in log.splitlines():
-        m = LEVEL.search(line)
-        if m:
-            level = int(m.group(1))
-            result[level] = []
-            continue
-        m = buckle_runs.NEWTON_LINE.match(line)
-        if m and level is not None:
-            result[level].append((int(m.group(1)), float(m.group(2)), float(m.group(3)),
-                                  float(m.group(4))))
-        if line.startswith("Results:"):
-            level = None
-    return result
 
 
 def main():
@@ -70,21 +50,27 @@ def main():
     ]
     for executable in args.executables:
         build = os.path.basename(os.path.dirname(os.path.abspath(executable)))
+        output_directory = f"output/refinement-growth-{build}{args.tag}"
         text = (f"include {os.path.join(buckle_runs.ROOT, 'prm', 'disc.prm')}\n"
-                f"set Output directory = output/refinement-growth-{build}{args.tag}\n"
+                f"set Output directory = {output_directory}\n"
                 "subsection Output\n  set Write VTU = false\nend\n"
                 "subsection Discretisation\n  set Global refinements = 2\nend\n"
                 "subsection Linear solver\n  set Type = iterative\nend\n"
                 + buckle_runs.overrides(args.settings))
         log_path = os.path.join(buckle_runs.RESULTS, f"refinement_growth-{build}{args.tag}.log")
         print(f"running {executable} on {args.ranks} rank(s) ...", flush=True)
-        status, log, elapsed = buckle_runs.run(text, args.ranks, executable, log_path)
+        status, _, elapsed = buckle_runs.run(text, args.ranks, executable, log_path,
+                                               output_directory=output_directory)
+        s = buckle_runs.read_summary(output_directory)
+        if status == 0 and not buckle_runs.completed(s):
+            status = "no summary.json" if s is None else s["exit_reason"]
         if status != 0:
             lines.append(f"| {build} | failed (status {status}) | | | | | | | | {elapsed:.0f} | |")
             continue
-        r = buckle_runs.summary(log)
-        steps = levels(log)
-        dofs = {int(m.group(1)): int(m.group(2)) for m in DOFS.finditer(log)}
+        r = buckle_runs.results(s)
+        meshes = buckle_runs.refined_meshes(s)
+        steps = {lv: st for lv, (_, st) in meshes.items()}
+        dofs = {lv: n for lv, (n, _) in meshes.items()}
         mean = {lv: sum(s[1] for s in st) / len(st) for lv, st in steps.items() if st}
         worst = {lv: max(s[0] for s in st) for lv, st in steps.items() if st}
         for lv in sorted(steps):

@@ -22,10 +22,8 @@ namespace buckle
   void
   Grading::add_sized(const double to, const double h)
   {
-    add_uniform(to,
-                std::max(1u,
-                         static_cast<unsigned int>(
-                           std::ceil((to - coordinates.back()) / h - 1e-9))));
+    add_uniform(
+      to, std::max(1u, static_cast<unsigned int>(std::ceil((to - coordinates.back()) / h - 1e-9))));
   }
 
   unsigned int
@@ -38,10 +36,9 @@ namespace buckle
     for (const double stop : {edge, band_end})
       if (stop > coordinates.back() + 1e-12 * std::max(1.0, std::abs(band_end)))
         {
-          const unsigned int n = std::max(
-            1u,
-            static_cast<unsigned int>(
-              std::round(elements * (stop - coordinates.back()) / band_width)));
+          const unsigned int n = std::max(1u,
+                                          static_cast<unsigned int>(std::round(
+                                            elements * (stop - coordinates.back()) / band_width)));
           add_uniform(stop, n);
           added += n;
         }
@@ -51,9 +48,8 @@ namespace buckle
   double
   Grading::last_size() const
   {
-    return coordinates.size() > 1 ?
-             coordinates.back() - coordinates[coordinates.size() - 2] :
-             coordinates.back();
+    return coordinates.size() > 1 ? coordinates.back() - coordinates[coordinates.size() - 2] :
+                                    coordinates.back();
   }
 
   void
@@ -77,9 +73,8 @@ namespace buckle
         ParameterTools::require(sizes.size() <= ParameterTools::max_elements_per_direction,
                                 subsection,
                                 entry,
-                                what +
-                                  " would number more than 1e+06; raise the growth ratio "
-                                  "or the element sizes");
+                                what + " would number more than 1e+06; raise the growth ratio "
+                                       "or the element sizes");
       }
     if (sizes.size() > 1 && x - end > 0.5 * sizes.back())
       {

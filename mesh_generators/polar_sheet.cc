@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/electrode_loads.h>
 #include <buckle/mesh_generators/polar_sheet.h>
 #include <buckle/parameters.h>
@@ -25,8 +26,8 @@ namespace buckle
     , layers(layers)
     , n_angular(std::max(2u, 2 * ((arc_cells + 1) / 2)))
     , core_side(0.6 * first_circle)
-    , n_transition(std::max(
-        1u, static_cast<unsigned int>(std::round((first_circle - core_side) / core_size))))
+    , n_transition(
+        std::max(1u, static_cast<unsigned int>(std::round((first_circle - core_side) / core_size))))
     , ring_radii(first_circle)
   {}
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
 """Plot midline profiles written by buckle (profile-NNNN.csv), mirrored
 across the symmetry axis as in the paper's figures, optionally against
 measured points.

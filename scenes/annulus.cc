@@ -32,7 +32,7 @@ namespace buckle
     bool
     ripple_path(unsigned int                   samples,
                 std::vector<dealii::Point<3>> &points,
-                double &                       length) const override;
+                double                        &length) const override;
 
     double
     ripple_radius() const
@@ -44,14 +44,10 @@ namespace buckle
     double
     edge_distance(const dealii::Point<3> &X, dealii::Tensor<1, 3> &normal) const override;
 
-    double       inner_radius;           // r0
-    double       outer_electrode_radius; // R0
-    double       active_size;
-    double       inner_size;
-    double       clamp_size;
-    double       growth_ratio;
-    unsigned int fringe_elements;
-    unsigned int layers;
+    double inner_radius;           // r0
+    double outer_electrode_radius; // R0
+    double active_size;
+    double inner_size;
   };
 } // namespace buckle
 
@@ -68,10 +64,7 @@ namespace buckle
   AnnulusScene::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection(section);
-    prm.declare_entry("Diameter",
-                      "666.6666666666667",
-                      Patterns::Double(0.0),
-                      "Diameter of the clamped disc, in units of the thickness D0.");
+    CircularScene::declare_parameters(prm);
     prm.declare_entry("Electrode outer radius",
                       "166.6666666666667",
                       Patterns::Double(0.0),
@@ -80,10 +73,6 @@ namespace buckle
                       "53.33333333333333",
                       Patterns::Double(0.0),
                       "Width l0 = R0 - r0 of the annular electrode.");
-    prm.declare_entry("Domain",
-                      "quarter",
-                      Patterns::Selection("quarter|half|full"),
-                      "Part of the disc simulated; 'half' admits longer ripple wavelengths.");
     prm.declare_entry("Element size in active region",
                       "8",
                       Patterns::Double(0.0),
@@ -94,22 +83,6 @@ namespace buckle
                       "16",
                       Patterns::Double(0.0),
                       "Coarse radial element size inside the inner edge.");
-    prm.declare_entry("Element size at clamp",
-                      "40",
-                      Patterns::Double(0.0),
-                      "Largest radial size of coarse elements towards the clamp.");
-    prm.declare_entry("Radial growth ratio",
-                      "1.25",
-                      Patterns::Double(1.0),
-                      "Ratio of neighbouring radial element sizes outside the electrode.");
-    prm.declare_entry("Elements across fringe band",
-                      "2",
-                      Patterns::Integer(1),
-                      "Coarse elements across each fringe band.");
-    prm.declare_entry("Layers through thickness",
-                      "1",
-                      Patterns::Integer(1, 16),
-                      "Coarse element layers through the thickness.");
     prm.leave_subsection();
   }
 
@@ -117,48 +90,54 @@ namespace buckle
     : CircularScene(loads, section)
   {
     prm.enter_subsection(section);
-    outer_radius           = 0.5 * prm.get_double("Diameter");
+    parse_parameters(prm);
     outer_electrode_radius = prm.get_double("Electrode outer radius");
     inner_radius           = outer_electrode_radius - prm.get_double("Electrode width");
-    domain                 = prm.get("Domain");
     active_size            = prm.get_double("Element size in active region");
     inner_size             = prm.get_double("Element size inside");
-    clamp_size             = prm.get_double("Element size at clamp");
-    growth_ratio           = prm.get_double("Radial growth ratio");
-    fringe_elements        = prm.get_integer("Elements across fringe band");
-    layers                 = prm.get_integer("Layers through thickness");
     prm.leave_subsection();
 
     ParameterTools::require(outer_radius > 0, section, "Diameter", "must be positive");
-    ParameterTools::require(
-      outer_electrode_radius > 0, section, "Electrode outer radius", "must be positive");
+    ParameterTools::require(outer_electrode_radius > 0,
+                            section,
+                            "Electrode outer radius",
+                            "must be positive");
     ParameterTools::require(inner_radius < outer_electrode_radius,
                             section,
                             "Electrode width",
                             "must be positive");
-    ParameterTools::require(outer_electrode_radius < outer_radius, section,
-                            "Electrode outer radius", "the electrode is larger than the disc");
-    ParameterTools::require(inner_radius > 0, section, "Electrode width",
+    ParameterTools::require(outer_electrode_radius < outer_radius,
+                            section,
+                            "Electrode outer radius",
+                            "the electrode is larger than the disc");
+    ParameterTools::require(inner_radius > 0,
+                            section,
+                            "Electrode width",
                             "must be less than the electrode outer radius");
-    ParameterTools::require(
-      active_size > 0, section, "Element size in active region", "must be positive");
-    ParameterTools::require(
-      inner_size > 0, section, "Element size inside", "must be positive");
-    ParameterTools::require(
-      clamp_size > 0, section, "Element size at clamp", "must be positive");
-    ParameterTools::element_count(
-      fringe_elements, section, "Elements across fringe band");
+    ParameterTools::require(active_size > 0,
+                            section,
+                            "Element size in active region",
+                            "must be positive");
+    ParameterTools::require(inner_size > 0, section, "Element size inside", "must be positive");
+    ParameterTools::require(clamp_size > 0, section, "Element size at clamp", "must be positive");
+    ParameterTools::element_count(fringe_elements, section, "Elements across fringe band");
 
     const double s0      = loads.fringe_width;
     const double inward  = loads.band_inward_extent();
     const double outward = s0 - inward;
     // At the inner edge the band's "inward" side points to larger radii.
-    ParameterTools::require(inward + inward < outer_electrode_radius - inner_radius, "Loads",
-                            "Fringe width", "the fringe bands are wider than the electrode");
-    ParameterTools::require(inner_radius - outward > 0.2 * inner_radius, "Loads", "Fringe width",
+    ParameterTools::require(inward + inward < outer_electrode_radius - inner_radius,
+                            "Loads",
+                            "Fringe width",
+                            "the fringe bands are wider than the electrode");
+    ParameterTools::require(inner_radius - outward > 0.2 * inner_radius,
+                            "Loads",
+                            "Fringe width",
                             "the inner fringe band reaches the centre");
-    ParameterTools::require(outer_electrode_radius + outward < outer_radius, "Loads",
-                            "Fringe width", "the outer fringe band reaches the clamp");
+    ParameterTools::require(outer_electrode_radius + outward < outer_radius,
+                            "Loads",
+                            "Fringe width",
+                            "the outer fringe band reaches the clamp");
 
     // Radial plan: core, inside region, inner band, electrode, outer band, clamp.
     const double inner_lo = (s0 > 0) ? inner_radius - outward : inner_radius;
@@ -167,12 +146,11 @@ namespace buckle
     const double outer_hi = outer_electrode_radius + outward;
     // The arc bounds the counts over the electrode (R0 / h_a), inner_lo / h_i
     // those inside it.
-    const unsigned int arc_cells = ParameterTools::element_count(
-      std::ceil(0.5 * M_PI * outer_electrode_radius / active_size),
-      section,
-      "Element size in active region");
-    ParameterTools::element_count(
-      std::ceil(inner_lo / inner_size), section, "Element size inside");
+    const unsigned int arc_cells =
+      ParameterTools::element_count(std::ceil(0.5 * M_PI * outer_electrode_radius / active_size),
+                                    section,
+                                    "Element size in active region");
+    ParameterTools::element_count(std::ceil(inner_lo / inner_size), section, "Element size inside");
     sheet = std::make_unique<PolarSheet>(
       outer_radius, domain, layers, arc_cells, 0.5 * inner_lo, inner_size);
     sheet->rings().add_sized(inner_lo, inner_size);
@@ -188,14 +166,16 @@ namespace buckle
         sheet->rings().add_sized(inner_radius, active_size);
         sheet->rings().add_sized(outer_electrode_radius, active_size);
       }
-    sheet->grow_to_clamp(
-      std::min(active_size, sheet->rings().last_size()), growth_ratio, clamp_size, section);
+    sheet->grow_to_clamp(std::min(active_size, sheet->rings().last_size()),
+                         growth_ratio,
+                         clamp_size,
+                         section);
   }
 
   bool
   AnnulusScene::ripple_path(const unsigned int     samples,
                             std::vector<Point<3>> &points,
-                            double &               length) const
+                            double                &length) const
   {
     const double radius = ripple_radius();
     const double sector = domain == "quarter" ? 0.5 * M_PI : domain == "half" ? M_PI : 2 * M_PI;
@@ -203,7 +183,7 @@ namespace buckle
     for (unsigned int k = 0; k <= samples; ++k)
       {
         const double theta = sector * k / samples;
-        points[k] = Point<3>(radius * std::cos(theta),
+        points[k]          = Point<3>(radius * std::cos(theta),
                              radius * std::sin(theta),
                              0.5 * ElectrodeLoads::thickness);
       }
@@ -216,15 +196,13 @@ namespace buckle
   {
     std::ostringstream s;
     s << "annulus (" << domain << "): diameter " << 2 * outer_radius << ", electrode "
-      << inner_radius << " <= r <= " << outer_electrode_radius << " (l0 = "
-      << outer_electrode_radius - inner_radius << "), thickness 1\n"
+      << inner_radius << " <= r <= " << outer_electrode_radius
+      << " (l0 = " << outer_electrode_radius - inner_radius << "), thickness 1\n"
       << "  coarse mesh: " << sheet->description();
     if (loads.fringe_width > 0)
       s << ", at least " << band_elements << " across each fringe band";
     return s.str();
   }
-
-
 
 
 
@@ -240,8 +218,6 @@ namespace buckle
       }
     return r - outer_electrode_radius;
   }
-
-
 
 
 

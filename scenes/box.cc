@@ -59,12 +59,12 @@ namespace buckle
     exact_solution() const override;
 
   private:
-    dealii::Point<3>                                                 size;
-    std::array<unsigned int, 3>                                      subdivisions;
-    std::array<std::string, 6>                                       condition;
+    dealii::Point<3>                                                     size;
+    std::array<unsigned int, 3>                                          subdivisions;
+    std::array<std::string, 6>                                           condition;
     std::array<std::unique_ptr<dealii::Functions::ParsedFunction<3>>, 6> traction;
-    std::unique_ptr<dealii::Functions::ParsedFunction<3>>            body;
-    std::unique_ptr<dealii::Functions::ParsedFunction<3>>            exact;
+    std::unique_ptr<dealii::Functions::ParsedFunction<3>>                body;
+    std::unique_ptr<dealii::Functions::ParsedFunction<3>>                exact;
   };
 } // namespace buckle
 
@@ -74,7 +74,7 @@ namespace buckle
 
   namespace
   {
-    const std::string                section = "Box";
+    const std::string                section    = "Box";
     const std::array<std::string, 6> face_names = {
       {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}};
   } // namespace
@@ -136,8 +136,7 @@ namespace buckle
     // a bad or non-finite expression is an input error before anything runs.
     std::vector<Point<3>> probes = {size * 0.5};
     for (unsigned int v = 0; v < 8; ++v)
-      probes.emplace_back(
-        (v & 1) * size[0], ((v >> 1) & 1) * size[1], ((v >> 2) & 1) * size[2]);
+      probes.emplace_back((v & 1) * size[0], ((v >> 1) & 1) * size[1], ((v >> 2) & 1) * size[2]);
     auto parse = [&](const std::string &name, const unsigned int n_components) {
       auto f = std::make_unique<Functions::ParsedFunction<3>>(n_components);
       prm.enter_subsection(name);
@@ -154,8 +153,8 @@ namespace buckle
                 if (!std::isfinite(values[c]))
                   {
                     std::ostringstream where;
-                    where << "Function expression: component " << c
-                          << " is not finite at (" << X << ")";
+                    where << "Function expression: component " << c << " is not finite at (" << X
+                          << ")";
                     throw InputError(where.str());
                   }
             }
@@ -209,9 +208,8 @@ namespace buckle
   BoxScene::description() const
   {
     std::ostringstream s;
-    s << "box " << size[0] << " x " << size[1] << " x " << size[2] << ", coarse "
-      << subdivisions[0] << " x " << subdivisions[1] << " x " << subdivisions[2]
-      << " cells; faces:";
+    s << "box " << size[0] << " x " << size[1] << " x " << size[2] << ", coarse " << subdivisions[0]
+      << " x " << subdivisions[1] << " x " << subdivisions[2] << " cells; faces:";
     for (unsigned int f = 0; f < 6; ++f)
       s << ' ' << face_names[f] << '=' << condition[f];
     return s.str();
@@ -232,12 +230,12 @@ namespace buckle
   void
   BoxScene::create_coarse_mesh(Triangulation<3> &tria) const
   {
-    GridGenerator::subdivided_hyper_rectangle(
-      tria,
-      std::vector<unsigned int>(subdivisions.begin(), subdivisions.end()),
-      Point<3>(),
-      size,
-      true);
+    GridGenerator::subdivided_hyper_rectangle(tria,
+                                              std::vector<unsigned int>(subdivisions.begin(),
+                                                                        subdivisions.end()),
+                                              Point<3>(),
+                                              size,
+                                              true);
   }
 
   std::vector<DirichletCondition>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/scenes/circular_scene.h>
 #include <buckle/parameters.h>
+#include <buckle/scenes/circular_scene.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,14 +13,61 @@ namespace buckle
   CircularScene::CircularScene(const ElectrodeLoads &loads, const std::string &section)
     : ElectrodeScene(loads)
     , subsection_name(section)
-    , band_elements(std::numeric_limits<unsigned int>::max())
-  {}
+  {
+    band_elements = std::numeric_limits<unsigned int>::max();
+  }
 
   void
-  CircularScene::add_fringe_band(const double edge, const double band_end, const unsigned int elements)
+  CircularScene::declare_parameters(ParameterHandler &prm)
   {
-    band_elements = std::min(
-      band_elements, sheet->rings().add_band(edge, band_end, loads.fringe_width, elements));
+    prm.declare_entry("Diameter",
+                      "666.6666666666667",
+                      Patterns::Double(0.0),
+                      "Diameter of the clamped disc, in units of the thickness D0.");
+    prm.declare_entry("Domain",
+                      "quarter",
+                      Patterns::Selection("quarter|half|full"),
+                      "Part of the disc simulated: 'quarter' (symmetry planes x = 0 and "
+                      "y = 0), 'half' (y >= 0, symmetry plane y = 0; admits longer ripple "
+                      "wavelengths) or 'full'.");
+    prm.declare_entry("Element size at clamp",
+                      "40",
+                      Patterns::Double(0.0),
+                      "Largest radial size of coarse elements towards the clamp.");
+    prm.declare_entry("Radial growth ratio",
+                      "1.25",
+                      Patterns::Double(1.0),
+                      "Ratio of neighbouring radial element sizes outside the electrode.");
+    prm.declare_entry("Elements across fringe band",
+                      "2",
+                      Patterns::Integer(1),
+                      "Coarse elements across each fringe band (its edges and the "
+                      "electrode edge are element faces); a band must hold at least two at "
+                      "the final resolution.");
+    prm.declare_entry("Layers through thickness",
+                      "1",
+                      Patterns::Integer(1, 16),
+                      "Coarse element layers through the thickness.");
+  }
+
+  void
+  CircularScene::parse_parameters(ParameterHandler &prm)
+  {
+    outer_radius    = 0.5 * prm.get_double("Diameter");
+    domain          = prm.get("Domain");
+    clamp_size      = prm.get_double("Element size at clamp");
+    growth_ratio    = prm.get_double("Radial growth ratio");
+    fringe_elements = prm.get_integer("Elements across fringe band");
+    layers          = prm.get_integer("Layers through thickness");
+  }
+
+  void
+  CircularScene::add_fringe_band(const double       edge,
+                                 const double       band_end,
+                                 const unsigned int elements)
+  {
+    band_elements = std::min(band_elements,
+                             sheet->rings().add_band(edge, band_end, loads.fringe_width, elements));
   }
 
   Tensor<1, 3>
@@ -134,18 +181,4 @@ namespace buckle
     return all_products(generators);
   }
 
-  void
-  CircularScene::check_resolution(const unsigned int global_refinements) const
-  {
-    if (loads.tau_t == 0)
-      return;
-    const unsigned int across = band_elements << global_refinements;
-    ParameterTools::require(across >= 2,
-                            "Loads",
-                            "Fringe width",
-                            "the fringe band holds " + std::to_string(across) +
-                              " element(s) at the final resolution; it needs at least "
-                              "two (raise '" + subsection_name +
-                              "/Elements across fringe band' or the global refinements)");
-  }
 } // namespace buckle

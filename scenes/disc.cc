@@ -36,12 +36,8 @@ namespace buckle
     void
     plan_rings();
 
-    double       electrode_radius;
-    double       active_size;
-    double       clamp_size;
-    double       growth_ratio;
-    unsigned int fringe_elements;
-    unsigned int layers;
+    double electrode_radius;
+    double active_size;
   };
 } // namespace buckle
 
@@ -58,41 +54,16 @@ namespace buckle
   DiscScene::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection(section);
-    prm.declare_entry("Diameter",
-                      "666.6666666666667",
-                      Patterns::Double(0.0),
-                      "Diameter of the clamped disc, in units of the thickness D0.");
+    CircularScene::declare_parameters(prm);
     prm.declare_entry("Electrode diameter",
                       "266.6666666666667",
                       Patterns::Double(0.0),
                       "Diameter l0 of the circular electrode (active region).");
-    prm.declare_entry("Domain",
-                      "quarter",
-                      Patterns::Selection("quarter|half|full"),
-                      "Part of the disc simulated: 'quarter' (symmetry planes x = 0 and "
-                      "y = 0), 'half' (y >= 0, symmetry plane y = 0) or 'full'.");
     prm.declare_entry("Element size in active region",
                       "10",
                       Patterns::Double(0.0),
                       "In-plane size h_a of the coarse (level 0) elements over the "
                       "electrode and the fringe band; each global refinement halves it.");
-    prm.declare_entry("Element size at clamp",
-                      "40",
-                      Patterns::Double(0.0),
-                      "Largest radial size h_c of coarse elements towards the clamp.");
-    prm.declare_entry("Radial growth ratio",
-                      "1.25",
-                      Patterns::Double(1.0),
-                      "Ratio of neighbouring radial element sizes outside the electrode.");
-    prm.declare_entry("Elements across fringe band",
-                      "2",
-                      Patterns::Integer(1),
-                      "Coarse elements across the fringe band (its edges are element "
-                      "faces); the band must hold at least two at the final resolution.");
-    prm.declare_entry("Layers through thickness",
-                      "1",
-                      Patterns::Integer(1, 16),
-                      "Coarse element layers through the thickness.");
     prm.leave_subsection();
   }
 
@@ -100,37 +71,42 @@ namespace buckle
     : CircularScene(loads, section)
   {
     prm.enter_subsection(section);
-    outer_radius     = 0.5 * prm.get_double("Diameter");
+    parse_parameters(prm);
     electrode_radius = 0.5 * prm.get_double("Electrode diameter");
-    domain           = prm.get("Domain");
     active_size      = prm.get_double("Element size in active region");
-    clamp_size       = prm.get_double("Element size at clamp");
-    growth_ratio     = prm.get_double("Radial growth ratio");
-    fringe_elements  = prm.get_integer("Elements across fringe band");
-    layers           = prm.get_integer("Layers through thickness");
     prm.leave_subsection();
 
     ParameterTools::require(outer_radius > 0, section, "Diameter", "must be positive");
-    ParameterTools::require(electrode_radius > 0, section, "Electrode diameter",
+    ParameterTools::require(electrode_radius > 0,
+                            section,
+                            "Electrode diameter",
                             "must be positive");
-    ParameterTools::require(electrode_radius < outer_radius, section,
+    ParameterTools::require(electrode_radius < outer_radius,
+                            section,
                             "Electrode diameter",
                             "the electrode is larger than the disc");
-    ParameterTools::require(active_size > 0, section, "Element size in active region",
+    ParameterTools::require(active_size > 0,
+                            section,
+                            "Element size in active region",
                             "must be positive");
-    ParameterTools::require(clamp_size >= active_size, section, "Element size at clamp",
+    ParameterTools::require(clamp_size >= active_size,
+                            section,
+                            "Element size at clamp",
                             "must be at least the element size in the active region");
-    ParameterTools::element_count(
-      fringe_elements, section, "Elements across fringe band");
+    ParameterTools::element_count(fringe_elements, section, "Elements across fringe band");
 
     const double inward  = loads.band_inward_extent();
     const double outward = loads.fringe_width - inward;
     if (loads.fringe_width > 0)
       {
-        ParameterTools::require(inward < electrode_radius, "Loads", "Fringe width",
+        ParameterTools::require(inward < electrode_radius,
+                                "Loads",
+                                "Fringe width",
                                 "the fringe band is wider than the electrode");
-        ParameterTools::require(electrode_radius + outward < outer_radius, "Loads",
-                                "Fringe width", "the fringe band reaches the clamp");
+        ParameterTools::require(electrode_radius + outward < outer_radius,
+                                "Loads",
+                                "Fringe width",
+                                "the fringe band reaches the clamp");
       }
     plan_rings();
   }
@@ -147,10 +123,10 @@ namespace buckle
     const double first_circle =
       (s0 > 0) ? band_lo : std::max(electrode_radius - active_size, 0.5 * electrode_radius);
     // The arc bounds every other count over the electrode (radius / h_a).
-    const unsigned int arc_cells = ParameterTools::element_count(
-      std::ceil(0.5 * M_PI * electrode_radius / active_size),
-      section,
-      "Element size in active region");
+    const unsigned int arc_cells =
+      ParameterTools::element_count(std::ceil(0.5 * M_PI * electrode_radius / active_size),
+                                    section,
+                                    "Element size in active region");
     sheet = std::make_unique<PolarSheet>(
       outer_radius, domain, layers, arc_cells, first_circle, active_size);
 
@@ -159,8 +135,10 @@ namespace buckle
     else
       sheet->rings().add_sized(electrode_radius, active_size);
 
-    sheet->grow_to_clamp(
-      std::min(active_size, sheet->rings().last_size()), growth_ratio, clamp_size, section);
+    sheet->grow_to_clamp(std::min(active_size, sheet->rings().last_size()),
+                         growth_ratio,
+                         clamp_size,
+                         section);
   }
 
   std::string

@@ -15,4 +15,20 @@ namespace buckle
                             "the mesh was built for");
     loads = new_loads;
   }
+
+  void
+  ElectrodeScene::check_resolution(const unsigned int global_refinements) const
+  {
+    if (loads.tau_t == 0)
+      return;
+    const unsigned int across = band_elements << global_refinements;
+    ParameterTools::require(across >= 2,
+                            "Loads",
+                            "Fringe width",
+                            "the fringe band holds " + std::to_string(across) +
+                              " element(s) at the final resolution; it needs at least "
+                              "two (raise '" +
+                              subsection() +
+                              "/Elements across fringe band' or the global refinements)");
+  }
 } // namespace buckle

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/electrode_loads.h>
 #include <buckle/mesh_generators/grading.h>
-#include <buckle/scenes/electrode_scene.h>
 #include <buckle/parameters.h>
+#include <buckle/scenes/electrode_scene.h>
 
 #include <deal.II/grid/grid_generator.h>
 
@@ -72,8 +72,6 @@ namespace buckle
     /** The line y = H0/2 of the mid-surface, across the strip's width (x). */
     bool
     on_midline(const dealii::Point<3> &X, double &coordinate) const override;
-    void
-    check_resolution(unsigned int global_refinements) const override;
     /** y -> H0 - y and, without gravity, the mid-plane, with their product. */
     std::vector<Symmetry>
     symmetries() const override;
@@ -82,25 +80,24 @@ namespace buckle
     bool
     ripple_path(unsigned int                   samples,
                 std::vector<dealii::Point<3>> &points,
-                double &                       length) const override;
+                double                        &length) const override;
 
   private:
     /** Signed distance of @p X to the electrode edge x = l0/2 (negative on it). */
     double
     edge_distance(const dealii::Point<3> &X) const;
 
-    double                half_width;           // L0/2
-    double                height;               // H0
-    double                electrode_half_width; // l0/2
-    double                size_along;           // h_y, along the electrode
-    double                size_across;          // h_x, across the active region
-    double                clamp_size;
-    double                growth_ratio;
-    unsigned int          fringe_elements;
-    unsigned int          layers;
-    unsigned int          y_cells       = 0;
-    unsigned int          band_elements = 0; // coarse elements across the fringe band
-    std::vector<double>   x_coordinates;     // element faces in x, 0 ... L0/2
+    double              half_width;           // L0/2
+    double              height;               // H0
+    double              electrode_half_width; // l0/2
+    double              size_along;           // h_y, along the electrode
+    double              size_across;          // h_x, across the active region
+    double              clamp_size;
+    double              growth_ratio;
+    unsigned int        fringe_elements;
+    unsigned int        layers;
+    unsigned int        y_cells = 0;
+    std::vector<double> x_coordinates; // element faces in x, 0 ... L0/2
   };
 } // namespace buckle
 
@@ -203,8 +200,7 @@ namespace buckle
                             "Element size at clamp",
                             "must be at least the element size across the active region");
 
-    ParameterTools::element_count(
-      fringe_elements, section, "Elements across fringe band");
+    ParameterTools::element_count(fringe_elements, section, "Elements across fringe band");
 
     const double s0      = loads.fringe_width;
     const double band_lo = electrode_half_width - loads.band_inward_extent();
@@ -222,10 +218,9 @@ namespace buckle
       }
 
     // y: uniform, an even number of cells so that y = H0/2 is a face.
-    y_cells =
-      2 * ParameterTools::element_count(std::ceil(0.5 * height / size_along - 1e-9),
-                                        section,
-                                        "Element size along electrode");
+    y_cells = 2 * ParameterTools::element_count(std::ceil(0.5 * height / size_along - 1e-9),
+                                                section,
+                                                "Element size along electrode");
 
     // x: the electrode up to the band, the band split at the edge, then
     // geometric growth to the clamp.
@@ -240,10 +235,10 @@ namespace buckle
       }
     else
       x.add_uniform(electrode_half_width,
-                    ParameterTools::element_count(
-                      std::ceil(electrode_half_width / size_across - 1e-9),
-                      section,
-                      "Element size across active region"));
+                    ParameterTools::element_count(std::ceil(electrode_half_width / size_across -
+                                                            1e-9),
+                                                  section,
+                                                  "Element size across active region"));
     x.grow_to(half_width,
               std::min(size_across, x.last_size()),
               growth_ratio,
@@ -293,13 +288,8 @@ namespace buckle
       steps[0].push_back(x_coordinates[i] - x_coordinates[i - 1]);
     steps[1].assign(y_cells, height / y_cells);
     steps[2].assign(layers, ElectrodeLoads::thickness / layers);
-    GridGenerator::subdivided_hyper_rectangle(tria,
-                                              steps,
-                                              Point<3>(),
-                                              Point<3>(half_width,
-                                                       height,
-                                                       ElectrodeLoads::thickness),
-                                              false);
+    GridGenerator::subdivided_hyper_rectangle(
+      tria, steps, Point<3>(), Point<3>(half_width, height, ElectrodeLoads::thickness), false);
 
     // Each boundary face lies in one of the six planes; its centre says which.
     const double tol = 1e-8 * std::max(half_width, height);
@@ -382,25 +372,10 @@ namespace buckle
     return true;
   }
 
-  void
-  StripScene::check_resolution(const unsigned int global_refinements) const
-  {
-    if (loads.tau_t == 0)
-      return;
-    const unsigned int across = band_elements << global_refinements;
-    ParameterTools::require(across >= 2,
-                            "Loads",
-                            "Fringe width",
-                            "the fringe band holds " + std::to_string(across) +
-                              " element(s) at the final resolution; it needs at least "
-                              "two (raise '" +
-                              section + "/Elements across fringe band' or the global refinements)");
-  }
-
   bool
   StripScene::ripple_path(const unsigned int     samples,
                           std::vector<Point<3>> &points,
-                          double &               length) const
+                          double                &length) const
   {
     points.resize(samples + 1);
     for (unsigned int k = 0; k <= samples; ++k)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-2.1-or-later
 # Configure and build buckle in Release mode:
 #   scripts/build.sh            Trilinos back end, in ./build
 #   scripts/build.sh PETSc      PETSc back end, in ./build-petsc

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-2.1-or-later
 # Install what buckle needs from Debian 12's own packages, if missing.
 set -euo pipefail
 # libopenblas0-serial: an optimised BLAS (Debian's own) for the direct solver, ~3x faster

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-2.1-or-later
 # Install dependencies, build in Release, and run the main job:
 #   scripts/setup-and-run.sh [FILE.prm] [number of MPI ranks]
 # With no argument: prm/disc.prm (the paper's 3 kV circular-electrode case) on one rank.

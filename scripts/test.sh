@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-2.1-or-later
 # Install dependencies, build in Release, and run the test suite (deal.II
 # harness through CTest; tests with .mpirun=2 in their name use two ranks):
 # all tests with the Trilinos back end (./build), then the linear-algebra

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/assembler.h>
 #include <buckle/scene.h>
 
@@ -21,8 +22,8 @@ namespace buckle
   template <typename MatrixType>
   AssemblyReport
   Assembler::assemble_internal(const BlockVector &x,
-                               MatrixType *       jacobian,
-                               BlockVector &      residual) const
+                               MatrixType        *jacobian,
+                               BlockVector       &residual) const
   {
     const FESystem<3> &fe     = problem.fe;
     const unsigned int degree = fe.degree;
@@ -32,8 +33,8 @@ namespace buckle
                           quadrature,
                           update_values | update_gradients | update_JxW_values);
 
-    const unsigned int n_dofs = fe.n_dofs_per_cell();
-    const unsigned int n_q    = quadrature.size();
+    const unsigned int               n_dofs = fe.n_dofs_per_cell();
+    const unsigned int               n_q    = quadrature.size();
     const FEValuesExtractors::Vector displacement(0);
     const FEValuesExtractors::Scalar pressure(3);
 
@@ -50,7 +51,7 @@ namespace buckle
 
     std::vector<Tensor<1, 3>> grad_phi(n_dofs);
     std::vector<double>       phi(n_dofs);
-    std::vector<Tensor<2, 3>> A_grad(n_dofs); // A : (e_c (x) grad phi_j), row by row
+    std::vector<Tensor<2, 3>> A_grad(n_dofs);            // A : (e_c (x) grad phi_j), row by row
     std::vector<double>       pressure_coupling(n_dofs); // J F^{-T} : Grad v_i
 
     AssemblyReport report;
@@ -71,11 +72,11 @@ namespace buckle
 
           for (unsigned int q = 0; q < n_q; ++q)
             {
-              const Tensor<2, 3> F  = unit_symmetric_tensor<3>() + grad_u[q];
-              const double       J  = determinant(F);
-              report.min_J          = std::min(report.min_J, J);
-              const double       p  = p_values[q];
-              const Tensor<2, 3> P  = material.first_piola_kirchhoff(F, p);
+              const Tensor<2, 3> F   = unit_symmetric_tensor<3>() + grad_u[q];
+              const double       J   = determinant(F);
+              report.min_J           = std::min(report.min_J, J);
+              const double       p   = p_values[q];
+              const Tensor<2, 3> P   = material.first_piola_kirchhoff(F, p);
               const Tensor<2, 3> JH  = J * transpose(invert(F));
               const double       JxW = fe_values.JxW(q);
 
@@ -84,7 +85,7 @@ namespace buckle
                   phi[i] = fe_values.shape_value(i, q);
                   if (component[i] < 3)
                     {
-                      grad_phi[i] = fe_values.shape_grad(i, q);
+                      grad_phi[i]          = fe_values.shape_grad(i, q);
                       const unsigned int c = component[i];
                       pressure_coupling[i] = JH[c] * grad_phi[i];
                       cell_residual(i) += (P[c] * grad_phi[i]) * JxW;
@@ -147,18 +148,17 @@ namespace buckle
   void
   Assembler::assemble_external_force(BlockVector &force) const
   {
-    const FESystem<3> &fe = problem.fe;
-    const QGauss<3>    quadrature(fe.degree + 1);
-    const QGauss<2>    face_quadrature(fe.degree + 1);
-    FEValues<3>        fe_values(problem.mapping,
+    const FESystem<3>                   &fe = problem.fe;
+    const QGauss<3>                      quadrature(fe.degree + 1);
+    const QGauss<2>                      face_quadrature(fe.degree + 1);
+    FEValues<3>                          fe_values(problem.mapping,
                           fe,
                           quadrature,
                           update_values | update_quadrature_points | update_JxW_values);
-    FEFaceValues<3>    fe_face_values(problem.mapping,
+    FEFaceValues<3>                      fe_face_values(problem.mapping,
                                    fe,
                                    face_quadrature,
-                                   update_values | update_quadrature_points |
-                                     update_JxW_values);
+                                   update_values | update_quadrature_points | update_JxW_values);
     const unsigned int                   n_dofs = fe.n_dofs_per_cell();
     Vector<double>                       cell_force(n_dofs);
     std::vector<types::global_dof_index> dof_indices(n_dofs);
@@ -186,8 +186,9 @@ namespace buckle
                 fe_face_values.reinit(cell, f);
                 for (unsigned int q = 0; q < face_quadrature.size(); ++q)
                   {
-                    const Tensor<1, 3> t = problem.scene.surface_traction(
-                      fe_face_values.quadrature_point(q), cell->face(f)->boundary_id());
+                    const Tensor<1, 3> t =
+                      problem.scene.surface_traction(fe_face_values.quadrature_point(q),
+                                                     cell->face(f)->boundary_id());
                     for (unsigned int i = 0; i < n_dofs; ++i)
                       {
                         const unsigned int c = fe.system_to_component_index(i).first;
@@ -208,9 +209,9 @@ namespace buckle
   {
     const FESystem<3> &fe = problem.fe;
     const QGauss<3>    quadrature(fe.degree + 1);
-    FEValues<3>        fe_values(problem.mapping, fe, quadrature, update_values | update_JxW_values);
-    const unsigned int n_dofs = fe.n_dofs_per_cell();
-    FullMatrix<double> cell_matrix(n_dofs, n_dofs);
+    FEValues<3> fe_values(problem.mapping, fe, quadrature, update_values | update_JxW_values);
+    const unsigned int                   n_dofs = fe.n_dofs_per_cell();
+    FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
     std::vector<types::global_dof_index> dof_indices(n_dofs);
     const FEValuesExtractors::Scalar     pressure(3);
 
@@ -236,19 +237,18 @@ namespace buckle
   EnergyParts
   Assembler::energy(const BlockVector &x, const double load) const
   {
-    const FESystem<3> &fe = problem.fe;
-    const QGauss<3>    quadrature(fe.degree + 1);
-    const QGauss<2>    face_quadrature(fe.degree + 1);
-    FEValues<3>        fe_values(problem.mapping,
+    const FESystem<3>               &fe = problem.fe;
+    const QGauss<3>                  quadrature(fe.degree + 1);
+    const QGauss<2>                  face_quadrature(fe.degree + 1);
+    FEValues<3>                      fe_values(problem.mapping,
                           fe,
                           quadrature,
                           update_values | update_gradients | update_quadrature_points |
                             update_JxW_values);
-    FEFaceValues<3>    fe_face_values(problem.mapping,
+    FEFaceValues<3>                  fe_face_values(problem.mapping,
                                    fe,
                                    face_quadrature,
-                                   update_values | update_quadrature_points |
-                                     update_JxW_values);
+                                   update_values | update_quadrature_points | update_JxW_values);
     const FEValuesExtractors::Vector displacement(0);
     std::vector<Tensor<2, 3>>        grad_u(quadrature.size());
     std::vector<Tensor<1, 3>>        u(quadrature.size());
@@ -264,8 +264,7 @@ namespace buckle
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
               const Tensor<2, 3> F = unit_symmetric_tensor<3>() + grad_u[q];
-              const Tensor<1, 3> b =
-                load * problem.scene.body_force(fe_values.quadrature_point(q));
+              const Tensor<1, 3> b = load * problem.scene.body_force(fe_values.quadrature_point(q));
               e.strain += material.strain_energy(F) * fe_values.JxW(q);
               e.gravity -= b * u[q] * fe_values.JxW(q);
             }
@@ -277,9 +276,8 @@ namespace buckle
                 fe_face_values[displacement].get_function_values(x, u_face);
                 for (unsigned int q = 0; q < face_quadrature.size(); ++q)
                   e.traction -= load *
-                                problem.scene.surface_traction(
-                                  fe_face_values.quadrature_point(q),
-                                  cell->face(f)->boundary_id()) *
+                                problem.scene.surface_traction(fe_face_values.quadrature_point(q),
+                                                               cell->face(f)->boundary_id()) *
                                 u_face[q] * fe_face_values.JxW(q);
               }
         }

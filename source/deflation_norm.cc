@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/deflation_norm.h>
 #include <buckle/parameters.h>
 
@@ -54,15 +55,15 @@ namespace buckle
         coupling[c][d] = (c < 3 && c == d) ? DoFTools::always : DoFTools::none;
     problem.reinit_block_matrix(matrix, coupling);
 
-    const bool         with_gradient = parameters.type == "H1";
-    const FESystem<3> &fe            = problem.fe;
-    const QGauss<3>    quadrature(fe.degree + 1);
-    FEValues<3>        fe_values(problem.mapping,
+    const bool                           with_gradient = parameters.type == "H1";
+    const FESystem<3>                   &fe            = problem.fe;
+    const QGauss<3>                      quadrature(fe.degree + 1);
+    FEValues<3>                          fe_values(problem.mapping,
                           fe,
                           quadrature,
                           update_values | update_gradients | update_JxW_values);
-    const unsigned int n_dofs = fe.n_dofs_per_cell();
-    FullMatrix<double> cell_matrix(n_dofs, n_dofs);
+    const unsigned int                   n_dofs = fe.n_dofs_per_cell();
+    FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
     std::vector<types::global_dof_index> dof_indices(n_dofs);
     double                               volume = 0;
     for (const auto &cell : problem.dof_handler.active_cell_iterators())

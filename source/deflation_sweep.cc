@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/deflation_sweep.h>
 #include <buckle/gram_schmidt.h>
+#include <buckle/newton_solver.h>
 #include <buckle/parameters.h>
 
 #include <deal.II/base/bounding_box.h>
@@ -103,25 +105,27 @@ namespace buckle
   void
   DeflationSweep::Parameters::parse_parameters(ParameterHandler &prm)
   {
-    enabled        = prm.get_bool("Enabled");
-    power          = prm.get_double("Power");
-    initial_shift  = prm.get_double("Initial shift");
-    shift_ratio    = prm.get_double("Shift ratio");
-    minimum_shift  = prm.get_double("Minimum shift");
-    max_iterations = prm.get_integer("Maximum iterations");
-    residual_cap   = prm.get_double("Residual cap");
-    perturbation   = prm.get_double("Perturbation");
-    minimum_step   = prm.get_double("Minimum step length");
+    enabled            = prm.get_bool("Enabled");
+    power              = prm.get_double("Power");
+    initial_shift      = prm.get_double("Initial shift");
+    shift_ratio        = prm.get_double("Shift ratio");
+    minimum_shift      = prm.get_double("Minimum shift");
+    max_iterations     = prm.get_integer("Maximum iterations");
+    residual_cap       = prm.get_double("Residual cap");
+    perturbation       = prm.get_double("Perturbation");
+    minimum_step       = prm.get_double("Minimum step length");
     inverse_iterations = prm.get_integer("Inverse iterations");
     restart_modes      = prm.get_integer("Restart modes");
-    max_solutions  = prm.get_integer("Maximum solutions");
-    time_limit     = prm.get_double("Time limit");
-    maximum_step   = prm.get_double("Maximum step");
-    log_iterations = prm.get_bool("Log iterations");
+    max_solutions      = prm.get_integer("Maximum solutions");
+    time_limit         = prm.get_double("Time limit");
+    maximum_step       = prm.get_double("Maximum step");
+    log_iterations     = prm.get_bool("Log iterations");
     norm.parse_parameters(prm);
     ParameterTools::require(power > 0, "Deflation", "Power", "must be positive");
     ParameterTools::require(initial_shift > 0, "Deflation", "Initial shift", "must be positive");
-    ParameterTools::require(shift_ratio > 0 && shift_ratio < 1, "Deflation", "Shift ratio",
+    ParameterTools::require(shift_ratio > 0 && shift_ratio < 1,
+                            "Deflation",
+                            "Shift ratio",
                             "must lie strictly between 0 and 1");
     // alpha falls from 'Initial shift' by 'Shift ratio' and stops below
     // 'Minimum shift': a minimum of 0 never stops it, one above the initial
@@ -130,18 +134,17 @@ namespace buckle
                             "Deflation",
                             "Minimum shift",
                             "must be positive (the sweep would never end)");
-    ParameterTools::require(
-      minimum_shift <= initial_shift,
-      "Deflation",
-      "Minimum shift",
-      "must not exceed 'Initial shift' (the sweep would not start)");
+    ParameterTools::require(minimum_shift <= initial_shift,
+                            "Deflation",
+                            "Minimum shift",
+                            "must not exceed 'Initial shift' (the sweep would not start)");
     ParameterTools::require(minimum_step > 0,
                             "Deflation",
                             "Minimum step length",
                             "must be positive (the step halving would never end)");
   }
 
-  DeflationSweep::DeflationSweep(const Parameters &        parameters,
+  DeflationSweep::DeflationSweep(const Parameters         &parameters,
                                  const double              absolute_tolerance,
                                  const double              relative_tolerance,
                                  const ConditionalOStream &log)
@@ -224,12 +227,12 @@ namespace buckle
   }
 
   void
-  DeflationSweep::compute_soft_modes(NonlinearSystem &              system,
-                                     const Problem &                problem,
+  DeflationSweep::compute_soft_modes(NonlinearSystem              &system,
+                                     const Problem                &problem,
                                      const Deflation<BlockVector> &deflation,
-                                     const BlockVector &            x,
-                                     const unsigned int             seed,
-                                     SoftModes &                    soft) const
+                                     const BlockVector            &x,
+                                     const unsigned int            seed,
+                                     SoftModes                    &soft) const
   {
     // Block inverse iteration with the Jacobian at x: V <- J^-1 M V, then
     // M-orthonormalised, damps the stiff components of random fields and
@@ -244,7 +247,7 @@ namespace buckle
     if (!e.admissible)
       return;
     BlockVector rhs(x), y(x);
-    auto orthonormalise = [&]() {
+    auto        orthonormalise = [&]() {
       GramSchmidt::orthonormalise(
         soft.modes,
         [&](const BlockVector &v, const BlockVector &b) {
@@ -273,22 +276,21 @@ namespace buckle
         orthonormalise();
       }
     log << "  restart directions at this solution: " << parameters.restart_modes
-        << " softest modes by " << parameters.inverse_iterations
-        << " inverse iterations (" << std::setprecision(3) << timer.wall_time()
-        << " s), Rayleigh quotients";
+        << " softest modes by " << parameters.inverse_iterations << " inverse iterations ("
+        << std::setprecision(3) << timer.wall_time() << " s), Rayleigh quotients";
     for (const double lambda : soft.eigenvalues)
       log << ' ' << std::setprecision(3) << lambda;
     log << std::endl;
   }
 
   BlockVector
-  DeflationSweep::perturbed(NonlinearSystem &              system,
-                            const Problem &                problem,
+  DeflationSweep::perturbed(NonlinearSystem              &system,
+                            const Problem                &problem,
                             const Deflation<BlockVector> &deflation,
-                            const BlockVector &            x,
-                            const unsigned int             base_id,
-                            const unsigned int             seed,
-                            SoftModes &                    soft) const
+                            const BlockVector            &x,
+                            const unsigned int            base_id,
+                            const unsigned int            seed,
+                            SoftModes                    &soft) const
   {
     BlockVector field = random_field(problem, seed);
     if (parameters.inverse_iterations > 0)
@@ -319,86 +321,71 @@ namespace buckle
   }
 
   bool
-  DeflationSweep::solve(NonlinearSystem &              system,
+  DeflationSweep::solve(NonlinearSystem              &system,
                         const Deflation<BlockVector> &deflation,
-                        BlockVector &                  x,
-                        Found &                        found,
-                        bool &                         capped) const
+                        BlockVector                  &x,
+                        Found                        &found,
+                        bool                         &capped) const
   {
-    const double scale     = system.load_scale(1.0);
-    const double tolerance = std::max(absolute_tolerance, relative_tolerance * scale);
-    const double cap       = parameters.residual_cap * scale;
-    capped                 = false;
+    // Newton's method on G = m F: the deflated step is the undeflated one
+    // scaled; the line search decreases |G| and, failing that, takes the
+    // shortest admissible step. Stopped at the residual cap or the time limit.
+    NewtonSolver::Parameters newton_parameters;
+    newton_parameters.absolute_tolerance  = absolute_tolerance;
+    newton_parameters.relative_tolerance  = relative_tolerance;
+    newton_parameters.max_iterations      = parameters.max_iterations;
+    newton_parameters.min_step_length     = parameters.minimum_step;
+    newton_parameters.sufficient_decrease = 0;
+    newton_parameters.step_tolerance      = 0;
+    const ConditionalOStream silent(log.get_stream(), false);
+    const NewtonSolver       newton(newton_parameters, silent);
 
-    BlockVector dx(x), trial(x);
-    NonlinearSystem::Evaluation current = system.evaluate(x, 1.0, true);
-    for (found.iterations = 0; found.iterations < parameters.max_iterations; ++found.iterations)
-      {
-        found.residual = current.residual_norm;
-        if (!current.admissible)
-          return false;
-        if (current.residual_norm <= tolerance)
-          return true;
-        if (current.residual_norm > cap)
-          {
-            capped = true;
-            return false;
-          }
-        if (out_of_time())
-          return false;
-        system.solve_for_update(dx);
-        const double tau = deflation.step_scaling(x, dx);
-        dx *= tau;
-        // A trust region: near a known solution the scaling can make the
-        // step enormous and the next state wildly strained.
-        const double length = deflation.norm(dx);
-        if (parameters.maximum_step > 0 && length > parameters.maximum_step)
-          dx *= parameters.maximum_step / length;
-        if (parameters.log_iterations)
-          {
-            const auto d = deflation.distances(x);
-            log << "      deflated Newton " << std::setw(3) << found.iterations + 1 << "  |F| "
-                << std::scientific << std::setprecision(3) << current.residual_norm << "  m "
-                << deflation.factor(x) << "  step scaling " << tau << "  |du| "
-                << deflation.norm(dx) << "  nearest known "
-                << *std::min_element(d.begin(), d.end()) << std::defaultfloat << std::endl;
-          }
-
-        // Halve while |G| grows or det F <= 0; take the shortest admissible
-        // step if none decreases |G|. The system keeps the Jacobian of the
-        // last evaluation, so the accepted state is evaluated last.
-        const double                G        = deflation.factor(x) * current.residual_norm;
-        double                      accepted = 0, last = 0;
-        NonlinearSystem::Evaluation accepted_evaluation;
-        for (double step = 1.0; step >= parameters.minimum_step; step *= 0.5)
-          {
-            trial = x;
-            trial.add(step, dx);
-            const NonlinearSystem::Evaluation next = system.evaluate(trial, 1.0, true);
-            last                                   = step;
-            if (!next.admissible)
-              continue;
-            accepted            = step;
-            accepted_evaluation = next;
-            if (deflation.factor(trial) * next.residual_norm < G)
-              break;
-          }
-        if (accepted == 0)
-          return false;
-        x.add(accepted, dx);
-        current = (last == accepted) ? accepted_evaluation : system.evaluate(x, 1.0, true);
-      }
-    found.residual = current.residual_norm;
-    return current.residual_norm <= tolerance;
+    const double cap = parameters.residual_cap * system.load_scale(1.0);
+    capped           = false;
+    NewtonSolver::Hooks hooks;
+    hooks.take_shortest_admissible = true;
+    hooks.merit = [&deflation](const BlockVector &y, const double residual_norm) {
+      return deflation.factor(y) * residual_norm;
+    };
+    hooks.stop = [&](const NonlinearSystem::Evaluation &current, std::string &why) {
+      capped = current.residual_norm > cap;
+      why    = capped ? "residual cap" : "time limit";
+      return capped || out_of_time();
+    };
+    hooks.transform_update = [&](const BlockVector                 &y,
+                                 BlockVector                       &dx,
+                                 const NonlinearSystem::Evaluation &current,
+                                 const unsigned int                 iteration) {
+      const double tau = deflation.step_scaling(y, dx);
+      dx *= tau;
+      // A trust region: near a known solution the scaling can make the step
+      // enormous and the next state wildly strained.
+      const double length = deflation.norm(dx);
+      if (parameters.maximum_step > 0 && length > parameters.maximum_step)
+        dx *= parameters.maximum_step / length;
+      if (parameters.log_iterations)
+        {
+          const auto d = deflation.distances(y);
+          log << "      deflated Newton " << std::setw(3) << iteration + 1 << "  |F| "
+              << std::scientific << std::setprecision(3) << current.residual_norm << "  m "
+              << deflation.factor(y) << "  step scaling " << tau << "  |du| " << deflation.norm(dx)
+              << "  nearest known " << *std::min_element(d.begin(), d.end()) << std::defaultfloat
+              << std::endl;
+        }
+    };
+    const NewtonResult result = newton.solve(system, x, 1.0, hooks);
+    found.iterations          = result.iterations;
+    found.residual            = result.residual;
+    return result.converged;
   }
 
   DeflationSweep::Statistics
-  DeflationSweep::run(NonlinearSystem &               system,
-                      const Problem &                 problem,
-                      const BlockVector &             first,
+  DeflationSweep::run(NonlinearSystem                &system,
+                      const Problem                  &problem,
+                      const BlockVector              &first,
                       const std::vector<BlockVector> &also_deflate,
-                      const Classifier &              classify,
-                      SweepCheckpoint *               checkpoint) const
+                      const Classifier               &classify,
+                      SweepCheckpoint                *checkpoint) const
   {
     const DeflationNorm    norm(parameters.norm, problem);
     Deflation<BlockVector> deflation(
@@ -446,7 +433,8 @@ namespace buckle
                 const SweepCheckpoint::Entry &e = journal[replayed];
                 AssertThrow(e.shift_index == shift_index && e.seed == seed,
                             ExcMessage("the checkpoint journal does not follow this sweep "
-                                       "(solve " + std::to_string(replayed) + ")"));
+                                       "(solve " +
+                                       std::to_string(replayed) + ")"));
                 ++seed;
                 found.iterations = e.iterations;
                 found.residual   = e.residual;
@@ -458,7 +446,7 @@ namespace buckle
               }
             else
               {
-                x = perturbed(system, problem, deflation, base, base_id, seed++, soft);
+                x         = perturbed(system, problem, deflation, base, base_id, seed++, soft);
                 converged = solve(system, deflation, x, found, capped);
                 if (!converged && out_of_time())
                   continue; // cut short: not journaled, a resumed run solves it again
@@ -477,16 +465,19 @@ namespace buckle
                 << found.iterations << " iterations, |F| " << std::scientific
                 << std::setprecision(3) << found.residual << std::defaultfloat << ", "
                 << std::setprecision(3) << timer.wall_time() << " s: "
-                << (converged ? "converged" : capped ? "residual cap, reset" : "failed")
-                << (from_journal ? " [replayed from the checkpoint]" : "")
-                << " (" << n_new + 1 << " solution(s) kept before this solve)" << std::endl;
-            statistics.solves.push_back(
-              {alpha,
-               found.iterations,
-               found.residual,
-               converged ? "converged" : capped ? "residual cap" : "failed",
-               timer.wall_time(),
-               from_journal});
+                << (converged ? "converged" :
+                    capped    ? "residual cap, reset" :
+                                "failed")
+                << (from_journal ? " [replayed from the checkpoint]" : "") << " (" << n_new + 1
+                << " solution(s) kept before this solve)" << std::endl;
+            statistics.solves.push_back({alpha,
+                                         found.iterations,
+                                         found.residual,
+                                         converged ? "converged" :
+                                         capped    ? "residual cap" :
+                                                     "failed",
+                                         timer.wall_time(),
+                                         from_journal});
             if (!converged)
               {
                 if (capped && base_id != 0)

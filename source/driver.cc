@@ -74,9 +74,9 @@ namespace buckle
     writer.start(prm);
     try
       {
-        Level       level(comm, *scene, material, discretisation.degree, timer);
-        double      residual = 0;
-        BlockVector state = follow_load_path(level, material, writer, summary, residual);
+        Level             level(comm, *scene, material, discretisation.degree, timer);
+        double            residual = 0;
+        BlockVector       state    = follow_load_path(level, material, writer, summary, residual);
         const BlockVector first_on_path_mesh = state;
         finish_on_final_mesh(level, state, writer, summary, residual);
         SolutionRecorder recorder(*scene, writer, timer, pcout);
@@ -128,11 +128,11 @@ namespace buckle
   }
 
   BlockVector
-  Driver::follow_load_path(Level &             level,
+  Driver::follow_load_path(Level              &level,
                            const MooneyRivlin &material,
-                           OutputWriter &writer,
-                           RunSummary &        summary,
-                           double &            residual) const
+                           OutputWriter       &writer,
+                           RunSummary         &summary,
+                           double             &residual) const
   {
     const LinearSolver::Parameters solver = path_solver();
     level.build(path_level(), solver);
@@ -162,8 +162,10 @@ namespace buckle
           {
             pcout << "Writing the last converged state (load factor " << last_load
                   << ") as 'last-converged'." << std::endl;
-            writer.write_solution(
-              level.problem, level.problem.make_ghosted(state), "last-converged", 0);
+            writer.write_solution(level.problem,
+                                  level.problem.make_ghosted(state),
+                                  "last-converged",
+                                  0);
           }
         throw;
       }
@@ -171,17 +173,17 @@ namespace buckle
     summary.newton_iterations      = result.iterations;
     summary.fine_newton_iterations = result.iterations;
     residual                       = result.residual;
-    pcout << "  reached full load in " << summary.load_steps << " load steps, "
-          << result.iterations << " Newton iterations" << std::endl;
+    pcout << "  reached full load in " << summary.load_steps << " load steps, " << result.iterations
+          << " Newton iterations" << std::endl;
     return state;
   }
 
   void
-  Driver::finish_on_final_mesh(Level &             level,
-                               BlockVector &       state,
+  Driver::finish_on_final_mesh(Level        &level,
+                               BlockVector  &state,
                                OutputWriter &writer,
-                               RunSummary &        summary,
-                               double &            residual) const
+                               RunSummary   &summary,
+                               double       &residual) const
   {
     const Level::Finish fine = level.refine_and_solve(
       state, discretisation.global_refinements, solver_parameters, newton, pcout);
@@ -189,8 +191,7 @@ namespace buckle
       summary.meshes.push_back({m.level, m.n_dofs, m.n_cells, m.newton.steps});
     if (!fine.converged)
       {
-        writer.write_solution(
-          level.problem, level.problem.make_ghosted(state), "last-iterate", 0);
+        writer.write_solution(level.problem, level.problem.make_ghosted(state), "last-iterate", 0);
         throw ConvergenceFailure("Newton failed on mesh level " +
                                  std::to_string(fine.failed_level) +
                                  " at full load: " + fine.reason);
@@ -206,19 +207,18 @@ namespace buckle
   }
 
   void
-  Driver::record_first_solution(const Level &      level,
+  Driver::record_first_solution(const Level       &level,
                                 const BlockVector &state,
                                 const double       residual,
-                                SolutionRecorder & recorder,
-                                RunSummary &       summary) const
+                                SolutionRecorder  &recorder,
+                                RunSummary        &summary) const
   {
     SolutionRecord first;
     first.newton_iterations = summary.newton_iterations;
     first.residual          = residual;
-    first.found_by =
-      discretisation.nested_iteration && discretisation.global_refinements > 0 ?
-        "load path + nested iteration" :
-        "load path";
+    first.found_by = discretisation.nested_iteration && discretisation.global_refinements > 0 ?
+                       "load path + nested iteration" :
+                       "load path";
     recorder.record(level, state, first);
     if (const Function<3> *exact = scene->exact_solution())
       summary.errors =
@@ -226,16 +226,16 @@ namespace buckle
   }
 
   void
-  Driver::search(Level &             level,
+  Driver::search(Level              &level,
                  const MooneyRivlin &material,
-                 const BlockVector & first,
-                 const BlockVector & first_on_path_mesh,
-                 SolutionRecorder &  recorder,
-                 TimerOutput &       timer,
-                 RunSummary &        summary)
+                 const BlockVector  &first,
+                 const BlockVector  &first_on_path_mesh,
+                 SolutionRecorder   &recorder,
+                 TimerOutput        &timer,
+                 RunSummary         &summary)
   {
-    const LinearSolver::Parameters  solver = path_solver();
-    const SolutionSearch::Context   context{comm,
+    const LinearSolver::Parameters solver = path_solver();
+    const SolutionSearch::Context  context{comm,
                                           prm,
                                           *scene,
                                           loads,
@@ -250,12 +250,12 @@ namespace buckle
                                           run_parameters.output_directory + "/checkpoint",
                                           timer,
                                           pcout};
-    SolutionSearch search(search_parameters, context, level, recorder);
+    SolutionSearch                 search(search_parameters, context, level, recorder);
     summary.search = search.run(first, first_on_path_mesh);
   }
 
   void
-  Driver::complete_summary(RunSummary &       summary,
+  Driver::complete_summary(RunSummary        &summary,
                            const TimerOutput &timer,
                            const double       wall_time) const
   {

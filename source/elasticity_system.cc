@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/elasticity_system.h>
 
 #include <cmath>
@@ -6,9 +7,9 @@ namespace buckle
 {
   using namespace dealii;
 
-  ElasticitySystem::ElasticitySystem(Problem &           problem,
+  ElasticitySystem::ElasticitySystem(Problem            &problem,
                                      const MooneyRivlin &material,
-                                     TimerOutput &       timer)
+                                     TimerOutput        &timer)
     : problem(problem)
     , material(material)
     , assembly(problem, material)
@@ -18,10 +19,9 @@ namespace buckle
   void
   ElasticitySystem::use_linear_solver(const LinearSolver::Parameters &parameters)
   {
-    linear_solver =
-      std::make_unique<LinearSolver>(parameters, problem, material.shear_modulus());
-    direct                        = parameters.is_direct();
-    monolithic                    = LinearSolver::uses_monolithic_jacobian(parameters);
+    linear_solver = std::make_unique<LinearSolver>(parameters, problem, material.shear_modulus());
+    direct        = parameters.is_direct();
+    monolithic    = LinearSolver::uses_monolithic_jacobian(parameters);
     problem.use_monolithic_matrix = monolithic;
     problem.use_block_matrix      = !monolithic;
     solver_prepared               = false;
@@ -71,7 +71,7 @@ namespace buckle
     else
       report = assembly.assemble_internal(ghosted, &problem.block_jacobian, residual);
     residual.add(-load, external_force);
-    jacobian_ready = with_jacobian;
+    jacobian_ready  = with_jacobian;
     solver_prepared = false;
 
     Evaluation e;

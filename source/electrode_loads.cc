@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/electrode_loads.h>
 #include <buckle/parameters.h>
 
@@ -63,16 +64,22 @@ namespace buckle
       fringe_width = ParameterTools::get_finite_double(prm, "Fringe width", sec);
 
     const std::string where = prm.get("Fringe placement");
-    placement = (where == "inside")  ? FringePlacement::inside :
-                (where == "outside") ? FringePlacement::outside :
-                                       FringePlacement::centred;
+    placement               = (where == "inside")  ? FringePlacement::inside :
+                              (where == "outside") ? FringePlacement::outside :
+                                                     FringePlacement::centred;
     prm.leave_subsection();
 
-    ParameterTools::require(!has_tau_t || tau_t >= 0, sec, "Tangential traction",
+    ParameterTools::require(!has_tau_t || tau_t >= 0,
+                            sec,
+                            "Tangential traction",
                             "must not be negative");
-    ParameterTools::require(!has_kappa || kappa >= 0, sec, "Fringing strength",
+    ParameterTools::require(!has_kappa || kappa >= 0,
+                            sec,
+                            "Fringing strength",
                             "must not be negative");
-    ParameterTools::require(!has_width || fringe_width > 0, sec, "Fringe width",
+    ParameterTools::require(!has_width || fringe_width > 0,
+                            sec,
+                            "Fringe width",
                             "must be positive");
     const int n_given = int(has_tau_t) + int(has_kappa) + int(has_width);
     if (n_given == 0 && tau_n == 0)
@@ -88,7 +95,9 @@ namespace buckle
       {
         // No field (the 0 kV case): no fringing traction whatever kappa says;
         // a given width still shapes the mesh, so that voltages share it.
-        ParameterTools::require(tau_t == 0, sec, "Tangential traction",
+        ParameterTools::require(tau_t == 0,
+                                sec,
+                                "Tangential traction",
                                 "must be 0 when the normal traction is 0");
         tau_t = 0;
         if (!has_width)
@@ -99,10 +108,14 @@ namespace buckle
       tau_t = kappa * D0 * tau_n / fringe_width;
     else if (!has_width)
       {
-        ParameterTools::require(tau_t > 0, sec, "Fringe width",
+        ParameterTools::require(tau_t > 0,
+                                sec,
+                                "Fringe width",
                                 "cannot be derived from kappa when tau_t = 0; give it");
         fringe_width = kappa * D0 * tau_n / tau_t;
-        ParameterTools::require(fringe_width > 0, sec, "Fringe width",
+        ParameterTools::require(fringe_width > 0,
+                                sec,
+                                "Fringe width",
                                 "derived as kappa D0 tau_n / tau_t, must be positive");
       }
     else if (!has_kappa)
@@ -114,9 +127,12 @@ namespace buckle
                                 sec,
                                 "Fringing strength",
                                 "is inconsistent with tau_t, tau_n and the fringe width "
-                                "(they imply kappa = " + std::to_string(implied) + ")");
+                                "(they imply kappa = " +
+                                  std::to_string(implied) + ")");
       }
-    ParameterTools::require(tau_n > 0 || tau_t == 0, sec, "Tangential traction",
+    ParameterTools::require(tau_n > 0 || tau_t == 0,
+                            sec,
+                            "Tangential traction",
                             "must be 0 when the normal traction is 0");
   }
 

@@ -10,10 +10,10 @@ namespace buckle
   using namespace dealii;
 
   Level::Level(MPI_Comm            comm,
-               const Scene &       scene,
+               const Scene        &scene,
                const MooneyRivlin &material,
                const unsigned int  degree,
-               TimerOutput &       timer)
+               TimerOutput        &timer)
     : problem(comm, scene, degree)
     , system(problem, material, timer)
     , timer(timer)
@@ -47,11 +47,11 @@ namespace buckle
   }
 
   Level::Finish
-  Level::refine_and_solve(BlockVector &                   x,
+  Level::refine_and_solve(BlockVector                    &x,
                           const unsigned int              final_refinements,
                           const LinearSolver::Parameters &solver,
-                          const NewtonSolver &            newton,
-                          const ConditionalOStream &      log)
+                          const NewtonSolver             &newton,
+                          const ConditionalOStream       &log)
   {
     Finish finish;
     while (n_refinements < final_refinements)
@@ -60,10 +60,8 @@ namespace buckle
         log << "  " << description() << std::endl;
         log << "  Newton at full load on mesh level " << n_refinements << ":" << std::endl;
         const NewtonResult step = newton.solve(system, x, 1.0);
-        finish.meshes.push_back({n_refinements,
-                                 problem.n_dofs(),
-                                 problem.triangulation.n_global_active_cells(),
-                                 step});
+        finish.meshes.push_back(
+          {n_refinements, problem.n_dofs(), problem.triangulation.n_global_active_cells(), step});
         finish.iterations += step.iterations;
         finish.residual              = step.residual;
         finish.converged             = step.converged;

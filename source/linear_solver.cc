@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/linear_solver.h>
 #include <buckle/parameters.h>
 
@@ -68,11 +69,9 @@ namespace buckle
                       "symmetric sweeps). ML's Chebyshev takes the operator's largest "
                       "eigenvalue from the estimate that also damps its prolongators, and "
                       "on some sheets with several element layers it then needs many more "
-                      "iterations than Gauss-Seidel (small disc with four Q2 layers, "
-                      "Trilinos: 64-111 FGMRES iterations per step against 10-14), while "
-                      "on the paper's disc each Gauss-Seidel iteration costs ~3x as much "
-                      "and a Newton step takes longer (default disc, 2 ranks: 3.8 s against "
-                      "2.9 s; its 8x larger mesh: 38 s against 22 s).");
+                      "iterations than Gauss-Seidel, while on the paper's disc each "
+                      "Gauss-Seidel iteration costs about three times as much and a Newton "
+                      "step takes longer (measurements: doc/findings.md).");
     prm.declare_entry("AMG smoother sweeps",
                       "2",
                       Patterns::Integer(1),
@@ -170,11 +169,8 @@ namespace buckle
   int
   LinearSolver::Parameters::mumps_icntl_7() const
   {
-    const std::map<std::string, int> ordering = {{"auto", 7},
-                                                 {"metis", 5},
-                                                 {"scotch", 3},
-                                                 {"amd", 0},
-                                                 {"pord", 4}};
+    const std::map<std::string, int> ordering = {
+      {"auto", 7}, {"metis", 5}, {"scotch", 3}, {"amd", 0}, {"pord", 4}};
     return ordering.at(mumps_ordering);
   }
 
@@ -259,7 +255,7 @@ namespace buckle
     // in-plane node distance.
     if (space.node_by_node)
       {
-        const double tolerance = 1e-6 * (z_max - z_min);
+        const double                         tolerance = 1e-6 * (z_max - z_min);
         std::map<std::pair<long, long>, int> column_of;
         space.node_column.assign(n_owned / 3, -1);
         int free_nodes = 0;
@@ -376,23 +372,19 @@ namespace buckle
       }
 
     const double                   target = parameters.relative_tolerance * b.l2_norm();
-    const BlockPreconditioner::AMG amg    = [this](LA::MPI::Vector &dst, const LA::MPI::Vector &src) {
+    const BlockPreconditioner::AMG amg = [this](LA::MPI::Vector &dst, const LA::MPI::Vector &src) {
       apply_amg(dst, src);
     };
-    const BlockPreconditioner preconditioner(problem.block_jacobian,
-                                             problem.pressure_mass.block(1, 1),
-                                             amg,
-                                             *mass_jacobi,
-                                             shear_modulus);
+    const BlockPreconditioner preconditioner(
+      problem.block_jacobian, problem.pressure_mass.block(1, 1), amg, *mass_jacobi, shear_modulus);
     // FGMRES with at most max_iterations, from the current x; whether it
     // converged (x is then the last iterate either way).
     unsigned int iterations = 0;
     x                       = 0;
     const auto fgmres       = [&](const unsigned int max_iterations) {
       SolverControl             control(max_iterations, target);
-      SolverFGMRES<BlockVector> solver(control,
-                                       SolverFGMRES<BlockVector>::AdditionalData(
-                                         parameters.krylov_restart));
+      SolverFGMRES<BlockVector> solver(
+        control, SolverFGMRES<BlockVector>::AdditionalData(parameters.krylov_restart));
       bool converged = true;
       try
         {
@@ -429,9 +421,8 @@ namespace buckle
         const unsigned int before = iterations;
         if (!std::isfinite(x.l2_norm()))
           x = 0;
-        converged = fgmres(parameters.max_iterations);
-        fresh_iterations =
-          std::max(iterations - before, before > 0 ? fresh_iterations : 0u);
+        converged        = fgmres(parameters.max_iterations);
+        fresh_iterations = std::max(iterations - before, before > 0 ? fresh_iterations : 0u);
       }
     last_solve_converged = converged;
     problem.constraints.distribute(x);

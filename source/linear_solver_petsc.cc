@@ -167,34 +167,34 @@ namespace buckle
     void
     set_amg_options(const LinearSolver::Parameters &parameters, const bool aux)
     {
-    set_amg_option("mg_levels_ksp_max_it", parameters.smoother_sweeps);
-    if (parameters.smoother == "Chebyshev")
-      {
-        set_amg_option("mg_levels_ksp_type", "chebyshev");
-        set_amg_option("mg_levels_pc_type", "jacobi");
-      }
-    else
-      {
-        // Each sweep of the Richardson iteration is one forward and one
-        // backward Gauss-Seidel sweep over the rank's rows.
-        set_amg_option("mg_levels_ksp_type", "richardson");
-        set_amg_option("mg_levels_pc_type", "sor");
-        set_amg_option("mg_levels_pc_sor_local_symmetric", true);
-      }
-    if (parameters.petsc_amg == "ML")
-      {
-        // Set up as in the Trilinos back end: uncoupled aggregation, the
-        // near-null space above, a direct solve below 2000 unknowns.
-        set_amg_option("pc_ml_nullspace", "user");
-        set_amg_option("pc_ml_CoarsenScheme", "Uncoupled");
-        set_amg_option("pc_ml_Threshold", parameters.aggregation_threshold);
-        set_amg_option("pc_ml_maxCoarseSize", 2000);
-        // PETSc 3.18 reads the Aux options only with repartitioning on
-        // (which then may move coarse levels between ranks).
-        set_amg_option("pc_ml_repartition", aux);
-        set_amg_option("pc_ml_Aux", aux);
-        set_amg_option("pc_ml_AuxThreshold", parameters.coordinate_aggregation);
-      }
+      set_amg_option("mg_levels_ksp_max_it", parameters.smoother_sweeps);
+      if (parameters.smoother == "Chebyshev")
+        {
+          set_amg_option("mg_levels_ksp_type", "chebyshev");
+          set_amg_option("mg_levels_pc_type", "jacobi");
+        }
+      else
+        {
+          // Each sweep of the Richardson iteration is one forward and one
+          // backward Gauss-Seidel sweep over the rank's rows.
+          set_amg_option("mg_levels_ksp_type", "richardson");
+          set_amg_option("mg_levels_pc_type", "sor");
+          set_amg_option("mg_levels_pc_sor_local_symmetric", true);
+        }
+      if (parameters.petsc_amg == "ML")
+        {
+          // Set up as in the Trilinos back end: uncoupled aggregation, the
+          // near-null space above, a direct solve below 2000 unknowns.
+          set_amg_option("pc_ml_nullspace", "user");
+          set_amg_option("pc_ml_CoarsenScheme", "Uncoupled");
+          set_amg_option("pc_ml_Threshold", parameters.aggregation_threshold);
+          set_amg_option("pc_ml_maxCoarseSize", 2000);
+          // PETSc 3.18 reads the Aux options only with repartitioning on
+          // (which then may move coarse levels between ranks).
+          set_amg_option("pc_ml_repartition", aux);
+          set_amg_option("pc_ml_Aux", aux);
+          set_amg_option("pc_ml_AuxThreshold", parameters.coordinate_aggregation);
+        }
     }
 
     /** The smoother of an AMG level, as 'AMG smoother' says. */
@@ -335,7 +335,8 @@ namespace buckle
           }
         PETScTools::orthonormalise(vectors);
         MatNullSpace near_null_space;
-        check(MatNullSpaceCreate(problem.comm, PETSC_FALSE, space.dimension, vectors.data(), &near_null_space));
+        check(MatNullSpaceCreate(
+          problem.comm, PETSC_FALSE, space.dimension, vectors.data(), &near_null_space));
         check(MatSetNearNullSpace(A, near_null_space));
         check(MatNullSpaceDestroy(&near_null_space));
         for (auto &v : vectors)
@@ -354,14 +355,13 @@ namespace buckle
                 back_end->node_coordinates[3 * k + d] = space.node_coordinates[d][k];
           }
         const bool aux = back_end->aux;
-        if (parameters.petsc_amg == "ML" && parameters.column_aggregation &&
-            space.columns_coarsen)
+        if (parameters.petsc_amg == "ML" && parameters.column_aggregation && space.columns_coarsen)
           back_end->columns = PETScColumnLevel::make(problem.comm,
-                                                A,
-                                                space.dimension,
-                                                space.modes,
-                                                space.node_column,
-                                                space.node_coordinates);
+                                                     A,
+                                                     space.dimension,
+                                                     space.modes,
+                                                     space.node_column,
+                                                     space.node_coordinates);
 
         set_amg_options(parameters, aux);
       }
@@ -384,8 +384,11 @@ namespace buckle
           {
             check(MatPtAP(A, columns.prolongator, MAT_INITIAL_MATRIX, 2.0, &columns.coarse));
             MatNullSpace coarse_space;
-            check(MatNullSpaceCreate(
-              problem.comm, PETSC_FALSE, columns.modes.size(), columns.modes.data(), &coarse_space));
+            check(MatNullSpaceCreate(problem.comm,
+                                     PETSC_FALSE,
+                                     columns.modes.size(),
+                                     columns.modes.data(),
+                                     &coarse_space));
             check(MatSetNearNullSpace(columns.coarse, coarse_space));
             check(MatNullSpaceDestroy(&coarse_space));
           }

@@ -43,7 +43,7 @@ namespace buckle
     std::vector<std::vector<unsigned int>>
     aggregates(const MPI_Comm                            comm,
                const unsigned int                        n_modes,
-               const std::vector<int> &                  node_column,
+               const std::vector<int>                   &node_column,
                const std::array<std::vector<double>, 3> &node_coordinates)
     {
       std::vector<std::vector<unsigned int>> pieces;
@@ -95,24 +95,23 @@ namespace buckle
     void
     aggregate_qr(const unsigned int                n_modes,
                  const std::size_t                 n_owned,
-                 const std::vector<double> &       modes,
-                 const std::vector<unsigned int> & rows,
+                 const std::vector<double>        &modes,
+                 const std::vector<unsigned int>  &rows,
                  std::vector<std::vector<double>> &Q,
                  std::vector<std::vector<double>> &R)
     {
       const std::size_t n_rows = rows.size();
-      const auto        dot    = [n_rows](const std::vector<double> &a,
-                                const std::vector<double> &b) {
+      const auto        dot = [n_rows](const std::vector<double> &a, const std::vector<double> &b) {
         double d = 0;
         for (std::size_t i = 0; i < n_rows; ++i)
           d += a[i] * b[i];
         return d;
       };
-      const auto subtract = [n_rows](std::vector<double> &v, const double c,
-                                     const std::vector<double> &b) {
-        for (std::size_t i = 0; i < n_rows; ++i)
-          v[i] -= c * b[i];
-      };
+      const auto subtract =
+        [n_rows](std::vector<double> &v, const double c, const std::vector<double> &b) {
+          for (std::size_t i = 0; i < n_rows; ++i)
+            v[i] -= c * b[i];
+        };
       Q.assign(n_modes, std::vector<double>(n_rows));
       R.assign(n_modes, std::vector<double>(n_modes, 0.0));
       for (unsigned int j = 0; j < n_modes; ++j)
@@ -161,11 +160,11 @@ namespace buckle
   PETScColumnLevel::make(const MPI_Comm                            comm,
                          const Mat                                 A,
                          const unsigned int                        n_modes,
-                         const std::vector<double> &               modes,
-                         const std::vector<int> &                  node_column,
+                         const std::vector<double>                &modes,
+                         const std::vector<int>                   &node_column,
                          const std::array<std::vector<double>, 3> &node_coordinates)
   {
-    const std::size_t n_owned = 3 * node_column.size();
+    const std::size_t                            n_owned = 3 * node_column.size();
     const std::vector<std::vector<unsigned int>> nodes =
       aggregates(comm, n_modes, node_column, node_coordinates);
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // The Trilinos half of LinearSolver: Amesos for the direct solver, ML for the
 // AMG of the displacement block.
 #include <buckle/linear_solver.h>
@@ -17,7 +18,8 @@ typedef struct ML_Operator_Struct ML_Operator;
 extern "C"
 {
   int
-  ML_SetUserPartitions(int (*user)(ML_Operator *, char *, double, double *, double *, double *, int *, int *));
+  ML_SetUserPartitions(
+    int (*user)(ML_Operator *, char *, double, double *, double *, double *, int *, int *));
   int
   ML_SetUserLabel(char *(*user)());
 }
@@ -64,8 +66,8 @@ namespace buckle
   {
     // Direct solver: the analysis (ordering, symbolic factorisation) is kept
     // while the sparsity pattern stays; each Jacobian is factorised anew.
-    std::unique_ptr<Epetra_LinearProblem>              direct_problem;
-    std::unique_ptr<Amesos_BaseSolver>                 direct;
+    std::unique_ptr<Epetra_LinearProblem> direct_problem;
+    std::unique_ptr<Amesos_BaseSolver>    direct;
     NearNullSpace near_null_space; // ML keeps pointers into it: declared before amg
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
   };
@@ -134,7 +136,7 @@ namespace buckle
         back_end.reset(new BackEnd());
         back_end->near_null_space = near_null_space();
       }
-    const LA::MPI::SparseMatrix &A = problem.block_jacobian.block(0, 0);
+    const LA::MPI::SparseMatrix                      &A = problem.block_jacobian.block(0, 0);
     TrilinosWrappers::PreconditionAMG::AdditionalData data;
     data.elliptic              = true;
     data.higher_order_elements = true;

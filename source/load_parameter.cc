@@ -6,9 +6,7 @@
 
 namespace buckle
 {
-  LoadParameter::LoadParameter(const std::string &   name,
-                               Scene &               scene,
-                               const ElectrodeLoads &given)
+  LoadParameter::LoadParameter(const std::string &name, Scene &scene, const ElectrodeLoads &given)
     : parameter_name(name)
     , scene(scene)
     , given(given)

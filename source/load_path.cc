@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/load_path.h>
 #include <buckle/parameters.h>
 
@@ -75,8 +76,8 @@ namespace buckle
                             "must be at least the initial growth factor");
   }
 
-  LoadPath::LoadPath(const Parameters &parameters,
-                     const NewtonSolver &newton,
+  LoadPath::LoadPath(const Parameters         &parameters,
+                     const NewtonSolver       &newton,
                      const ConditionalOStream &log)
     : parameters(parameters)
     , newton(newton)
@@ -84,17 +85,17 @@ namespace buckle
   {}
 
   NewtonResult
-  LoadPath::run(NonlinearSystem &                            system,
-                const BlockVector &                          reference,
-                BlockVector &                                x,
-                double &                                     last_load,
+  LoadPath::run(NonlinearSystem                             &system,
+                const BlockVector                           &reference,
+                BlockVector                                 &x,
+                double                                      &last_load,
                 const std::function<void(const LoadStep &)> &on_step) const
   {
     // Converged history: (load, state - reference), newest last.
     std::vector<std::pair<double, BlockVector>> history;
-    double growth = parameters.initial_growth;
+    double                                      growth = parameters.initial_growth;
     // Without external loads the path is trivial: solve at full load.
-    double load = (system.load_scale(1.0) == 0) ? 1.0 : std::min(1.0, parameters.first_load);
+    double       load = (system.load_scale(1.0) == 0) ? 1.0 : std::min(1.0, parameters.first_load);
     NewtonResult total;
     last_load = 0;
     x         = reference;
@@ -103,10 +104,10 @@ namespace buckle
     for (unsigned int step = 1;; ++step)
       {
         if (step > parameters.max_steps)
-          throw ConvergenceFailure("load path: more than " +
-                                   std::to_string(parameters.max_steps) +
+          throw ConvergenceFailure("load path: more than " + std::to_string(parameters.max_steps) +
                                    " load steps without reaching full load (last converged "
-                                   "load factor " + std::to_string(last_load) + ")");
+                                   "load factor " +
+                                   std::to_string(last_load) + ")");
 
         // Predictor.
         guess = reference;
@@ -145,7 +146,7 @@ namespace buckle
 
         log << "  load step " << std::setw(3) << step << ": load factor " << std::scientific
             << std::setprecision(4) << load << std::defaultfloat << std::endl;
-        BlockVector      trial(guess);
+        BlockVector        trial(guess);
         const NewtonResult r = newton.solve(system, trial, load);
         total.iterations += r.iterations;
         total.linear_iterations += r.linear_iterations;
@@ -173,14 +174,14 @@ namespace buckle
         else
           {
             log << "    load step " << step << " (load factor " << std::scientific
-                << std::setprecision(4) << load << std::defaultfloat
-                << ") failed: " << r.reason << std::endl;
+                << std::setprecision(4) << load << std::defaultfloat << ") failed: " << r.reason
+                << std::endl;
             growth = std::sqrt(growth);
             if (growth < parameters.minimum_growth)
               {
                 std::ostringstream what;
-                what << "load path: Newton failed at load factor " << load << " (load step "
-                     << step << ", " << r.reason
+                what << "load path: Newton failed at load factor " << load << " (load step " << step
+                     << ", " << r.reason
                      << ") and the growth factor fell below its minimum; the largest load "
                         "factor that converged is "
                      << last_load;

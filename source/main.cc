@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/driver.h>
 
 #include <deal.II/base/mpi.h>
@@ -9,10 +10,12 @@ namespace
   void
   usage()
   {
-    std::cout << "usage: buckle [FILE.prm]        run (default prm/disc.prm)\n"
-                 "       buckle --resume FILE.prm   continue a stopped deflation sweep (Deflation/Resume)\n"
-                 "       buckle --print-parameters  every entry with documentation and default\n"
-                 "       mpirun -np N buckle FILE.prm\n";
+    std::cout
+      << "usage: buckle [FILE.prm]        run (default prm/disc.prm)\n"
+         "       buckle --resume FILE.prm   continue a stopped deflation sweep (Deflation/Resume)\n"
+         "       buckle --print-parameters  every entry with documentation and default\n"
+         "       buckle --print-parameters markdown   the same as Markdown (doc/parameters.md)\n"
+         "       mpirun -np N buckle FILE.prm\n";
   }
 } // namespace
 
@@ -21,16 +24,23 @@ main(int argc, char **argv)
 {
   using namespace buckle;
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const MPI_Comm comm = MPI_COMM_WORLD;
-  const bool     root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+  const MPI_Comm                           comm = MPI_COMM_WORLD;
+  const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
 
-  std::string file = "prm/disc.prm";
-  bool        print = false, resume = false;
+  std::string file  = "prm/disc.prm";
+  bool        print = false, markdown = false, resume = false;
   for (int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
       if (a == "--print-parameters")
-        print = true;
+        {
+          print = true;
+          if (i + 1 < argc && std::string(argv[i + 1]) == "markdown")
+            {
+              markdown = true;
+              ++i;
+            }
+        }
       else if (a == "--resume")
         resume = true;
       else if (a == "-h" || a == "--help")
@@ -53,7 +63,9 @@ main(int argc, char **argv)
   Driver::declare_parameters(prm);
   if (print)
     {
-      if (root)
+      if (root && markdown)
+        ParameterTools::print_markdown(prm, std::cout);
+      else if (root)
         prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
       return 0;
     }

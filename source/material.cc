@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/material.h>
 #include <buckle/parameters.h>
 
@@ -73,12 +74,11 @@ namespace buckle
             {
               const double dik = (i == k) ? 1.0 : 0.0;
               const double dIK = (I == K) ? 1.0 : 0.0;
-              A[i][I][k][K] =
-                2.0 * c1 * dik * dIK +
-                2.0 * c2 *
-                  (2.0 * F[i][I] * F[k][K] + I1 * dik * dIK - dik * C[K][I] -
-                   F[i][K] * F[k][I] - FFt[i][k] * dIK) -
-                pJ * (H[k][K] * H[i][I] - H[i][K] * H[k][I]);
+              A[i][I][k][K]    = 2.0 * c1 * dik * dIK +
+                              2.0 * c2 *
+                                (2.0 * F[i][I] * F[k][K] + I1 * dik * dIK - dik * C[K][I] -
+                                 F[i][K] * F[k][I] - FFt[i][k] * dIK) -
+                              pJ * (H[k][K] * H[i][I] - H[i][K] * H[k][I]);
             }
     return A;
   }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/newton_solver.h>
 #include <buckle/parameters.h>
 
@@ -89,13 +90,116 @@ namespace buckle
     , log(log)
   {}
 
+  namespace
+  {
+    /** One line of a deal.II exception's message (or of any exception's what()). */
+    std::string
+    one_line(const std::exception &e)
+    {
+      std::ostringstream message;
+      if (const auto *d = dynamic_cast<const ExceptionBase *>(&e))
+        d->print_info(message);
+      else
+        message << e.what();
+      std::istringstream words(message.str());
+      std::string        what, word;
+      while (words >> word)
+        what += (what.empty() ? "" : " ") + word;
+      return what;
+    }
+  } // namespace
+
   NewtonResult
   NewtonSolver::solve(NonlinearSystem &system, BlockVector &x, const double load) const
   {
+    return solve(system, x, load, Hooks());
+  }
+
+  NewtonSolver::LineSearch
+  NewtonSolver::line_search(NonlinearSystem                   &system,
+                            const BlockVector                 &x,
+                            const BlockVector                 &dx,
+                            const double                       load,
+                            const NonlinearSystem::Evaluation &current,
+                            const unsigned int                 iteration,
+                            const Hooks                       &hooks,
+                            BlockVector                       &trial) const
+  {
+    const auto merit = [&hooks](const BlockVector &y, const double residual_norm) {
+      return hooks.merit ? hooks.merit(y, residual_norm) : residual_norm;
+    };
+    // Halve the step until the merit decreases (Armijo: by the factor
+    // 1 - c s), never accepting an inadmissible state; or, if asked, take
+    // the shortest admissible step when none decreases it.
+    LineSearch                  search;
+    Timer                       evaluation_timer; // starts on construction
+    const double                bound = merit(x, current.residual_norm);
+    double                      step = 1.0, last = 0.0;
+    bool                        decreased = false;
+    NonlinearSystem::Evaluation next, full_step;
+    evaluation_timer.reset();
+    for (; step >= parameters.min_step_length; step *= 0.5)
+      {
+        trial = x;
+        trial.add(step, dx);
+        evaluation_timer.start();
+        next = system.evaluate(trial, load, true);
+        evaluation_timer.stop();
+        ++search.evaluations;
+        last = step;
+        if (step == 1.0)
+          full_step = next;
+        if (!next.admissible)
+          continue;
+        const double m = merit(trial, next.residual_norm);
+        if (hooks.take_shortest_admissible)
+          {
+            search.step       = step;
+            search.evaluation = next;
+          }
+        if (hooks.take_shortest_admissible ?
+              m < bound :
+              m <= (1.0 - parameters.sufficient_decrease * step) * bound)
+          {
+            search.step       = step;
+            search.evaluation = next;
+            decreased         = true;
+            break;
+          }
+      }
+    search.assembly_seconds = evaluation_timer.wall_time() / search.evaluations;
+    search.accepted         = decreased || search.step > 0.0;
+    search.last_evaluated   = search.accepted && last == search.step;
+    if (!search.accepted)
+      {
+        // Diverging: even the shortest step makes |R| grow, or leaves the
+        // admissible states (det F <= 0 somewhere, or not finite).
+        std::ostringstream why;
+        why << "diverging at iteration " << iteration + 1 << ": line search failed down to step "
+            << last << " (";
+        if (next.admissible)
+          why << "|R| grows from " << std::scientific << std::setprecision(3)
+              << current.residual_norm << " to " << next.residual_norm;
+        else
+          why << inadmissible(next);
+        why << "; the full step gave " << std::scientific << std::setprecision(3)
+            << (full_step.admissible ? "|R| " + to_string(full_step.residual_norm) :
+                                       inadmissible(full_step))
+            << ")";
+        search.failure = why.str();
+      }
+    return search;
+  }
+
+  NewtonResult
+  NewtonSolver::solve(NonlinearSystem &system,
+                      BlockVector     &x,
+                      const double     load,
+                      const Hooks     &hooks) const
+  {
     NewtonResult result;
-    const double tolerance =
-      std::max(parameters.absolute_tolerance,
-               parameters.relative_tolerance * system.load_scale(load));
+    const double tolerance = std::max(parameters.absolute_tolerance,
+                                      parameters.relative_tolerance * system.load_scale(load));
 
     NonlinearSystem::Evaluation current = system.evaluate(x, load, true);
     result.residual                     = current.residual_norm;
@@ -124,34 +228,26 @@ namespace buckle
             result.reason = why.str();
             return result;
           }
+        if (hooks.stop && hooks.stop(current, result.reason))
+          {
+            result.stopped = true;
+            return result;
+          }
 
         // Wall time of the step, and of its parts: the linear solve
         // (preconditioner or factorisation included) and the evaluations of
         // the line search (residual and Jacobian assembly).
         timer.restart();
-        Timer        evaluation_timer; // starts on construction
-        evaluation_timer.reset();
-        unsigned int evaluations = 0;
-        unsigned int linear      = 0;
+        unsigned int linear = 0;
         try
           {
             linear = system.solve_for_update(dx);
           }
         catch (const std::exception &e)
           {
-            // A singular or broken Jacobian: the iteration cannot go on. Of a
-            // deal.II exception keep only its message, on one line.
-            std::ostringstream message;
-            if (const auto *d = dynamic_cast<const ExceptionBase *>(&e))
-              d->print_info(message);
-            else
-              message << e.what();
-            std::istringstream words(message.str());
-            std::string        what, word;
-            while (words >> word)
-              what += (what.empty() ? "" : " ") + word;
+            // A singular or broken Jacobian: the iteration cannot go on.
             result.reason = "the linear solve failed at iteration " +
-                            std::to_string(result.iterations + 1) + " (" + what + ")";
+                            std::to_string(result.iterations + 1) + " (" + one_line(e) + ")";
             return result;
           }
         const double solve_time = timer.wall_time();
@@ -162,47 +258,20 @@ namespace buckle
                             std::to_string(result.iterations + 1);
             return result;
           }
+        if (hooks.transform_update)
+          hooks.transform_update(x, dx, current, result.iterations);
 
-        double                      step = 1.0;
-        NonlinearSystem::Evaluation next, full_step;
-        while (true)
+        const LineSearch search =
+          line_search(system, x, dx, load, current, result.iterations, hooks, trial);
+        if (!search.accepted)
           {
-            trial = x;
-            trial.add(step, dx);
-            evaluation_timer.start();
-            next = system.evaluate(trial, load, true);
-            evaluation_timer.stop();
-            ++evaluations;
-            if (step == 1.0)
-              full_step = next;
-            if (next.admissible &&
-                next.residual_norm <=
-                  (1.0 - parameters.sufficient_decrease * step) * current.residual_norm)
-              break;
-            step *= 0.5;
-            if (step < parameters.min_step_length)
-              {
-                // Diverging: even the shortest step makes |R| grow, or leaves
-                // the admissible states (det F <= 0 somewhere, or not finite).
-                std::ostringstream why;
-                why << "diverging at iteration " << result.iterations + 1
-                    << ": line search failed down to step " << 2 * step << " (";
-                if (next.admissible)
-                  why << "|R| grows from " << std::scientific << std::setprecision(3)
-                      << current.residual_norm << " to " << next.residual_norm;
-                else
-                  why << inadmissible(next);
-                why << "; the full step gave " << std::scientific << std::setprecision(3)
-                    << (full_step.admissible ?
-                          "|R| " + to_string(full_step.residual_norm) :
-                          inadmissible(full_step))
-                    << ")";
-                result.reason = why.str();
-                return result;
-              }
+            result.reason = search.failure;
+            return result;
           }
-        x       = trial;
-        current = next;
+        const double step = search.step;
+        x.add(step, dx);
+        // The system keeps the Jacobian of its last evaluation: that of x.
+        current = search.last_evaluated ? search.evaluation : system.evaluate(x, load, true);
         ++result.iterations;
         result.residual = current.residual_norm;
         result.steps.push_back({current.residual_norm,
@@ -211,15 +280,14 @@ namespace buckle
                                 current.min_J,
                                 timer.wall_time(),
                                 solve_time,
-                                evaluation_timer.wall_time() / evaluations,
-                                evaluations});
-        log << "      Newton " << std::setw(3) << result.iterations << "  |R| "
-            << std::scientific << std::setprecision(3) << current.residual_norm
-            << "  step " << std::fixed << std::setprecision(3) << step << "  linear its "
-            << std::setw(4) << linear << "  min J " << std::setprecision(4) << current.min_J
-            << "  " << std::setprecision(2) << timer.wall_time() << " s (solve " << solve_time
-            << ", assembly " << evaluation_timer.wall_time() / evaluations << " x "
-            << evaluations << ")" << std::endl;
+                                search.assembly_seconds,
+                                search.evaluations});
+        log << "      Newton " << std::setw(3) << result.iterations << "  |R| " << std::scientific
+            << std::setprecision(3) << current.residual_norm << "  step " << std::fixed
+            << std::setprecision(3) << step << "  linear its " << std::setw(4) << linear
+            << "  min J " << std::setprecision(4) << current.min_J << "  " << std::setprecision(2)
+            << timer.wall_time() << " s (solve " << solve_time << ", assembly "
+            << search.assembly_seconds << " x " << search.evaluations << ")" << std::endl;
         log << std::defaultfloat;
 
         const double update = step * dx.block(Problem::u_block).l2_norm();

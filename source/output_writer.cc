@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/atomic_file.h>
 #include <buckle/output_writer.h>
 #include <buckle/parameters.h>
@@ -30,7 +31,7 @@ namespace buckle
 
       void
       evaluate_vector_field(const DataPostprocessorInputs::Vector<3> &inputs,
-                            std::vector<Vector<double>> &computed) const override
+                            std::vector<Vector<double>>              &computed) const override
       {
         for (unsigned int q = 0; q < inputs.solution_gradients.size(); ++q)
           {
@@ -83,8 +84,8 @@ namespace buckle
     prm.leave_subsection();
   }
 
-  OutputWriter::OutputWriter(const Parameters &parameters,
-                             MPI_Comm          comm,
+  OutputWriter::OutputWriter(const Parameters  &parameters,
+                             MPI_Comm           comm,
                              const std::string &directory)
     : parameters(parameters)
     , comm(comm)
@@ -122,7 +123,7 @@ namespace buckle
   }
 
   void
-  OutputWriter::write_solution(const Problem &    problem,
+  OutputWriter::write_solution(const Problem     &problem,
                                const BlockVector &ghosted,
                                const std::string &name,
                                const unsigned int number)
@@ -143,7 +144,7 @@ namespace buckle
     for (const auto &cell : problem.triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          Point<3> c = cell->center();
+          Point<3> c                        = cell->center();
           region[cell->active_cell_index()] = problem.scene.region(c);
           rank[cell->active_cell_index()]   = cell->subdomain_id();
         }
@@ -164,15 +165,16 @@ namespace buckle
     // write_vtu_with_pvtu_record names them, each written under a temporary
     // name and renamed, so that a run stopped while writing never leaves a
     // half-written file; the record is renamed after every piece.
-    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
-    const unsigned int this_rank = Utilities::MPI::this_mpi_process(comm);
-    const std::string  base    = name + "_" + Utilities::int_to_string(number, 4);
-    auto piece_name = [&](const unsigned int r) {
+    const unsigned int n_ranks    = Utilities::MPI::n_mpi_processes(comm);
+    const unsigned int this_rank  = Utilities::MPI::this_mpi_process(comm);
+    const std::string  base       = name + "_" + Utilities::int_to_string(number, 4);
+    auto               piece_name = [&](const unsigned int r) {
       return base + "." +
              Utilities::int_to_string(r, Utilities::needed_digits(std::max(0, int(n_ranks) - 1))) +
              ".vtu";
     };
-    write_atomically(dir + "/" + piece_name(this_rank), [&](std::ostream &out) { data_out.write_vtu(out); });
+    write_atomically(dir + "/" + piece_name(this_rank),
+                     [&](std::ostream &out) { data_out.write_vtu(out); });
     MPI_Barrier(comm);
     const std::string pvtu = base + ".pvtu";
     if (this_rank == 0)
@@ -181,7 +183,7 @@ namespace buckle
         for (unsigned int r = 0; r < n_ranks; ++r)
           pieces.push_back(piece_name(r));
         write_atomically(dir + "/" + pvtu,
-                      [&](std::ostream &out) { data_out.write_pvtu_record(out, pieces); });
+                         [&](std::ostream &out) { data_out.write_pvtu_record(out, pieces); });
       }
     pvd_records.emplace_back(pvd_records.size(), pvtu);
     if (this_rank == 0)
@@ -193,7 +195,8 @@ namespace buckle
   }
 
   void
-  OutputWriter::write_profile(const std::string &name, const std::vector<ProfilePoint> &profile) const
+  OutputWriter::write_profile(const std::string               &name,
+                              const std::vector<ProfilePoint> &profile) const
   {
     bool bad = false;
     for (const auto &p : profile)
@@ -213,16 +216,15 @@ namespace buckle
     std::ostringstream s;
     s << "id,energy,strain_energy,gravity_potential,traction_potential,central_deflection,"
          "max_deflection,newton_iterations,residual,found_by,alpha,ripples,wavelength,"
-         "minimum_energy\n"
-;
+         "minimum_energy\n";
     for (const auto &r : records)
       s << r.id << ',' << csv(r.energy.total()) << ',' << csv(r.energy.strain) << ','
         << csv(r.energy.gravity) << ',' << csv(r.energy.traction) << ','
-        << csv(r.central_deflection) << ',' << csv(r.max_deflection) << ','
-        << r.newton_iterations << ',' << csv(r.residual) << ',' << r.found_by << ','
-        << csv(r.shift) << ',' << (r.ripples < 0 ? std::string() : std::to_string(r.ripples))
-        << ',' << (r.ripples < 0 ? std::string() : csv(r.wavelength)) << ','
-        << (r.minimum_energy ? 1 : 0) << '\n';
+        << csv(r.central_deflection) << ',' << csv(r.max_deflection) << ',' << r.newton_iterations
+        << ',' << csv(r.residual) << ',' << r.found_by << ',' << csv(r.shift) << ','
+        << (r.ripples < 0 ? std::string() : std::to_string(r.ripples)) << ','
+        << (r.ripples < 0 ? std::string() : csv(r.wavelength)) << ',' << (r.minimum_energy ? 1 : 0)
+        << '\n';
     write_file("solutions.csv", s.str());
   }
 } // namespace buckle

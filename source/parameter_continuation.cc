@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/parameter_continuation.h>
 #include <buckle/parameters.h>
 
@@ -29,7 +30,10 @@ namespace buckle
                       Patterns::Double(0.0),
                       "Change of the parameter per continuation step.");
     prm.declare_entry("Minimum", "0", Patterns::Double(0.0), "Lower end of the parameter's range.");
-    prm.declare_entry("Maximum", "1.5", Patterns::Double(0.0), "Upper end of the parameter's range.");
+    prm.declare_entry("Maximum",
+                      "1.5",
+                      Patterns::Double(0.0),
+                      "Upper end of the parameter's range.");
     prm.declare_entry("Jump ratio",
                       "4",
                       Patterns::Double(1.0),
@@ -62,13 +66,12 @@ namespace buckle
     from_all   = prm.get("Start from") == "all solutions";
     prm.leave_subsection();
     ParameterTools::require(step > 0, "Continuation", "Step", "must be positive");
-    ParameterTools::require(minimum < maximum, "Continuation", "Maximum",
-                            "must exceed 'Minimum'");
+    ParameterTools::require(minimum < maximum, "Continuation", "Maximum", "must exceed 'Minimum'");
   }
 
-  ParameterContinuation::ParameterContinuation(const Parameters &        parameters,
-                                       const NewtonSolver &      newton,
-                                       const ConditionalOStream &log)
+  ParameterContinuation::ParameterContinuation(const Parameters         &parameters,
+                                               const NewtonSolver       &newton,
+                                               const ConditionalOStream &log)
     : parameters(parameters)
     , newton(newton)
     , log(log)
@@ -76,19 +79,19 @@ namespace buckle
 
   bool
   ParameterContinuation::trace(NonlinearSystem &system,
-                           BlockVector &    x,
-                           const double     value0,
-                           const int        direction,
-                           const Callbacks &callbacks,
-                           std::string &    how,
-                           unsigned int &   iterations) const
+                               BlockVector     &x,
+                               const double     value0,
+                               const int        direction,
+                               const Callbacks &callbacks,
+                               std::string     &how,
+                               unsigned int    &iterations) const
   {
-    const double h          = direction * parameters.step;
-    double       value      = value0;
-    double       previous   = -1; // distance of the last step
-    bool         changed    = false;
-    BlockVector  trial      = x;
-    iterations              = 0;
+    const double h        = direction * parameters.step;
+    double       value    = value0;
+    double       previous = -1; // distance of the last step
+    bool         changed  = false;
+    BlockVector  trial    = x;
+    iterations            = 0;
     std::ostringstream path;
     path << std::setprecision(3);
     unsigned int steps = 0;
@@ -105,21 +108,20 @@ namespace buckle
             return false;
           }
         callbacks.set_parameter(next);
-        trial                  = x;
-        const NewtonResult r   = newton.solve(system, trial, 1.0);
+        trial                = x;
+        const NewtonResult r = newton.solve(system, trial, 1.0);
         iterations += r.iterations;
         if (!r.converged)
           {
-            log << "    " << parameters.parameter << " " << next << ": Newton failed ("
-                << r.reason << "), stop" << std::endl;
+            log << "    " << parameters.parameter << " " << next << ": Newton failed (" << r.reason
+                << "), stop" << std::endl;
             return false;
           }
         const double d = callbacks.distance(trial, x);
         changed = previous > 0 && d > parameters.jump_ratio * previous && d > parameters.jump_floor;
         log << "    " << parameters.parameter << " " << std::setprecision(4) << next << ": "
-            << r.iterations
-            << " Newton iterations, distance to the last step " << std::setprecision(3) << d
-            << (changed ? "  <- the shape changed" : "") << std::endl;
+            << r.iterations << " Newton iterations, distance to the last step "
+            << std::setprecision(3) << d << (changed ? "  <- the shape changed" : "") << std::endl;
         previous = d;
         value    = next;
         x        = trial;
@@ -135,9 +137,8 @@ namespace buckle
         const NewtonResult r = newton.solve(system, x, 1.0);
         iterations += r.iterations;
         log << "    back at " << parameters.parameter << " " << std::setprecision(4) << value
-            << ": " << r.iterations
-            << " Newton iterations" << (r.converged ? "" : ", failed (" + r.reason + ")")
-            << std::endl;
+            << ": " << r.iterations << " Newton iterations"
+            << (r.converged ? "" : ", failed (" + r.reason + ")") << std::endl;
         if (!r.converged)
           return false;
       }
@@ -147,17 +148,18 @@ namespace buckle
 
   bool
   ParameterContinuation::follow(NonlinearSystem &system,
-                                BlockVector &    x,
+                                BlockVector     &x,
                                 const double     from,
                                 const double     to,
                                 const Callbacks &callbacks,
-                                unsigned int &   iterations) const
+                                unsigned int    &iterations) const
   {
     const unsigned int n =
-      std::max(1u, static_cast<unsigned int>(std::ceil(std::abs(to - from) / parameters.step - 1e-9)));
-    double       previous = -1;
-    BlockVector  trial    = x;
-    iterations            = 0;
+      std::max(1u,
+               static_cast<unsigned int>(std::ceil(std::abs(to - from) / parameters.step - 1e-9)));
+    double      previous = -1;
+    BlockVector trial    = x;
+    iterations           = 0;
     for (unsigned int k = 1; k <= n; ++k)
       {
         const double value = (k == n) ? to : from + (to - from) * k / n;
@@ -171,13 +173,12 @@ namespace buckle
                 << ": Newton failed (" << r.reason << ")" << std::endl;
             return false;
           }
-        const double d       = callbacks.distance(trial, x);
-        const bool   changed = previous > 0 && d > parameters.jump_ratio * previous &&
-                             d > parameters.jump_floor;
+        const double d = callbacks.distance(trial, x);
+        const bool   changed =
+          previous > 0 && d > parameters.jump_ratio * previous && d > parameters.jump_floor;
         log << "      " << parameters.parameter << " " << std::setprecision(4) << value << ": "
             << r.iterations << " Newton iterations, distance to the last step "
-            << std::setprecision(3) << d << (changed ? "  <- the shape changed" : "")
-            << std::endl;
+            << std::setprecision(3) << d << (changed ? "  <- the shape changed" : "") << std::endl;
         previous = d;
         x        = trial;
       }
@@ -185,12 +186,13 @@ namespace buckle
   }
 
   void
-  ParameterContinuation::run(NonlinearSystem &               system,
-                         const std::vector<BlockVector> &starts,
-                         const double                    value0,
-                         const Callbacks &               callbacks) const
+  ParameterContinuation::run(NonlinearSystem                &system,
+                             const std::vector<BlockVector> &starts,
+                             const double                    value0,
+                             const Callbacks                &callbacks) const
   {
-    const unsigned int n = parameters.from_all ? starts.size() : std::min<std::size_t>(1, starts.size());
+    const unsigned int n =
+      parameters.from_all ? starts.size() : std::min<std::size_t>(1, starts.size());
     for (unsigned int i = 0; i < n; ++i)
       for (const int direction : {+1, -1})
         {

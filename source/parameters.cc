@@ -1,5 +1,9 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/parameters.h>
 #include <buckle/scene.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -32,10 +36,7 @@ namespace buckle
   {
     scene            = prm.get("Scene");
     output_directory = prm.get("Output directory");
-    ParameterTools::require(!output_directory.empty(),
-                            "",
-                            "Output directory",
-                            "must not be empty");
+    ParameterTools::require(!output_directory.empty(), "", "Output directory", "must not be empty");
     std::error_code error;
     ParameterTools::require(!std::filesystem::exists(output_directory, error) ||
                               std::filesystem::is_directory(output_directory, error),
@@ -55,8 +56,8 @@ namespace buckle
 
     double
     get_finite_double(const dealii::ParameterHandler &prm,
-                      const std::string &             entry,
-                      const std::string &             subsection)
+                      const std::string              &entry,
+                      const std::string              &subsection)
     {
       const std::string value = prm.get(entry);
       std::size_t       used  = 0;
@@ -83,8 +84,7 @@ namespace buckle
             const std::string &why)
     {
       if (!condition)
-        throw InputError((subsection.empty() ? "" : subsection + "/") + entry + ": " +
-                         why);
+        throw InputError((subsection.empty() ? "" : subsection + "/") + entry + ": " + why);
     }
 
     unsigned int
@@ -92,12 +92,9 @@ namespace buckle
     {
       std::ostringstream why;
       why << "would put " << std::setprecision(3) << n
-          << " coarse elements along one direction, more than "
-          << max_elements_per_direction << " (too fine for the geometry)";
-      require(std::isfinite(n) && n <= max_elements_per_direction,
-              subsection,
-              entry,
-              why.str());
+          << " coarse elements along one direction, more than " << max_elements_per_direction
+          << " (too fine for the geometry)";
+      require(std::isfinite(n) && n <= max_elements_per_direction, subsection, entry, why.str());
       return std::max(1u, static_cast<unsigned int>(n));
     }
 
@@ -198,8 +195,7 @@ namespace buckle
               if (!path.empty())
                 message += " (in subsection '" + path + "')";
             }
-          else if (message.find("unequal numbers of 'subsection' and 'end'") !=
-                   std::string::npos)
+          else if (message.find("unequal numbers of 'subsection' and 'end'") != std::string::npos)
             {
               // deal.II does not say which subsection is open at the end.
               const std::string path =
@@ -213,6 +209,67 @@ namespace buckle
         {
           throw InputError(one_line(e.what()));
         }
+    }
+
+    namespace
+    {
+      /** deal.II's mangled names ("Linear_20solver") back to text. */
+      std::string
+      demangle(const std::string &name)
+      {
+        std::string text;
+        for (std::size_t i = 0; i < name.size(); ++i)
+          if (name[i] == '_' && i + 2 < name.size() + 0 &&
+              std::isxdigit(static_cast<unsigned char>(name[i + 1])) &&
+              std::isxdigit(static_cast<unsigned char>(name[i + 2])))
+            {
+              text += static_cast<char>(std::stoi(name.substr(i + 1, 2), nullptr, 16));
+              i += 2;
+            }
+          else
+            text += name[i];
+        return text;
+      }
+
+      /** The entries of @p section, then its subsections (headings one level down). */
+      void
+      print_section(const boost::property_tree::ptree &section,
+                    const std::string                 &path,
+                    std::ostream                      &out)
+      {
+        for (const auto &[key, node] : section)
+          if (node.get_child_optional("value"))
+            {
+              const std::string default_value = node.get<std::string>("default_value", "");
+              out << "- **" << demangle(key) << "** = `" << default_value << "`"
+                  << (default_value.empty() ? " (empty)" : "") << "  \n"
+                  << "  " << node.get<std::string>("pattern_description", "") << "  \n"
+                  << "  " << node.get<std::string>("documentation", "") << "\n";
+            }
+        for (const auto &[key, node] : section)
+          if (!node.get_child_optional("value"))
+            {
+              const std::string name = (path.empty() ? "" : path + "/") + demangle(key);
+              out << "\n## " << name << "\n\n";
+              print_section(node, name, out);
+            }
+      }
+    } // namespace
+
+    void
+    print_markdown(const dealii::ParameterHandler &prm, std::ostream &out)
+    {
+      std::stringstream json;
+      prm.print_parameters(json, dealii::ParameterHandler::JSON);
+      boost::property_tree::ptree tree;
+      boost::property_tree::read_json(json, tree);
+      out << "# Parameters\n\n"
+          << "Every entry of a `buckle` parameter file, with its default, its allowed "
+             "values and what it does. Generated from the program by "
+             "`scripts/make-parameter-doc.sh` (`buckle --print-parameters markdown`); "
+             "do not edit by hand. `buckle --print-parameters` prints the same as a "
+             "parameter file.\n\n## Top level\n\n";
+      print_section(tree, "", out);
     }
   } // namespace ParameterTools
 } // namespace buckle

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/parameters.h>
 #include <buckle/problem.h>
 #include <buckle/scene.h>
@@ -73,14 +74,12 @@ namespace buckle
     MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
     const double ranks_on_node = Utilities::MPI::n_mpi_processes(node);
     MPI_Comm_free(&node);
-    const double node_memory =
-      double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
-    const double job_memory = Utilities::MPI::sum(node_memory / ranks_on_node, comm);
+    const double node_memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    const double job_memory  = Utilities::MPI::sum(node_memory / ranks_on_node, comm);
     // Trilinos (Epetra) counts global indices in int unless deal.II has 64-bit indices.
-    const double max_dofs =
-      sizeof(types::global_dof_index) < 8
-        ? double(std::numeric_limits<int>::max())
-        : double(std::numeric_limits<types::global_dof_index>::max());
+    const double max_dofs = sizeof(types::global_dof_index) < 8 ?
+                              double(std::numeric_limits<int>::max()) :
+                              double(std::numeric_limits<types::global_dof_index>::max());
 
     if (dofs <= max_dofs && bytes <= job_memory)
       return;
@@ -94,22 +93,20 @@ namespace buckle
     };
     std::ostringstream what;
     if (global_refinements > 0)
-      what << "Discretisation/Global refinements: " << global_refinements
-           << " refinements of the " << count(coarse_cells) << " coarse cells make "
-           << count(cells) << " cells";
+      what << "Discretisation/Global refinements: " << global_refinements << " refinements of the "
+           << count(coarse_cells) << " coarse cells make " << count(cells) << " cells";
     else
-      what << scene_subsection << ": the element sizes make a coarse mesh of "
-           << count(cells) << " cells";
+      what << scene_subsection << ": the element sizes make a coarse mesh of " << count(cells)
+           << " cells";
     what << " and at least " << count(dofs) << " DoFs";
     if (dofs > max_dofs)
       what << ", more than the " << count(max_dofs) << " that 32-bit DoF indices count";
     else
       {
         const double GiB = 1024. * 1024. * 1024.;
-        what << std::setprecision(3) << ", which need at least " << bytes / GiB
-             << " GiB (" << bytes_per_dof / 1000 << " kB per DoF); the job has "
-             << job_memory / GiB << " GiB on " << Utilities::MPI::n_mpi_processes(comm)
-             << " rank(s)";
+        what << std::setprecision(3) << ", which need at least " << bytes / GiB << " GiB ("
+             << bytes_per_dof / 1000 << " kB per DoF); the job has " << job_memory / GiB
+             << " GiB on " << Utilities::MPI::n_mpi_processes(comm) << " rank(s)";
       }
     throw InputError(what.str());
   }
@@ -156,12 +153,8 @@ namespace buckle
         ComponentMask mask(4, false);
         for (unsigned int d = 0; d < 3; ++d)
           mask.set(d, condition.fixed_components[d]);
-        VectorTools::interpolate_boundary_values(mapping,
-                                                 dof_handler,
-                                                 condition.id,
-                                                 Functions::ZeroFunction<3>(4),
-                                                 constraints,
-                                                 mask);
+        VectorTools::interpolate_boundary_values(
+          mapping, dof_handler, condition.id, Functions::ZeroFunction<3>(4), constraints, mask);
       }
     constraints.close();
 
@@ -199,9 +192,9 @@ namespace buckle
   }
 
   void
-  Problem::reinit_block_matrix(LA::MPI::BlockSparseMatrix &        matrix,
+  Problem::reinit_block_matrix(LA::MPI::BlockSparseMatrix         &matrix,
                                const Table<2, DoFTools::Coupling> &coupling,
-                               const bool keep_constrained_entries) const
+                               const bool                          keep_constrained_entries) const
   {
     const unsigned int this_rank = Utilities::MPI::this_mpi_process(comm);
 #ifdef BUCKLE_USE_PETSC
@@ -225,7 +218,7 @@ namespace buckle
   void
   Problem::refine_and_transfer(BlockVector &state)
   {
-    const BlockVector ghosted = make_ghosted(state);
+    const BlockVector                                       ghosted = make_ghosted(state);
     parallel::distributed::SolutionTransfer<3, BlockVector> transfer(dof_handler);
     triangulation.set_all_refine_flags();
     triangulation.prepare_coarsening_and_refinement();
@@ -240,7 +233,7 @@ namespace buckle
   BlockVector
   Problem::reference_state(const double p0) const
   {
-    BlockVector x = make_vector();
+    BlockVector x    = make_vector();
     x.block(p_block) = p0;
     return x;
   }

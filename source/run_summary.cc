@@ -208,8 +208,7 @@ namespace buckle
     json.key("meshes").open('[');
     for (const auto &m : meshes)
       {
-        json.open('{').entry("level", m.level).entry("dofs", m.n_dofs).entry("cells",
-                                                                              m.n_cells);
+        json.open('{').entry("level", m.level).entry("dofs", m.n_dofs).entry("cells", m.n_cells);
         write_newton_steps(json, m.newton_steps);
         json.close('}');
       }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/electrode_loads.h>
 #include <buckle/parameters.h>
 #include <buckle/scene.h>
@@ -29,9 +30,9 @@ namespace buckle
   }
 
   Symmetry
-  Scene::axis_mirror(const std::string &              name,
-                     const std::array<double, 3> &     diagonal,
-                     const dealii::Tensor<1, 3> &      shift)
+  Scene::axis_mirror(const std::string           &name,
+                     const std::array<double, 3> &diagonal,
+                     const dealii::Tensor<1, 3>  &shift)
   {
     Symmetry s{name, dealii::Tensor<2, 3>(), shift};
     for (unsigned int d = 0; d < 3; ++d)
@@ -43,7 +44,7 @@ namespace buckle
   {
     struct Entry
     {
-      std::string               documentation;
+      std::string                  documentation;
       Scene::Registration::Declare declare;
       Scene::Registration::Create  create;
     };
@@ -59,8 +60,8 @@ namespace buckle
 
   Scene::Registration::Registration(const std::string &name,
                                     const std::string &documentation,
-                                    const Declare &    declare,
-                                    const Create &     create)
+                                    const Declare     &declare,
+                                    const Create      &create)
   {
     registry()[name] = Entry{documentation, declare, create};
   }
@@ -98,9 +99,7 @@ namespace buckle
   }
 
   std::unique_ptr<Scene>
-  Scene::create(const std::string &       name,
-                dealii::ParameterHandler &prm,
-                const ElectrodeLoads &    loads)
+  Scene::create(const std::string &name, dealii::ParameterHandler &prm, const ElectrodeLoads &loads)
   {
     const auto entry = registry().find(name);
     if (entry == registry().end())

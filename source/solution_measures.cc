@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/electrode_loads.h>
 #include <buckle/scene.h>
 #include <buckle/solution_measures.h>
@@ -22,9 +23,9 @@ namespace buckle
   namespace SolutionMeasures
   {
     double
-    point_value(const Problem &    problem,
+    point_value(const Problem     &problem,
                 const BlockVector &ghosted,
-                const Point<3> &   X,
+                const Point<3>    &X,
                 const unsigned int component)
     {
       double value = 0;
@@ -33,8 +34,10 @@ namespace buckle
       // locally owned one (the field is continuous).
       try
         {
-          const auto hits = GridTools::find_all_active_cells_around_point(
-            problem.mapping, problem.dof_handler, X, 1e-10);
+          const auto hits = GridTools::find_all_active_cells_around_point(problem.mapping,
+                                                                          problem.dof_handler,
+                                                                          X,
+                                                                          1e-10);
           for (const auto &hit : hits)
             if (hit.first.state() == IteratorState::valid && hit.first->is_locally_owned())
               {
@@ -63,8 +66,8 @@ namespace buckle
       ComponentMask mask(4, false);
       mask.set(2, true);
       const IndexSet z_dofs = DoFTools::extract_dofs(problem.dof_handler, mask);
-      double         hi = -std::numeric_limits<double>::max();
-      double         lo = std::numeric_limits<double>::max();
+      double         hi     = -std::numeric_limits<double>::max();
+      double         lo     = std::numeric_limits<double>::max();
       for (const auto i : z_dofs)
         {
           hi = std::max(hi, owned(i));
@@ -78,8 +81,8 @@ namespace buckle
     std::vector<ProfilePoint>
     midline_profile(const Problem &problem, const BlockVector &ghosted)
     {
-      const FESystem<3> &                  fe = problem.fe;
-      const std::vector<Point<3>> &        unit_points = fe.get_unit_support_points();
+      const FESystem<3>                   &fe          = problem.fe;
+      const std::vector<Point<3>>         &unit_points = fe.get_unit_support_points();
       std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
       std::vector<std::array<double, 4>>   local;
 
@@ -104,7 +107,7 @@ namespace buckle
               }
           }
 
-      const auto all = Utilities::MPI::gather(problem.comm, local, 0);
+      const auto                all = Utilities::MPI::gather(problem.comm, local, 0);
       std::vector<ProfilePoint> profile;
       if (Utilities::MPI::this_mpi_process(problem.comm) != 0)
         return profile;
@@ -119,11 +122,11 @@ namespace buckle
     }
 
     double
-    ripple_count(const Problem &              problem,
-                 const BlockVector &          ghosted,
+    ripple_count(const Problem               &problem,
+                 const BlockVector           &ghosted,
                  const std::vector<Point<3>> &points,
                  const double                 length,
-                 double &                     wavelength)
+                 double                      &wavelength)
     {
       AssertThrow(points.size() >= 2, ExcMessage("a ripple path needs at least two points"));
       std::vector<double> uz(points.size());
@@ -165,19 +168,13 @@ namespace buckle
     ErrorNorms
     errors(const Problem &problem, const BlockVector &ghosted, const Function<3> &exact)
     {
-      const QGauss<3> quadrature(problem.fe.degree + 2);
-      Vector<double>  cellwise(problem.triangulation.n_active_cells());
+      const QGauss<3>                  quadrature(problem.fe.degree + 2);
+      Vector<double>                   cellwise(problem.triangulation.n_active_cells());
       const ComponentSelectFunction<3> u_mask(std::make_pair(0u, 3u), 4);
       const ComponentSelectFunction<3> p_mask(3, 4);
       auto norm = [&](const ComponentSelectFunction<3> &mask, const VectorTools::NormType type) {
-        VectorTools::integrate_difference(problem.mapping,
-                                          problem.dof_handler,
-                                          ghosted,
-                                          exact,
-                                          cellwise,
-                                          quadrature,
-                                          type,
-                                          &mask);
+        VectorTools::integrate_difference(
+          problem.mapping, problem.dof_handler, ghosted, exact, cellwise, quadrature, type, &mask);
         return VectorTools::compute_global_error(problem.triangulation, cellwise, type);
       };
       ErrorNorms e;

@@ -15,9 +15,9 @@ namespace buckle
     constexpr unsigned int ripple_samples = 720;
   } // namespace
 
-  SolutionRecorder::SolutionRecorder(const Scene &             scene,
-                                     OutputWriter &      writer,
-                                     TimerOutput &             timer,
+  SolutionRecorder::SolutionRecorder(const Scene              &scene,
+                                     OutputWriter             &writer,
+                                     TimerOutput              &timer,
                                      const ConditionalOStream &log)
     : scene(scene)
     , writer(writer)
@@ -29,7 +29,7 @@ namespace buckle
   SolutionRecorder::record(const Level &level, const BlockVector &x, SolutionRecord r)
   {
     TimerOutput::Scope scope(timer, "postprocessing and output");
-    const Problem &    problem = level.problem;
+    const Problem     &problem = level.problem;
     const BlockVector  g       = problem.make_ghosted(x);
     r.id                       = solutions.size();
     r.energy                   = level.system.assembler().energy(g, 1.0);

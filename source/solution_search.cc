@@ -32,19 +32,20 @@ namespace buckle
                       "finish every new solution found there on the final mesh (refine, "
                       "Newton) before it is compared, recorded and written: each deflated "
                       "iteration then costs a coarse solve. False: search on the final mesh.");
-    prm.declare_entry("Resume",
-                      "false",
-                      Patterns::Bool(),
-                      "Continue a stopped sweep: the sweep journals every deflated solve "
-                      "and saves every state it converges to in 'Output directory'/"
-                      "checkpoint as it goes; with true (or the command-line option "
-                      "--resume), a run with the same parameters ('Time limit', "
-                      "'Output directory' and this entry may differ) replays that journal without solving and goes on "
-                      "where it stopped, ending with the same solutions as an "
-                      "uninterrupted run on the same number of ranks. The load path and "
-                      "the finishing of each solution on the final mesh are computed "
-                      "again; a continuation is run again in full. False, or a checkpoint "
-                      "of other parameters: a new sweep (the old checkpoint is removed).");
+    prm.declare_entry(
+      "Resume",
+      "false",
+      Patterns::Bool(),
+      "Continue a stopped sweep: the sweep journals every deflated solve "
+      "and saves every state it converges to in 'Output directory'/"
+      "checkpoint as it goes; with true (or the command-line option "
+      "--resume), a run with the same parameters ('Time limit', "
+      "'Output directory' and this entry may differ) replays that journal without solving and goes on "
+      "where it stopped, ending with the same solutions as an "
+      "uninterrupted run on the same number of ranks. The load path and "
+      "the finishing of each solution on the final mesh are computed "
+      "again; a continuation is run again in full. False, or a checkpoint "
+      "of other parameters: a new sweep (the old checkpoint is removed).");
     prm.declare_entry("Search at fringing strength",
                       "",
                       Patterns::Anything(),
@@ -66,8 +67,7 @@ namespace buckle
   }
 
   void
-  SolutionSearch::Parameters::parse_parameters(ParameterHandler &    prm,
-                                               const ElectrodeLoads &loads)
+  SolutionSearch::Parameters::parse_parameters(ParameterHandler &prm, const ElectrodeLoads &loads)
   {
     prm.enter_subsection("Deflation");
     sweep.parse_parameters(prm);
@@ -102,10 +102,9 @@ namespace buckle
                                 "fringe width (Loads: tau_n > 0, s0 > 0)");
         std::ostringstream range;
         range << "the starting value " << continuation.parameter << " = " << value0
-              << " (subsection 'Loads') lies outside [Minimum, Maximum] = ["
-              << continuation.minimum << ", " << continuation.maximum << "]";
-        ParameterTools::require(value0 >= continuation.minimum &&
-                                  value0 <= continuation.maximum,
+              << " (subsection 'Loads') lies outside [Minimum, Maximum] = [" << continuation.minimum
+              << ", " << continuation.maximum << "]";
+        ParameterTools::require(value0 >= continuation.minimum && value0 <= continuation.maximum,
                                 "Continuation",
                                 value0 < continuation.minimum ? "Minimum" : "Maximum",
                                 range.str());
@@ -113,15 +112,14 @@ namespace buckle
   }
 
   SolutionSearch::SolutionSearch(const Parameters &parameters,
-                                 const Context &   context,
-                                 Level &           final_level,
+                                 const Context    &context,
+                                 Level            &final_level,
                                  SolutionRecorder &recorder)
     : parameters(parameters)
     , context(context)
     , final(final_level)
     , recorder(recorder)
-    , on_coarse_mesh(parameters.search_on_coarse_mesh &&
-                     context.path_level < context.final_level)
+    , on_coarse_mesh(parameters.search_on_coarse_mesh && context.path_level < context.final_level)
     , silent(std::cout, false)
   {}
 
@@ -145,13 +143,11 @@ namespace buckle
       search = &final;
 
     TimerOutput::Scope images_scope(context.timer, "symmetry images");
-    search_set = std::make_unique<SolutionSet>(search->problem,
-                                               context.scene,
-                                               parameters.distinct_tolerance);
+    search_set =
+      std::make_unique<SolutionSet>(search->problem, context.scene, parameters.distinct_tolerance);
     if (on_coarse_mesh)
-      final_set = std::make_unique<SolutionSet>(final.problem,
-                                                context.scene,
-                                                parameters.distinct_tolerance);
+      final_set =
+        std::make_unique<SolutionSet>(final.problem, context.scene, parameters.distinct_tolerance);
     for (const auto &name : search_set->symmetry_names())
       log << "  symmetry: " << name << std::endl;
     const std::vector<BlockVector> first_images = search_set->add(search_first, 0);
@@ -162,7 +158,7 @@ namespace buckle
 
     search_norm = std::make_unique<DeflationNorm>(parameters.sweep.norm, search->problem);
     quiet       = std::make_unique<NewtonSolver>(context.newton_parameters, silent);
-    kappa = std::make_unique<LoadParameter>("kappa", context.scene, context.given_loads);
+    kappa       = std::make_unique<LoadParameter>("kappa", context.scene, context.given_loads);
     if (parameters.sweep.enabled)
       sweep(search_first, first_images);
     if (parameters.continuation.enabled)
@@ -180,8 +176,8 @@ namespace buckle
 
   void
   SolutionSearch::say_known(const SolutionSet::Match &m,
-                            const std::string &       where,
-                            const std::string &       who)
+                            const std::string        &where,
+                            const std::string        &who)
   {
     if (m.image.empty())
       {
@@ -209,8 +205,8 @@ namespace buckle
   {
     const BlockVector x = y;
     final.build(context.path_level, context.path_solver);
-    y = final.problem.make_vector();
-    y = x;
+    y                        = final.problem.make_vector();
+    y                        = x;
     const Level::Finish fine = final.refine_and_solve(
       y, context.final_level, context.final_solver, context.newton, context.log);
     if (!fine.converged)
@@ -220,7 +216,7 @@ namespace buckle
                     << fine.reason << "): not recorded" << std::endl;
         return false;
       }
-    TimerOutput::Scope       scope(context.timer, "symmetry images");
+    TimerOutput::Scope scope(context.timer, "symmetry images");
     final_set->mesh_rebuilt();
     const SolutionSet::Match match = final_set->find(y);
     scope.stop();
@@ -253,9 +249,8 @@ namespace buckle
     scope.stop();
     if (on_coarse_mesh)
       {
-        log << "    new on mesh level " << context.path_level << " (coarse solution "
-            << search_id << "), finishing it on mesh level " << context.final_level << ":"
-            << std::endl;
+        log << "    new on mesh level " << context.path_level << " (coarse solution " << search_id
+            << "), finishing it on mesh level " << context.final_level << ":" << std::endl;
         if (!finish_on_final_level(y, r))
           return images;
       }
@@ -266,11 +261,10 @@ namespace buckle
         TimerOutput::Scope fine_scope(context.timer, "symmetry images");
         final_set->add(y, r.id);
       }
-    log << "    new solution " << r.id << ": Pi = " << std::setprecision(8)
-        << r.energy.total() << ", central deflection " << r.central_deflection;
+    log << "    new solution " << r.id << ": Pi = " << std::setprecision(8) << r.energy.total()
+        << ", central deflection " << r.central_deflection;
     if (r.ripples >= 0)
-      log << ", ripples " << r.ripples << ", wavelength " << std::setprecision(4)
-          << r.wavelength;
+      log << ", ripples " << r.ripples << ", wavelength " << std::setprecision(4) << r.wavelength;
     log << std::endl;
     return images;
   }
@@ -281,7 +275,7 @@ namespace buckle
     const ConditionalOStream &log    = context.log;
     const double              kappa0 = context.given_loads.kappa;
     // Optionally the sweep runs at another kappa, its solutions followed back.
-    const bool elsewhere = parameters.search_kappa >= 0 && parameters.search_kappa != kappa0;
+    const bool elsewhere       = parameters.search_kappa >= 0 && parameters.search_kappa != kappa0;
     kappa_parameters           = parameters.continuation;
     kappa_parameters.parameter = "kappa";
     BlockVector              sweep_first  = first;
@@ -313,11 +307,8 @@ namespace buckle
     const DeflationSweep::Parameters &p = parameters.sweep;
     log << "Deflation sweep (alpha from " << p.initial_shift << " by " << p.shift_ratio
         << " down to " << p.minimum_shift << "):" << std::endl;
-    SweepCheckpoint      checkpoint(context.checkpoint_directory,
-                               context.prm,
-                               parameters.resume,
-                               context.comm,
-                               log.get_stream());
+    SweepCheckpoint checkpoint(
+      context.checkpoint_directory, context.prm, parameters.resume, context.comm, log.get_stream());
     const DeflationSweep deflation_sweep(p,
                                          context.newton_parameters.absolute_tolerance,
                                          context.newton_parameters.relative_tolerance,
@@ -329,9 +320,9 @@ namespace buckle
       search->problem,
       sweep_first,
       parameters.deflate_images ? sweep_images : std::vector<BlockVector>(),
-      [&](const BlockVector &           x,
-          const DeflationSweep::Found & found,
-          std::vector<BlockVector> &    also_deflate) {
+      [&](const BlockVector           &x,
+          const DeflationSweep::Found &found,
+          std::vector<BlockVector>    &also_deflate) {
         SolutionRecord r;
         r.newton_iterations = found.iterations;
         r.residual          = found.residual;
@@ -359,14 +350,12 @@ namespace buckle
   {
     ParameterContinuation::Callbacks steps;
     steps.set_parameter = [this](const double k) { kappa->set(k, search->system); };
-    steps.distance      = [this](const BlockVector &a, const BlockVector &b) {
-      return distance(a, b);
-    };
+    steps.distance = [this](const BlockVector &a, const BlockVector &b) { return distance(a, b); };
     return steps;
   }
 
   DeflationSweep::Verdict
-  SolutionSearch::classify_elsewhere(const BlockVector &       x,
+  SolutionSearch::classify_elsewhere(const BlockVector        &x,
                                      SolutionRecord            r,
                                      std::vector<BlockVector> &also_deflate)
   {
@@ -389,13 +378,13 @@ namespace buckle
     scope.stop();
     if (parameters.deflate_images)
       also_deflate = images;
-    log << "    new at kappa " << kappa_s << " (state " << id
-        << " there), following it to kappa " << kappa0 << ":" << std::endl;
+    log << "    new at kappa " << kappa_s << " (state " << id << " there), following it to kappa "
+        << kappa0 << ":" << std::endl;
     BlockVector  y          = x;
     unsigned int iterations = 0;
-    const bool   followed   = ParameterContinuation(kappa_parameters, *quiet, log)
-                            .follow(search->system, y, kappa_s, kappa0, kappa_callbacks(),
-                                    iterations);
+    const bool   followed =
+      ParameterContinuation(kappa_parameters, *quiet, log)
+        .follow(search->system, y, kappa_s, kappa0, kappa_callbacks(), iterations);
     kappa->set(kappa0, search->system);
     if (followed)
       {
@@ -416,17 +405,17 @@ namespace buckle
     const ParameterContinuation::Parameters &p = parameters.continuation;
     context.log << "Continuation in " << p.parameter << " (steps of " << p.step << " within ["
                 << p.minimum << ", " << p.maximum << "]):" << std::endl;
-    const LoadParameter parameter(p.parameter, context.scene, context.given_loads);
-    const double        value0 = parameter.given_value();
+    const LoadParameter              parameter(p.parameter, context.scene, context.given_loads);
+    const double                     value0 = parameter.given_value();
     ParameterContinuation::Callbacks callbacks;
     callbacks.set_parameter = [&](const double value) { parameter.set(value, search->system); };
     callbacks.distance      = [this](const BlockVector &a, const BlockVector &b) {
       return distance(a, b);
     };
-    callbacks.found = [&](const BlockVector & x,
-                          const std::string & how,
-                          const unsigned int  iterations,
-                          const unsigned int  start) {
+    callbacks.found = [&](const BlockVector &x,
+                          const std::string &how,
+                          const unsigned int iterations,
+                          const unsigned int start) {
       SolutionRecord r;
       r.newton_iterations = iterations;
       r.found_by          = how + " from " + name_of(start);

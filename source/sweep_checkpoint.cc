@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/atomic_file.h>
 #include <buckle/parameters.h>
 #include <buckle/scene.h>
-#include <buckle/atomic_file.h>
 #include <buckle/sweep_checkpoint.h>
 
 #include <deal.II/base/mpi.h>
@@ -75,11 +76,11 @@ namespace buckle
                                                           "_variable.data"};
   } // namespace
 
-  SweepCheckpoint::SweepCheckpoint(const std::string &     directory,
+  SweepCheckpoint::SweepCheckpoint(const std::string      &directory,
                                    const ParameterHandler &prm,
                                    const bool              resume,
                                    MPI_Comm                comm,
-                                   std::ostream &          log)
+                                   std::ostream           &log)
     : dir(directory)
     , comm(comm)
   {
@@ -127,8 +128,8 @@ namespace buckle
         if (!fields || key[0] != "solve" || number != entries.size() || key[1] != "shift_index" ||
             key[2] != "seed" || key[3] != "outcome" || key[4] != "iterations" ||
             key[5] != "residual")
-          throw InputError("the checkpoint journal " + journal + " is damaged at line '" +
-                           line + "'; remove " + dir + " to start a new sweep");
+          throw InputError("the checkpoint journal " + journal + " is damaged at line '" + line +
+                           "'; remove " + dir + " to start a new sweep");
         e.outcome = outcome == "converged" ? Outcome::converged :
                     outcome == "capped"    ? Outcome::capped :
                                              Outcome::failed;
@@ -173,9 +174,9 @@ namespace buckle
     for (unsigned int n = 0; n < entries.size(); ++n)
       {
         const Entry &e = entries[n];
-        s << "solve " << n << " shift_index " << e.shift_index << " seed " << e.seed
-          << " outcome " << outcome_name(e.outcome) << " iterations " << e.iterations
-          << " residual " << e.residual << '\n';
+        s << "solve " << n << " shift_index " << e.shift_index << " seed " << e.seed << " outcome "
+          << outcome_name(e.outcome) << " iterations " << e.iterations << " residual " << e.residual
+          << '\n';
       }
     write_atomically(dir + "/journal.txt", s.str());
   }
@@ -185,9 +186,9 @@ namespace buckle
   {
     if (e.outcome == Outcome::converged)
       {
-        const std::string name = state_name(entries.size());
-        const std::string tmp  = name + ".tmp";
-        const BlockVector ghosted = problem.make_ghosted(x);
+        const std::string                                       name = state_name(entries.size());
+        const std::string                                       tmp  = name + ".tmp";
+        const BlockVector                                       ghosted = problem.make_ghosted(x);
         parallel::distributed::SolutionTransfer<3, BlockVector> transfer(problem.dof_handler);
         transfer.prepare_for_serialization(ghosted);
         problem.triangulation.save(tmp);
@@ -220,7 +221,7 @@ namespace buckle
     saved.make_mesh(0);
     saved.triangulation.load(name);
     saved.setup_system();
-    BlockVector owned = saved.make_vector();
+    BlockVector                                             owned = saved.make_vector();
     parallel::distributed::SolutionTransfer<3, BlockVector> transfer(saved.dof_handler);
     transfer.deserialize(owned);
     const BlockVector from = saved.make_ghosted(owned);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/parameters.h>
 #include <buckle/symmetry_images.h>
 
@@ -79,7 +80,7 @@ namespace buckle
 
     // Every rank's (point, component) -> DoF, to find the DoF at a mirrored
     // point wherever it is owned.
-    std::vector<std::array<double, 4>>   mine(points.size());
+    std::vector<std::array<double, 4>> mine(points.size());
     for (unsigned int i = 0; i < points.size(); ++i)
       mine[i] = {{points[i][0], points[i][1], points[i][2], double(components[i])}};
     const auto all_points = Utilities::MPI::all_gather(problem.comm, mine);
@@ -116,13 +117,13 @@ namespace buckle
         bool matched = true;
         for (unsigned int i = 0; i < points.size() && matched; ++i)
           {
-            const Point<3> mirrored(symmetry.reflection * points[i] + symmetry.shift);
+            const Point<3>     mirrored(symmetry.reflection * points[i] + symmetry.shift);
             const unsigned int c = components[i];
             for (unsigned int d = 0; d < 4 && matched; ++d)
               {
-                const double weight = (c == 3) ? (d == 3 ? 1.0 : 0.0) :
-                                      (d == 3) ? 0.0 :
-                                                 symmetry.reflection[c][d];
+                const double            weight = (c == 3) ? (d == 3 ? 1.0 : 0.0) :
+                                                 (d == 3) ? 0.0 :
+                                                            symmetry.reflection[c][d];
                 types::global_dof_index j;
                 if (weight == 0)
                   continue;

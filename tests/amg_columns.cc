@@ -1,13 +1,13 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // The AMG on a small disc with four Q2 element layers through the thickness
 // (two on the coarse mesh, refined once), the hardest of the test meshes
 // for it. Prints the FGMRES iterations of the refined mesh's Newton steps
 // with the defaults (column aggregation, Chebyshev smoother), without the
 // column aggregation, and with the symmetric Gauss-Seidel smoother.
-// Measured 2026-12-17 on two ranks, Trilinos: 65-114 with the defaults,
-// 105-190 without the columns, 9-15 with Gauss-Seidel (ML's Chebyshev bound
-// falls short on this mesh, see 'AMG smoother'); PETSc (tests/petsc): 14-26,
-// 15-26, 9-16. The small disc with two layers takes 8-15 (disc_iterative).
-// Run on two ranks, where the partition cuts columns.
+// The defaults must stay bounded and, in all, below the run without the
+// columns (ML's Chebyshev bound falls short on this mesh, see 'AMG
+// smoother'; the counts are in the output file). Run on two ranks, where the
+// partition cuts columns.
 #include "test_tools.h"
 
 namespace
@@ -19,18 +19,15 @@ namespace
   std::pair<unsigned int, unsigned int>
   iterations(const std::string &label, const std::string &linear_solver, double &energy)
   {
-    std::ostringstream log;
-    const auto         s = buckle_test::run(
+    const auto s = buckle_test::run(
       buckle_test::small_disc("subsection Disc\n  set Layers through thickness = 2\nend\n"
                               "subsection Discretisation\n  set Global refinements = 1\nend\n"
                               "subsection Linear solver\n  set Type = iterative\n" +
-                              linear_solver + "end\n"),
-      MPI_COMM_WORLD,
-      &log);
+                              linear_solver + "end\n"));
     std::ostream &out = buckle_test::output();
     out << label << ", DoFs " << s.n_dofs << ":";
     unsigned int worst = 0, sum = 0;
-    for (const auto &[step, count] : buckle_test::refined_mesh_linear_iterations(log.str()))
+    for (const auto &[step, count] : buckle_test::refined_mesh_linear_iterations(s))
       {
         out << " " << count;
         worst = std::max(worst, count);
@@ -46,12 +43,11 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream                            &out = buckle_test::output();
+  std::ostream                            &out    = buckle_test::output();
   double                                   energy = 0, energy_ml = 0, energy_gs = 0;
   const auto defaults = iterations("defaults (columns, Chebyshev)", "", energy);
-  const auto without  = iterations("without the columns",
-                                  "  set AMG column aggregation = false\n",
-                                  energy_ml);
+  const auto without =
+    iterations("without the columns", "  set AMG column aggregation = false\n", energy_ml);
   const auto gauss_seidel =
     iterations("Gauss-Seidel smoother", "  set AMG smoother = symmetric Gauss-Seidel\n", energy_gs);
   out << "defaults at most 160 iterations per step: " << (defaults.first <= 160 ? "yes" : "NO")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // Deflation on a small annulus without gravity: the load path ends on the
 // flat state, which the in-plane compression of the active region makes
 // unstable (negative Rayleigh quotients at the restart); the sweep at
@@ -14,20 +15,20 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream &out = buckle_test::output();
-  const auto    run = buckle_test::run(buckle_test::buckling_annulus());
+  std::ostream                            &out = buckle_test::output();
+  const auto                               run = buckle_test::run(buckle_test::buckling_annulus());
 
   auto ranked = run.solutions;
   std::sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) {
     return a.energy.total() < b.energy.total();
   });
-  out << run.solutions.size() << " distinct solutions (" << run.n_dofs << " DoFs), by energy:"
-      << std::endl;
+  out << run.solutions.size() << " distinct solutions (" << run.n_dofs
+      << " DoFs), by energy:" << std::endl;
   for (const auto &r : ranked)
     out << "  " << (r.minimum_energy ? '*' : ' ') << " id " << r.id << ": Pi "
         << buckle_test::round(r.energy.total(), 5) << ", central deflection "
-        << buckle_test::round(r.central_deflection, 4) << ", ripples " << r.ripples
-        << ", found by " << r.found_by << std::endl;
+        << buckle_test::round(r.central_deflection, 4) << ", ripples " << r.ripples << ", found by "
+        << r.found_by << std::endl;
 
   bool shared = false;
   for (unsigned int i = 0; i < ranked.size(); ++i)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // The nested search: with one global refinement the deflation sweep runs on
 // the coarse mesh of the load path, and each new solution found there is
 // refined and solved on the final mesh before it is compared and recorded.
@@ -15,8 +16,8 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream &out = buckle_test::output();
-  const auto    run = buckle_test::run(buckle_test::buckling_annulus(R"(
+  std::ostream                            &out = buckle_test::output();
+  const auto run = buckle_test::run(buckle_test::buckling_annulus(R"(
 subsection Annulus
   set Element size in active region = 6
   set Element size inside           = 12

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // A small annular electrode: the first equilibrium of the load path is
 // axisymmetric (no ripples along r0 + l0/2), the half disc carries twice the
 // quarter's energy, and both fringe bands load the sheet (the traction work is
@@ -49,11 +50,11 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream &out = buckle_test::output();
-  const auto    q   = buckle_test::run(small_annulus(""));
-  const auto    h   = buckle_test::run(small_annulus("subsection Annulus\n set Domain = half\nend\n"));
-  const auto    n   = buckle_test::run(small_annulus(
-    "subsection Loads\n set Fringing strength = 0\nend\n"));
+  std::ostream                            &out = buckle_test::output();
+  const auto                               q   = buckle_test::run(small_annulus(""));
+  const auto h = buckle_test::run(small_annulus("subsection Annulus\n set Domain = half\nend\n"));
+  const auto n =
+    buckle_test::run(small_annulus("subsection Loads\n set Fringing strength = 0\nend\n"));
   out << "quarter: Pi = " << buckle_test::round(q.solution.energy.total(), 6)
       << ", central deflection " << buckle_test::round(q.solution.central_deflection, 6)
       << ", ripples " << q.solution.ripples << std::endl;
@@ -69,7 +70,7 @@ main(int argc, char **argv)
   buckle::ElectrodeLoads loads;
   loads.parse_parameters(prm);
   const auto      annulus = buckle::Scene::create("annulus", prm, loads);
-  const auto &    scene   = *annulus;
+  const auto     &scene   = *annulus;
   buckle::Problem problem(MPI_COMM_WORLD, scene, 2);
   problem.make_mesh(1);
   problem.setup_system();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // Every class of bad input gets one clear line on stderr naming the entry,
 // exit status 2, and no output directory. A load too large for Newton exits
 // with status 1 and keeps the parameters and the load path it finished.
@@ -40,9 +41,9 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream &out = buckle_test::output();
+  std::ostream                            &out = buckle_test::output();
 
-  const std::string base = buckle_test::small_disc();
+  const std::string                                      base  = buckle_test::small_disc();
   const std::vector<std::pair<std::string, std::string>> cases = {
     {"unknown entry", base + "set Colour = blue\n"},
     {"unknown entry in a subsection", base + "subsection Disc\n set Radius = 3\nend\n"},
@@ -55,8 +56,7 @@ main(int argc, char **argv)
     {"fringe band under two elements",
      base + "subsection Disc\n set Elements across fringe band = 1\nend\n"
             "subsection Loads\n set Fringe placement = inside\nend\n"},
-    {"inconsistent kappa",
-     base + "subsection Loads\n set Tangential traction = 0.5\nend\n"},
+    {"inconsistent kappa", base + "subsection Loads\n set Tangential traction = 0.5\nend\n"},
     {"tau_t without kappa or width",
      base + "subsection Loads\n set Fringing strength =\n set Fringe width =\n"
             " set Tangential traction = 0.01\nend\n"},

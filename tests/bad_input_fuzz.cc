@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // Bad-input fuzzing: parameter files generated from small valid disc,
 // annulus, strip and box files, each broken by one mutation (a wrong type, a
 // negative or zero size, NaN or inf, a mesh too large for memory, entries that
@@ -130,8 +131,7 @@ end
     std::string text;
     for (std::size_t i = 0; i + 1 < parts.size(); ++i)
       text += std::string(2 * i, ' ') + "subsection " + parts[i] + "\n";
-    text += std::string(2 * (parts.size() - 1), ' ') + "set " + parts.back() + " = " +
-            value + "\n";
+    text += std::string(2 * (parts.size() - 1), ' ') + "set " + parts.back() + " = " + value + "\n";
     for (std::size_t i = parts.size() - 1; i-- > 0;)
       text += std::string(2 * i, ' ') + "end\n";
     return text;
@@ -209,8 +209,7 @@ end
     const char *argv[] = {"sh", "-c", command.c_str(), nullptr};
     pid_t       pid    = -1;
     AssertThrow(
-      posix_spawn(
-        &pid, "/bin/sh", nullptr, nullptr, const_cast<char **>(argv), environ) == 0,
+      posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char **>(argv), environ) == 0,
       dealii::ExcMessage("cannot start " + command));
     return pid;
   }
@@ -222,12 +221,11 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream                            &out = buckle_test::output();
 
-  const std::string disc_base = buckle_test::small_disc();
-  const std::vector<std::pair<std::string, std::string>> bases = {
-    {"disc", disc_base},
-    {"annulus", annulus_base},
-    {"strip", strip_base},
-    {"box", box_base}};
+  const std::string                                      disc_base = buckle_test::small_disc();
+  const std::vector<std::pair<std::string, std::string>> bases     = {{"disc", disc_base},
+                                                                      {"annulus", annulus_base},
+                                                                      {"strip", strip_base},
+                                                                      {"box", box_base}};
 
   // Each base is valid input: reading it, planning the mesh and checking its
   // size raises nothing.
@@ -273,31 +271,22 @@ main(int argc, char **argv)
     mutate("NaN or inf", "disc", D, {{"Loads/Fringe width", "nan"}}),
     mutate("NaN or inf", "strip", S, {{"Loads/Tangential traction", "inf"}}),
     mutate("NaN or inf", "strip", S, {{"Loads/Fringing strength", "1e999"}}),
-    mutate(
-      "NaN or inf", "box", B, {{"Box/Body force/Function expression", "sqrt(-1); 0; 0"}}),
+    mutate("NaN or inf", "box", B, {{"Box/Body force/Function expression", "sqrt(-1); 0; 0"}}),
     // Meshes that would not fit: refinement levels, element sizes far below
     // the geometry.
     mutate("too large", "disc", D, {{"Discretisation/Global refinements", "12"}}),
     mutate("too large",
            "disc",
            D,
-           {{"Discretisation/Global refinements", "6"},
-            {"Discretisation/Polynomial degree", "3"}}),
+           {{"Discretisation/Global refinements", "6"}, {"Discretisation/Polynomial degree", "3"}}),
     mutate("too large",
            "strip",
            S,
-           {{"Discretisation/Global refinements", "6"},
-            {"Strip/Layers through thickness", "16"}}),
-    mutate("too large",
-           "disc",
-           D,
-           {{"Disc/Element size in active region", "0.001"}},
-           {"Disc:"}),
+           {{"Discretisation/Global refinements", "6"}, {"Strip/Layers through thickness", "16"}}),
+    mutate("too large", "disc", D, {{"Disc/Element size in active region", "0.001"}}, {"Disc:"}),
     mutate("too large", "disc", D, {{"Disc/Elements across fringe band", "2000000000"}}),
-    mutate("too large",
-           "disc",
-           D,
-           {{"Disc/Radial growth ratio", "1"}, {"Loads/Fringe width", "1e-7"}}),
+    mutate(
+      "too large", "disc", D, {{"Disc/Radial growth ratio", "1"}, {"Loads/Fringe width", "1e-7"}}),
     mutate("too large", "strip", S, {{"Strip/Element size along electrode", "1e-9"}}),
     mutate("too large", "box", B, {{"Box/Subdivisions", "1024, 1024, 1024"}}, {"Box:"}),
     // Entries that contradict each other.
@@ -363,10 +352,7 @@ main(int argc, char **argv)
         {"Diameter = 60", "Disc"}),
     // Files and folders.
     prepared(mutate("files", "disc", D, {{"Output directory", "a_file"}}), "file"),
-    raw("files",
-        "disc: include of a missing file",
-        D + "include nothere.prm\n",
-        {"nothere.prm"}),
+    raw("files", "disc: include of a missing file", D + "include nothere.prm\n", {"nothere.prm"}),
     raw("files", "empty file", "", {"case.prm", "sets no entry"}),
     prepared(raw("files", "a folder instead of a file", "", {"folder.prm"}), "folder"),
   };
@@ -411,8 +397,7 @@ main(int argc, char **argv)
               continue;
             }
           const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - r->start)
-              .count();
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - r->start).count();
           Outcome       &o      = outcomes[r->index];
           const fs::path folder = "case" + std::to_string(r->index);
           o.status              = WIFEXITED(raw_status) ? WEXITSTATUS(raw_status) : -1;
@@ -439,13 +424,10 @@ main(int argc, char **argv)
       if (const auto cut = message.find("; the job has"); cut != std::string::npos)
         message = message.substr(0, cut) + "; ...";
       good += (o.status == 2 && o.written.empty() && o.fast && named);
-      out << i + 1 << ". " << c.kind << ": " << c.description << "\n   status "
-          << o.status << ", "
+      out << i + 1 << ". " << c.kind << ": " << c.description << "\n   status " << o.status << ", "
           << (o.written.empty() ? "nothing written" : "WROTE " + o.written)
           << ", under 10 s: " << (o.fast ? "yes" : "no")
-          << ", names the entry: " << (named ? "yes" : "no") << "\n   " << message
-          << std::endl;
+          << ", names the entry: " << (named ? "yes" : "no") << "\n   " << message << std::endl;
     }
-  out << good << " of " << cases.size() << " cases rejected as they should be"
-      << std::endl;
+  out << good << " of " << cases.size() << " cases rejected as they should be" << std::endl;
 }

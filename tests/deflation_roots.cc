@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // Deflation on small systems with known roots: the deflated Newton step
 // equals a finite-difference Newton step on G = m F, and the alpha sweep of
 // the paper finds every root of F(x, y) = (x^2 - 1, y^2 - 4) and of a quintic,
@@ -18,7 +19,7 @@ namespace
 {
   struct System
   {
-    std::function<Roots(const Roots &)>                residual;
+    std::function<Roots(const Roots &)>                      residual;
     std::function<dealii::FullMatrix<double>(const Roots &)> jacobian;
   };
 
@@ -54,14 +55,16 @@ namespace
   sweep(const System &s, const Roots &start)
   {
     buckle::Deflation<Roots> deflation(
-      1.5, 1.0, [](const Roots &a, const Roots &b) { return a * b; },
+      1.5,
+      1.0,
+      [](const Roots &a, const Roots &b) { return a * b; },
       [](const Roots &a, Roots &b) { b = a; });
     std::vector<Roots> found;
     for (double alpha = 1.0; alpha >= 5e-3; alpha *= 2.0 / 3.0)
       {
         deflation.set_shift(alpha);
-        Roots  guess = found.empty() ? start : found.back();
-        bool reset = false; // SPEC: on failure, once from the first root, fresh perturbation
+        Roots guess = found.empty() ? start : found.back();
+        bool  reset = false; // SPEC: on failure, once from the first root, fresh perturbation
         while (true)
           {
             Roots x = guess;
@@ -92,7 +95,7 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream &                           out = buckle_test::output();
+  std::ostream                            &out = buckle_test::output();
 
   const System quadratic{[](const Roots &x) {
                            Roots F(2);
@@ -110,7 +113,9 @@ main(int argc, char **argv)
   // The deflated step against a finite-difference Newton step on G = m F.
   {
     buckle::Deflation<Roots> deflation(
-      1.5, 0.3, [](const Roots &a, const Roots &b) { return a * b; },
+      1.5,
+      0.3,
+      [](const Roots &a, const Roots &b) { return a * b; },
       [](const Roots &a, Roots &b) { b = a; });
     Roots k(2);
     k[0] = 1;
@@ -119,8 +124,8 @@ main(int argc, char **argv)
     k[0] = -1;
     deflation.add_known_solution(k);
     Roots x(2);
-    x[0] = 0.7;
-    x[1] = 1.3;
+    x[0]   = 0.7;
+    x[1]   = 1.3;
     auto G = [&](const Roots &y) {
       Roots g = quadratic.residual(y);
       g *= deflation.factor(y);
@@ -171,7 +176,7 @@ main(int argc, char **argv)
 
   // (x+2)(x+1)x(x-1)(x-3): five roots.
   const System quintic{[](const Roots &x) {
-                         Roots F(1);
+                         Roots        F(1);
                          const double t = x[0];
                          F[0]           = (t + 2) * (t + 1) * t * (t - 1) * (t - 3);
                          return F;
@@ -179,11 +184,13 @@ main(int argc, char **argv)
                        [](const Roots &x) {
                          dealii::FullMatrix<double> J(1, 1);
                          const double               t = x[0], h = 1e-7;
-                         auto f = [](double s) { return (s + 2) * (s + 1) * s * (s - 1) * (s - 3); };
+                         auto                       f = [](double s) {
+                           return (s + 2) * (s + 1) * s * (s - 1) * (s - 3);
+                         };
                          J(0, 0) = (f(t + h) - f(t - h)) / (2 * h);
                          return J;
                        }};
-  Roots s1(1);
+  Roots        s1(1);
   s1[0] = 0.4;
   print("quintic", sweep(quintic, s1));
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // A small disc on one and on two MPI ranks: the same energy, deflections and
 // profile length (compared through identical .mpirun=1/.mpirun=2 outputs).
 #include "test_tools.h"
@@ -6,9 +7,9 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const auto    s   = buckle_test::run(buckle_test::small_disc(
-    "subsection Output\n  set Write VTU = true\nend\n"
-    "subsection Discretisation\n  set Global refinements = 1\nend\n"));
+  const auto                               s = buckle_test::run(
+    buckle_test::small_disc("subsection Output\n  set Write VTU = true\nend\n"
+                                                          "subsection Discretisation\n  set Global refinements = 1\nend\n"));
   std::ostream &out = buckle_test::output();
   out << "DoFs " << s.n_dofs << ", cells " << s.n_cells << std::endl;
   out << "Pi = " << buckle_test::round(s.solution.energy.total(), 7) << " (strain "

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // Failure is clean (issue 5). First, Newton's method on small model systems
 // that go wrong in each way a real one can: every trial state has a
 // non-finite residual; every step long enough to count makes det F <= 0; the
@@ -19,14 +20,17 @@
 
 #include <deal.II/base/index_set.h>
 
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <sys/wait.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <regex>
-
-#include <sys/wait.h>
 
 namespace
 {
@@ -73,7 +77,7 @@ namespace
         d = std::numeric_limits<double>::quiet_NaN();
       if (solve == Solve::throws)
         AssertThrow(false, dealii::ExcMessage("numeric factorisation failed (singular Jacobian?)"));
-      dx = 0;
+      dx             = 0;
       dx.block(0)[0] = d;
       dx.compress(dealii::VectorOperation::insert);
       return 1;
@@ -106,10 +110,10 @@ namespace
     BlockVector x(std::vector<dealii::IndexSet>{dealii::complete_index_set(1),
                                                 dealii::complete_index_set(1)},
                   MPI_COMM_WORLD);
-    x = 0;
+    x                            = 0;
     const buckle::NewtonResult r = newton.solve(system, x, 1.0);
     const double               u = x.block(0)[0];
-    const bool admissible = std::isfinite(system.residual(u)) && system.det_F(u) > 0;
+    const bool admissible        = std::isfinite(system.residual(u)) && system.det_F(u) > 0;
     // The reason with the values of |R| and det F replaced by '#' (they
     // are not what this test is about).
     const std::string reason =
@@ -127,9 +131,7 @@ main(int argc, char **argv)
 
   {
     ModelSystem s; // finite only at the start
-    s.residual = [](double u) {
-      return u == 0 ? -1.0 : std::numeric_limits<double>::quiet_NaN();
-    };
+    s.residual = [](double u) { return u == 0 ? -1.0 : std::numeric_limits<double>::quiet_NaN(); };
     check("non-finite residual", s);
   }
   {
@@ -167,8 +169,8 @@ main(int argc, char **argv)
   namespace fs = std::filesystem;
   {
     fs::remove_all("writer");
-    buckle_test::SmallDiscProblem disc;
-    buckle::Problem              &problem = *disc.problem;
+    buckle_test::SmallDiscProblem    disc;
+    buckle::Problem                 &problem = *disc.problem;
     buckle::OutputWriter::Parameters parameters;
     buckle::OutputWriter             writer(parameters, MPI_COMM_WORLD, "writer");
     writer.start(disc.prm);
@@ -187,12 +189,9 @@ main(int argc, char **argv)
         }
       return std::string("WRITTEN");
     };
-    buckle_test::output() << "\nwriter, state with a NaN: "
-                          << refused([&] {
-                               writer.write_solution(problem, problem.make_ghosted(state),
-                                                     "solution", 0);
-                             })
-                          << ", files " << fs::exists("writer/solution_0000.pvtu")
+    buckle_test::output() << "\nwriter, state with a NaN: " << refused([&] {
+      writer.write_solution(problem, problem.make_ghosted(state), "solution", 0);
+    }) << ", files " << fs::exists("writer/solution_0000.pvtu")
                           << fs::exists("writer/solutions.pvd") << std::endl;
     const std::vector<buckle::ProfilePoint> profile = {
       {0.0, dealii::Point<3>(0, 0, 0.5)},
@@ -228,12 +227,11 @@ subsection Output
 end
 )");
   fs::remove_all("out");
-  const std::string command =
-    std::string(BUCKLE_EXECUTABLE) + " diverge.prm > log.txt 2> err.txt";
-  const int raw    = std::system(command.c_str());
-  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream err("err.txt");
-  std::string   line, last;
+  const std::string command = std::string(BUCKLE_EXECUTABLE) + " diverge.prm > log.txt 2> err.txt";
+  const int         raw     = std::system(command.c_str());
+  const int         status  = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream     err("err.txt");
+  std::string       line, last;
   while (std::getline(err, line))
     if (!line.empty())
       last = line;
@@ -267,6 +265,15 @@ end
         if (std::regex_search(s, non_finite))
           ++n_bad;
       }
+  // The run summary says why the run stopped.
+  boost::property_tree::ptree summary;
+  boost::property_tree::read_json("out/summary.json", summary);
+  const std::string exit_reason = summary.get<std::string>("exit_reason");
+  buckle_test::output() << "summary.json: exit reason '" << exit_reason.substr(0, 25) << "...', "
+                        << summary.get_child("load_path").size()
+                        << " load steps attempted, no solution "
+                        << (summary.get_child("solutions").empty() ? "yes" : "NO") << std::endl;
+
   std::ifstream csv("out/load_path.csv");
   std::string   header, row;
   std::getline(csv, header);
@@ -275,7 +282,7 @@ end
   std::string last_row;
   while (std::getline(csv, row))
     last_row = row;
-  std::stringstream        fields_in(last_row);
+  std::stringstream fields_in(last_row);
   for (std::string f; std::getline(fields_in, f, ',');)
     fields.push_back(f);
   fields.resize(3);

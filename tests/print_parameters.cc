@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // `buckle --print-parameters` lists every entry with its documentation and
 // default; here only the structure (subsections and entry names) is compared.
 #include "test_tools.h"
@@ -11,7 +12,7 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const std::string command = std::string(BUCKLE_EXECUTABLE) + " --print-parameters > all.prm";
   const int         status  = std::system(command.c_str());
-  std::ostream &    out     = buckle_test::output();
+  std::ostream     &out     = buckle_test::output();
   out << "status " << status << std::endl;
   std::ifstream in("all.prm");
   unsigned int  documented = 0, entries = 0;

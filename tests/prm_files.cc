@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // Every parameter file shipped in prm/ parses against the program's
 // declarations (entry names, types and ranges), so that a renamed or removed
 // entry cannot leave a broken example behind.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // A small strip (half width 30, height 40, electrode half width 15, fringe
 // band of width 3, gravity so that the sheet sags): the fringe band's edges
 // and the electrode edge are element faces and the loads sit where they
@@ -8,17 +9,17 @@
 // u_z = (1 - x/L) cos(2 pi k y / H0) / 2 - 1 on the mesh, counts k ripples
 // along the electrode (x = 0) with wavelength H0 / k. Bad geometry is an
 // InputError naming the entry.
+#include "test_tools.h"
+
 #include <buckle/elasticity_system.h>
 #include <buckle/load_path.h>
 #include <buckle/scene.h>
 
-#include <deal.II/grid/tria.h>
-
 #include <deal.II/base/function.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/grid/tria.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include "test_tools.h"
 #include <algorithm>
 #include <cmath>
 
@@ -85,15 +86,15 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream &                   out = buckle_test::output();
+  std::ostream                    &out = buckle_test::output();
 
   ParameterHandler prm;
   buckle::Driver::declare_parameters(prm);
   prm.parse_input_from_string(small_strip());
   buckle::ElectrodeLoads loads;
   loads.parse_parameters(prm);
-  const auto   strip = buckle::Scene::create("strip", prm, loads);
-  const auto & scene = *strip;
+  const auto  strip = buckle::Scene::create("strip", prm, loads);
+  const auto &scene = *strip;
   // The strip's boundary ids of the top and bottom faces (scenes/strip.cc).
   const types::boundary_id top = 4, bottom = 3;
 
@@ -110,9 +111,8 @@ main(int argc, char **argv)
       << " element faces" << std::endl;
   for (const double x : {5.0, 14.0, 16.0, 20.0})
     {
-      const Tensor<1, 3> t_top = scene.surface_traction(Point<3>(x, 7, 1), top);
-      const Tensor<1, 3> t_bottom =
-        scene.surface_traction(Point<3>(x, 7, 0), bottom);
+      const Tensor<1, 3> t_top    = scene.surface_traction(Point<3>(x, 7, 1), top);
+      const Tensor<1, 3> t_bottom = scene.surface_traction(Point<3>(x, 7, 0), bottom);
       out << "x = " << x << ": region " << scene.region(Point<3>(x, 7, 1)) << ", top traction ("
           << buckle_test::round(t_top[0], 6) << ", " << buckle_test::round(t_top[1], 6) << ", "
           << buckle_test::round(t_top[2], 6) << "), bottom (" << buckle_test::round(t_bottom[0], 6)
@@ -215,11 +215,8 @@ main(int argc, char **argv)
       std::vector<Point<3>> points;
       double                length, wavelength;
       scene.ripple_path(720, points, length);
-      const double ripples = buckle::SolutionMeasures::ripple_count(problem,
-                                                                    problem.make_ghosted(wave),
-                                                                    points,
-                                                                    length,
-                                                                    wavelength);
+      const double ripples = buckle::SolutionMeasures::ripple_count(
+        problem, problem.make_ghosted(wave), points, length, wavelength);
       out << "u_z = cos(2 pi " << k << " y / H0)/2 - 1: ripples " << ripples
           << ", wavelength / (H0 / " << k
           << ") = " << buckle_test::round(wavelength * k / height, 6) << std::endl;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // A deflation sweep stopped part way and resumed ends with the solutions of
 // an uninterrupted run. The program (a small buckling annulus whose sweep
 // finds one new solution and then fails twice) runs three times in the same
@@ -41,9 +42,9 @@ namespace
                                 " " + arguments + " >> log.txt 2>&1";
     const char *argv[] = {"sh", "-c", command.c_str(), nullptr};
     pid_t       pid    = -1;
-    AssertThrow(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char **>(argv),
-                            environ) == 0,
-                dealii::ExcMessage("cannot start " + command));
+    AssertThrow(
+      posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char **>(argv), environ) == 0,
+      dealii::ExcMessage("cannot start " + command));
     return pid;
   }
 
@@ -100,7 +101,7 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream &                           out = buckle_test::output();
+  std::ostream                            &out = buckle_test::output();
 
   // Three solves: converged (alpha 1), failed (alpha 1), failed (alpha 2/3).
   const std::string prm = buckle_test::buckling_annulus(R"(
@@ -119,42 +120,38 @@ end
   const auto whole = journaled("uninterrupted");
   out << "  journal: " << whole.second << " solves, " << whole.first << " converged" << std::endl;
 
-  const pid_t first = start("stopped", "run.prm");
-  const bool  by_term =
-    stop_when(first, SIGTERM, [] { return journaled("stopped").first >= 1; });
-  const int term_status = finish(first);
-  const auto at_term     = journaled("stopped");
+  const pid_t first   = start("stopped", "run.prm");
+  const bool  by_term = stop_when(first, SIGTERM, [] { return journaled("stopped").first >= 1; });
+  const int   term_status = finish(first);
+  const auto  at_term     = journaled("stopped");
   out << "stopped by SIGTERM after a converged solve: "
       << (by_term && term_status == 128 + SIGTERM && at_term.first >= 1 ? "yes" : "no")
       << std::endl;
   out << "  before the end of the sweep: " << (at_term.second < whole.second ? "yes" : "no")
       << std::endl;
 
-  const pid_t second  = start("stopped", "--resume run.prm");
-  const bool  by_kill = stop_when(second, SIGKILL, [&] {
-    return journaled("stopped").second > at_term.second;
-  });
+  const pid_t second = start("stopped", "--resume run.prm");
+  const bool  by_kill =
+    stop_when(second, SIGKILL, [&] { return journaled("stopped").second > at_term.second; });
   const int kill_status = finish(second);
   out << "resumed, then stopped by SIGKILL after a further solve: "
       << (by_kill && kill_status == 128 + SIGKILL ? "yes" : "no") << std::endl;
 
-  out << "resumed to the end: status " << finish(start("stopped", "--resume run.prm"))
-      << std::endl;
+  out << "resumed to the end: status " << finish(start("stopped", "--resume run.prm")) << std::endl;
   const auto end = journaled("stopped");
   out << "  journal: " << end.second << " solves, " << end.first << " converged" << std::endl;
 
-  const std::string log = read("stopped/log.txt");
+  const std::string log     = read("stopped/log.txt");
   std::size_t       replays = 0;
   for (std::size_t at = log.find("[replayed from the checkpoint]"); at != std::string::npos;
-       at = log.find("[replayed from the checkpoint]", at + 1))
+       at             = log.find("[replayed from the checkpoint]", at + 1))
     ++replays;
   out << "solves replayed from the checkpoint instead of solved again: "
       << (replays >= at_term.second + 1 ? "yes" : "no") << std::endl;
 
   const std::string table = read("uninterrupted/out/solutions.csv");
   out << "solution table as the uninterrupted run's: "
-      << (!table.empty() && table == read("stopped/out/solutions.csv") ? "yes" : "no")
-      << std::endl;
+      << (!table.empty() && table == read("stopped/out/solutions.csv") ? "yes" : "no") << std::endl;
   unsigned int rows = 0;
   for (const char c : table)
     rows += c == '\n';
@@ -165,7 +162,7 @@ end
       std::ostringstream name;
       name << "out/profile-" << std::setw(4) << std::setfill('0') << id << ".csv";
       const std::string a = read(fs::path("uninterrupted") / name.str());
-      profiles = profiles && !a.empty() && a == read(fs::path("stopped") / name.str());
+      profiles            = profiles && !a.empty() && a == read(fs::path("stopped") / name.str());
     }
   out << "profiles as the uninterrupted run's: " << (profiles ? "yes" : "no") << std::endl;
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // Mirror images of a discrete field under the scene's symmetries: on the
 // quarter disc without gravity these are the diagonal x = y, the mid-plane
 // and their product. The image of the interpolant of a smooth vector field u
@@ -74,11 +75,11 @@ namespace
   void
   check(const double gravity)
   {
-    std::ostream &           out = buckle_test::output();
-    const buckle_test::SmallDiscProblem disc("subsection Loads\n set Gravity = " +
-                                             std::to_string(gravity) + "\nend\n");
-    buckle::Problem                    &problem = *disc.problem;
-    const auto                         &scene   = disc.scene;
+    std::ostream                       &out = buckle_test::output();
+    const buckle_test::SmallDiscProblem disc(
+      "subsection Loads\n set Gravity = " + std::to_string(gravity) + "\nend\n");
+    buckle::Problem &problem = *disc.problem;
+    const auto      &scene   = disc.scene;
 
     buckle::BlockVector x = problem.make_vector();
     dealii::VectorTools::interpolate(problem.mapping, problem.dof_handler, Field(), x);
@@ -103,7 +104,8 @@ namespace
         const double error = d.l2_norm() / exact.l2_norm();
         out << "  " << images.name(k) << ": |image - exact| / |exact| "
             << (error < 1e-10 ? "< 1e-10" : "= " + buckle_test::round(error, 2))
-            << ", |image - field| / |field| = " << buckle_test::round(change.l2_norm() / x.l2_norm(), 3)
+            << ", |image - field| / |field| = "
+            << buckle_test::round(change.l2_norm() / x.l2_norm(), 3)
             << ", image of the image is the field: "
             << (back.l2_norm() < 1e-10 * x.l2_norm() ? "yes" : "no") << std::endl;
       }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // The consistent tangent against finite differences: (1) the material's
 // dP/dF against central differences of P, P = dW/dF at p = 0, and the
 // stress-free reference state; (2) the assembled Jacobian times random
@@ -18,7 +19,7 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream &                   out = buckle_test::output();
+  std::ostream                    &out = buckle_test::output();
   std::mt19937                     rng(42);
   std::uniform_real_distribution<> uniform(-1, 1);
 
@@ -34,7 +35,7 @@ main(int argc, char **argv)
           F[i][j] = (i == j ? 1.0 : 0.0) + 0.3 * uniform(rng);
       const double p = 3.7;
 
-      const Tensor<4, 3> A = material.tangent(F, p);
+      const Tensor<4, 3> A           = material.tangent(F, p);
       double             err_tangent = 0, err_energy = 0, scale = 0;
       const double       h = 1e-6;
       for (unsigned int k = 0; k < 3; ++k)
@@ -52,17 +53,16 @@ main(int argc, char **argv)
                   err_tangent = std::max(err_tangent, std::abs(dP[i][I] - A[i][I][k][K]));
                   scale       = std::max(scale, std::abs(A[i][I][k][K]));
                 }
-            const double dW =
-              (material.strain_energy(Fp) - material.strain_energy(Fm)) / (2 * h);
-            err_energy = std::max(err_energy,
-                                  std::abs(dW - material.first_piola_kirchhoff(F, 0)[k][K]));
+            const double dW = (material.strain_energy(Fp) - material.strain_energy(Fm)) / (2 * h);
+            err_energy =
+              std::max(err_energy, std::abs(dW - material.first_piola_kirchhoff(F, 0)[k][K]));
           }
       const double reference =
         material.first_piola_kirchhoff(unit_symmetric_tensor<3>(), material.reference_pressure())
           .norm();
-      out << "c1 = " << c.first << ", c2 = " << c.second
-          << ": tangent vs FD " << (err_tangent < 1e-7 * scale ? "OK" : "WRONG")
-          << ", P = dW/dF " << (err_energy < 1e-7 * scale ? "OK" : "WRONG")
+      out << "c1 = " << c.first << ", c2 = " << c.second << ": tangent vs FD "
+          << (err_tangent < 1e-7 * scale ? "OK" : "WRONG") << ", P = dW/dF "
+          << (err_energy < 1e-7 * scale ? "OK" : "WRONG")
           << ", |P(I, p0)| = " << buckle_test::round(reference, 3) << std::endl;
     }
 
@@ -89,9 +89,9 @@ subsection Box
   end
 end
 )");
-  ElectrodeLoads         no_loads;
-  const auto             box = Scene::create("box", prm, no_loads);
-  const Scene &          scene = *box;
+  ElectrodeLoads           no_loads;
+  const auto               box   = Scene::create("box", prm, no_loads);
+  const Scene             &scene = *box;
   MooneyRivlin::Parameters mp;
   mp.parse_parameters(prm);
   const MooneyRivlin material(mp);
@@ -123,7 +123,7 @@ end
       v.compress(VectorOperation::insert);
       problem.monolithic_jacobian.vmult(Jv, v);
 
-      const double h  = 1e-6;
+      const double        h  = 1e-6;
       buckle::BlockVector xp = x, xm = x, rp = residual, rm = residual;
       xp.add(h, direction);
       xm.add(-h, direction);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // Helpers shared by the tests: run the program on parameter text, print
 // rounded numbers. Tests write their deterministic results to the file
 // "output" (rank 0), which the deal.II harness compares.
@@ -14,7 +15,6 @@
 #include <fstream>
 #include <iomanip>
 #include <memory>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -50,7 +50,7 @@ namespace buckle_test
   inline std::ostream &
   output()
   {
-    static std::ofstream file;
+    static std::ofstream      file;
     static std::ostringstream sink;
     if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
       return sink;
@@ -149,23 +149,17 @@ end
   }
 
   /**
-   * The (Newton step, linear iterations) of each Newton line in @p log after
-   * the line that starts the steps on mesh level 1 (the refined mesh).
+   * The (Newton step, linear iterations) of each Newton step on mesh level 1
+   * (the refined mesh) of the first solution, from the run summary.
    */
   inline std::vector<std::pair<unsigned int, unsigned int>>
-  refined_mesh_linear_iterations(const std::string &log)
+  refined_mesh_linear_iterations(const buckle::RunSummary &summary)
   {
     std::vector<std::pair<unsigned int, unsigned int>> steps;
-    bool                                               fine = false;
-    std::istringstream                                 lines(log);
-    const std::regex newton(R"(^\s*Newton\s+(\d+)\s.*linear its\s+(\d+))");
-    for (std::string line; std::getline(lines, line);)
-      {
-        fine = fine || line.find("Newton at full load on mesh level 1") != std::string::npos;
-        std::smatch m;
-        if (fine && std::regex_search(line, m, newton))
-          steps.emplace_back(std::stoi(m[1]), std::stoi(m[2]));
-      }
+    for (const auto &mesh : summary.meshes)
+      if (mesh.level == 1)
+        for (unsigned int i = 0; i < mesh.newton_steps.size(); ++i)
+          steps.emplace_back(i + 1, mesh.newton_steps[i].linear_iterations);
     return steps;
   }
 } // namespace buckle_test

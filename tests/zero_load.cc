@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 // With every load zero the flat, stress-free state (u = 0, p = 2 c1 + 4 c2)
 // is the solution: the run must converge in zero Newton iterations.
 #include "test_tools.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/material.h>
@@ -10,9 +11,9 @@ namespace buckle
   /** The three parts of the potential energy Pi. */
   struct EnergyParts
   {
-    double strain    = 0; // int W dV
-    double gravity   = 0; // - int b0 . u dV
-    double traction  = 0; // - int tau0 . u dA
+    double strain   = 0; // int W dV
+    double gravity  = 0; // - int b0 . u dV
+    double traction = 0; // - int tau0 . u dA
 
     double
     total() const
@@ -49,8 +50,8 @@ namespace buckle
     template <typename MatrixType>
     AssemblyReport
     assemble_internal(const BlockVector &ghosted_state,
-                      MatrixType *       jacobian,
-                      BlockVector &      internal_force) const;
+                      MatrixType        *jacobian,
+                      BlockVector       &internal_force) const;
 
     /** The external (dead) force vector F_ext at full load. */
     void
@@ -65,7 +66,7 @@ namespace buckle
     energy(const BlockVector &ghosted_state, double load) const;
 
   private:
-    const Problem &     problem;
+    const Problem      &problem;
     const MooneyRivlin &material;
   };
 } // namespace buckle

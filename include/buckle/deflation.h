@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <cmath>
@@ -130,10 +131,10 @@ namespace buckle
       return a * b;
     }
 
-    double                   power;
-    double                   shift;
-    InnerProduct             inner;
-    Riesz                    riesz;
-    std::vector<VectorType>  known;
+    double                  power;
+    double                  shift;
+    InnerProduct            inner;
+    Riesz                   riesz;
+    std::vector<VectorType> known;
   };
 } // namespace buckle

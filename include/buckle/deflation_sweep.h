@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/deflation.h>
@@ -31,21 +32,21 @@ namespace buckle
   public:
     struct Parameters
     {
-      bool         enabled            = false;
-      double       power              = 1.5;
-      double       initial_shift      = 1.0;
-      double       shift_ratio        = 2.0 / 3.0;
-      double       minimum_shift      = 5e-3;
-      unsigned int max_iterations     = 300;
-      double       residual_cap       = 10;
-      double       perturbation       = 0.1;
-      double       minimum_step       = 1.0 / 16;
-      unsigned int inverse_iterations = 4;
-      unsigned int restart_modes      = 8;
-      unsigned int max_solutions      = 50;
-      double       time_limit         = 0;
-      double       maximum_step       = 0;
-      bool         log_iterations     = false;
+      bool                      enabled            = false;
+      double                    power              = 1.5;
+      double                    initial_shift      = 1.0;
+      double                    shift_ratio        = 2.0 / 3.0;
+      double                    minimum_shift      = 5e-3;
+      unsigned int              max_iterations     = 300;
+      double                    residual_cap       = 10;
+      double                    perturbation       = 0.1;
+      double                    minimum_step       = 1.0 / 16;
+      unsigned int              inverse_iterations = 4;
+      unsigned int              restart_modes      = 8;
+      unsigned int              max_solutions      = 50;
+      double                    time_limit         = 0;
+      double                    maximum_step       = 0;
+      bool                      log_iterations     = false;
       DeflationNorm::Parameters norm;
 
       /**
@@ -73,9 +74,9 @@ namespace buckle
       double       residual;
     };
 
-    DeflationSweep(const Parameters &               parameters,
-                   double                           absolute_tolerance,
-                   double                           relative_tolerance,
+    DeflationSweep(const Parameters                 &parameters,
+                   double                            absolute_tolerance,
+                   double                            relative_tolerance,
                    const dealii::ConditionalOStream &log);
 
     /** What a sweep did: each deflated solve, and whether the time limit stopped it. */
@@ -110,21 +111,21 @@ namespace buckle
      * limit).
      */
     Statistics
-    run(NonlinearSystem &               system,
-        const Problem &                 problem,
-        const BlockVector &             first,
+    run(NonlinearSystem                &system,
+        const Problem                  &problem,
+        const BlockVector              &first,
         const std::vector<BlockVector> &also_deflate,
-        const Classifier &              classify,
-        SweepCheckpoint *               checkpoint = nullptr) const;
+        const Classifier               &classify,
+        SweepCheckpoint                *checkpoint = nullptr) const;
 
   private:
     /** Deflated Newton from @p x; returns true if |F| converged. */
     bool
-    solve(NonlinearSystem &          system,
+    solve(NonlinearSystem              &system,
           const Deflation<BlockVector> &deflation,
-          BlockVector &              x,
-          Found &                    found,
-          bool &                     capped) const;
+          BlockVector                  &x,
+          Found                        &found,
+          bool                         &capped) const;
 
     /** The softest modes at the solution restarts start from. */
     struct SoftModes
@@ -139,12 +140,12 @@ namespace buckle
     random_field(const Problem &problem, unsigned int seed) const;
 
     void
-    compute_soft_modes(NonlinearSystem &              system,
-                       const Problem &                problem,
+    compute_soft_modes(NonlinearSystem              &system,
+                       const Problem                &problem,
                        const Deflation<BlockVector> &deflation,
-                       const BlockVector &            x,
-                       unsigned int                   seed,
-                       SoftModes &                    soft) const;
+                       const BlockVector            &x,
+                       unsigned int                  seed,
+                       SoftModes                    &soft) const;
 
     /**
      * x plus a perturbation of the set size: a random field, or with inverse
@@ -152,13 +153,13 @@ namespace buckle
      * @p base_id, computed on first use).
      */
     BlockVector
-    perturbed(NonlinearSystem &              system,
-              const Problem &                problem,
+    perturbed(NonlinearSystem              &system,
+              const Problem                &problem,
               const Deflation<BlockVector> &deflation,
-              const BlockVector &            x,
-              unsigned int                   base_id,
-              unsigned int                   seed,
-              SoftModes &                    soft) const;
+              const BlockVector            &x,
+              unsigned int                  base_id,
+              unsigned int                  seed,
+              SoftModes                    &soft) const;
 
     /**
      * True once the sweep has run longer than its time limit: the same
@@ -167,9 +168,9 @@ namespace buckle
     bool
     out_of_time() const;
 
-    const Parameters &               parameters;
-    double                           absolute_tolerance;
-    double                           relative_tolerance;
+    const Parameters                 &parameters;
+    double                            absolute_tolerance;
+    double                            relative_tolerance;
     const dealii::ConditionalOStream &log;
     mutable dealii::Timer             sweep_timer; // since run() began
     mutable MPI_Comm                  comm = MPI_COMM_WORLD;

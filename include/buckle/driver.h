@@ -52,43 +52,41 @@ namespace buckle
 
     /** The load path on @p level's first mesh; returns the state at full load. */
     BlockVector
-    follow_load_path(Level &             level,
+    follow_load_path(Level              &level,
                      const MooneyRivlin &material,
-                     OutputWriter &writer,
-                     RunSummary &        summary,
-                     double &            residual) const;
+                     OutputWriter       &writer,
+                     RunSummary         &summary,
+                     double             &residual) const;
 
     /** Nested iteration from the load path's mesh to the final one (throws if Newton fails). */
     void
-    finish_on_final_mesh(Level &             level,
-                         BlockVector &       state,
+    finish_on_final_mesh(Level        &level,
+                         BlockVector  &state,
                          OutputWriter &writer,
-                         RunSummary &        summary,
-                         double &            residual) const;
+                         RunSummary   &summary,
+                         double       &residual) const;
 
     /** The first solution into the table, with its error norms if the scene has an exact one. */
     void
-    record_first_solution(const Level &      level,
+    record_first_solution(const Level       &level,
                           const BlockVector &state,
                           double             residual,
-                          SolutionRecorder & recorder,
-                          RunSummary &       summary) const;
+                          SolutionRecorder  &recorder,
+                          RunSummary        &summary) const;
 
     /** Deflation and continuation from the first solution. */
     void
-    search(Level &              level,
-           const MooneyRivlin & material,
-           const BlockVector &  first,
-           const BlockVector &  first_on_path_mesh,
-           SolutionRecorder &   recorder,
+    search(Level               &level,
+           const MooneyRivlin  &material,
+           const BlockVector   &first,
+           const BlockVector   &first_on_path_mesh,
+           SolutionRecorder    &recorder,
            dealii::TimerOutput &timer,
-           RunSummary &         summary);
+           RunSummary          &summary);
 
     /** Timings, memory and wall time into @p summary, written as summary.json. */
     void
-    complete_summary(RunSummary &               summary,
-                     const dealii::TimerOutput &timer,
-                     double                     wall_time) const;
+    complete_summary(RunSummary &summary, const dealii::TimerOutput &timer, double wall_time) const;
 
     /** The log's results block. */
     void
@@ -102,7 +100,7 @@ namespace buckle
     path_level() const;
 
     MPI_Comm                   comm;
-    dealii::ParameterHandler & prm;
+    dealii::ParameterHandler  &prm;
     dealii::ConditionalOStream pcout;
 
     RunParameters              run_parameters;

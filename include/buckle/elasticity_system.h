@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/assembler.h>
@@ -58,17 +59,17 @@ namespace buckle
     }
 
   private:
-    Problem &                     problem;
-    const MooneyRivlin &          material;
+    Problem                      &problem;
+    const MooneyRivlin           &material;
     Assembler                     assembly;
     std::unique_ptr<LinearSolver> linear_solver;
     bool                          direct     = true;
     bool                          monolithic = true; // assemble the monolithic Jacobian
-    dealii::TimerOutput &timer;
-    BlockVector         residual;
-    BlockVector         external_force; // F_ext at full load, once per mesh
-    double              external_force_norm = 0;
-    bool                jacobian_ready      = false;
-    bool                solver_prepared     = false; // for the current Jacobian
+    dealii::TimerOutput          &timer;
+    BlockVector                   residual;
+    BlockVector                   external_force; // F_ext at full load, once per mesh
+    double                        external_force_norm = 0;
+    bool                          jacobian_ready      = false;
+    bool                          solver_prepared     = false; // for the current Jacobian
   };
 } // namespace buckle

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <deal.II/base/parameter_handler.h>
@@ -67,12 +68,12 @@ namespace buckle
     std::string
     summary() const;
 
-    double rho_g        = 0;
-    double tau_n        = 0;
-    double tau_t        = 0;
-    double kappa        = 0;
-    double fringe_width = 0;
-    FringePlacement placement = FringePlacement::centred;
+    double          rho_g        = 0;
+    double          tau_n        = 0;
+    double          tau_t        = 0;
+    double          kappa        = 0;
+    double          fringe_width = 0;
+    FringePlacement placement    = FringePlacement::centred;
 
     /** Sheet thickness D0, the length unit. */
     static constexpr double thickness = 1.0;

@@ -22,13 +22,13 @@ namespace buckle
      */
     template <typename Vector, typename Inner, typename Subtract>
     void
-    orthogonalise(Vector &                   v,
+    orthogonalise(Vector                    &v,
                   const std::vector<Vector> &basis,
                   const std::size_t          n,
-                  const Inner &              inner,
-                  const Subtract &           subtract,
+                  const Inner               &inner,
+                  const Subtract            &subtract,
                   const unsigned int         passes       = 1,
-                  std::vector<double> *      coefficients = nullptr)
+                  std::vector<double>       *coefficients = nullptr)
     {
       for (unsigned int pass = 0; pass < passes; ++pass)
         for (std::size_t l = 0; l < n; ++l)
@@ -44,9 +44,9 @@ namespace buckle
     template <typename Vector, typename Inner, typename Subtract, typename Normalise>
     void
     orthonormalise(std::vector<Vector> &vectors,
-                   const Inner &        inner,
-                   const Subtract &     subtract,
-                   const Normalise &    normalise)
+                   const Inner         &inner,
+                   const Subtract      &subtract,
+                   const Normalise     &normalise)
     {
       for (std::size_t k = 0; k < vectors.size(); ++k)
         {

@@ -26,10 +26,10 @@ namespace buckle
   class Level
   {
   public:
-    Level(MPI_Comm            comm,
-          const Scene &       scene,
-          const MooneyRivlin &material,
-          unsigned int        degree,
+    Level(MPI_Comm             comm,
+          const Scene         &scene,
+          const MooneyRivlin  &material,
+          unsigned int         degree,
           dealii::TimerOutput &timer);
 
     /** (Re)build the scene's mesh refined @p refinements times, solving with @p solver. */
@@ -43,11 +43,11 @@ namespace buckle
     /** How one refine_and_solve() went. */
     struct Finish
     {
-      bool         converged = true;
-      unsigned int iterations = 0;            // all refined meshes
+      bool         converged             = true;
+      unsigned int iterations            = 0; // all refined meshes
       unsigned int last_level_iterations = 0; // the finest mesh
-      unsigned int failed_level = 0;
-      double       residual = 0;
+      unsigned int failed_level          = 0;
+      double       residual              = 0;
       std::string  reason;
       /** One refined mesh and how Newton did there. */
       struct Mesh
@@ -66,10 +66,10 @@ namespace buckle
      * (logged). Stops at the first mesh where Newton fails.
      */
     Finish
-    refine_and_solve(BlockVector &                     x,
+    refine_and_solve(BlockVector                      &x,
                      unsigned int                      final_refinements,
-                     const LinearSolver::Parameters &  solver,
-                     const NewtonSolver &              newton,
+                     const LinearSolver::Parameters   &solver,
+                     const NewtonSolver               &newton,
                      const dealii::ConditionalOStream &log);
 
     /** The refinements of the current mesh. */

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 // The linear algebra back end, chosen once for the whole program by CMake's
@@ -6,7 +7,6 @@
 // LA::MPI (vectors, matrices, Jacobi) and BlockVector.
 
 #include <deal.II/base/config.h>
-
 #include <deal.II/lac/generic_linear_algebra.h>
 
 #ifdef BUCKLE_USE_PETSC

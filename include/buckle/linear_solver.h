@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/problem.h>
@@ -117,7 +118,7 @@ namespace buckle
       std::vector<double>                modes;
       std::array<std::vector<double>, 3> node_coordinates;
       std::vector<int>                   node_column;
-      int                                n_columns        = 0;
+      int                                n_columns       = 0;
       bool                               columns_coarsen = false;
     };
     NearNullSpace

@@ -48,7 +48,7 @@ namespace buckle
     std::vector<Vec>       modes;
     std::vector<PetscReal> coordinates;
 
-    PETScColumnLevel() = default;
+    PETScColumnLevel()                         = default;
     PETScColumnLevel(const PETScColumnLevel &) = delete;
     PETScColumnLevel &
     operator=(const PETScColumnLevel &) = delete;
@@ -64,8 +64,8 @@ namespace buckle
     make(MPI_Comm                                  comm,
          Mat                                       A,
          unsigned int                              n_modes,
-         const std::vector<double> &               modes,
-         const std::vector<int> &                  node_column,
+         const std::vector<double>                &modes,
+         const std::vector<int>                   &node_column,
          const std::array<std::vector<double>, 3> &node_coordinates);
   };
 } // namespace buckle

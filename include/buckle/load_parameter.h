@@ -40,7 +40,7 @@ namespace buckle
 
   private:
     std::string          parameter_name;
-    Scene &              scene;
+    Scene               &scene;
     const ElectrodeLoads given;
   };
 } // namespace buckle

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/newton_solver.h>
@@ -48,8 +49,8 @@ namespace buckle
       parse_parameters(dealii::ParameterHandler &prm);
     };
 
-    LoadPath(const Parameters &               parameters,
-             const NewtonSolver &             newton,
+    LoadPath(const Parameters                 &parameters,
+             const NewtonSolver               &newton,
              const dealii::ConditionalOStream &log);
 
     /**
@@ -60,15 +61,15 @@ namespace buckle
      * state and @p last_load its load factor.
      */
     NewtonResult
-    run(NonlinearSystem &                            system,
-        const BlockVector &                          reference,
-        BlockVector &                                x,
-        double &                                     last_load,
+    run(NonlinearSystem                             &system,
+        const BlockVector                           &reference,
+        BlockVector                                 &x,
+        double                                      &last_load,
         const std::function<void(const LoadStep &)> &on_step) const;
 
   private:
-    const Parameters &               parameters;
-    const NewtonSolver &             newton;
+    const Parameters                 &parameters;
+    const NewtonSolver               &newton;
     const dealii::ConditionalOStream &log;
   };
 } // namespace buckle

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/nonlinear_system.h>
@@ -5,6 +6,7 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,11 +29,12 @@ namespace buckle
   struct NewtonResult
   {
     std::vector<NewtonStep> steps;
-    bool         converged         = false;
-    unsigned int iterations        = 0;
-    unsigned int linear_iterations = 0;
-    double       residual          = 0;
-    std::string  reason; // why it stopped, if not converged
+    bool                    converged         = false;
+    unsigned int            iterations        = 0;
+    unsigned int            linear_iterations = 0;
+    double                  residual          = 0;
+    std::string             reason;          // why it stopped, if not converged
+    bool                    stopped = false; // by the caller's Hooks::stop
   };
 
   /**
@@ -63,6 +66,33 @@ namespace buckle
     NewtonSolver(const Parameters &parameters, const dealii::ConditionalOStream &log);
 
     /**
+     * What a caller may change in the iteration (the deflated Newton method
+     * of the deflation sweep); every hook is optional.
+     */
+    struct Hooks
+    {
+      /** Change the update @p dx at @p x before the line search (scale, clip, log). */
+      std::function<void(const BlockVector                 &x,
+                         BlockVector                       &dx,
+                         const NonlinearSystem::Evaluation &current,
+                         unsigned int                       iteration)>
+        transform_update;
+      /** The merit the line search must decrease (default: |R|). */
+      std::function<double(const BlockVector &x, double residual_norm)> merit;
+      /**
+       * Checked before each step of an unconverged iteration: true stops the
+       * solve (NewtonResult::stopped, with @p why as the reason).
+       */
+      std::function<bool(const NonlinearSystem::Evaluation &current, std::string &why)> stop;
+      /**
+       * If no step down to the minimum length decreases the merit, take the
+       * shortest admissible one instead of failing; the decrease must then be
+       * strict (no Armijo term).
+       */
+      bool take_shortest_admissible = false;
+    };
+
+    /**
      * Solve R(x) = 0 at load factor @p load, starting from and updating @p x.
      * @p x only ever takes admissible states (finite, det F > 0). A failed
      * solve says why in NewtonResult::reason, with the iteration: iteration
@@ -73,12 +103,39 @@ namespace buckle
     NewtonResult
     solve(NonlinearSystem &system, BlockVector &x, double load) const;
 
+    /** The same, with the caller's @p hooks. */
+    NewtonResult
+    solve(NonlinearSystem &system, BlockVector &x, double load, const Hooks &hooks) const;
+
     /** Why an evaluation is not admissible: non-finite residual, or det F <= 0. */
     static std::string
     inadmissible(const NonlinearSystem::Evaluation &e);
 
   private:
-    const Parameters &               parameters;
+    /** How the line search of one step ended. */
+    struct LineSearch
+    {
+      bool                        accepted = false;
+      double                      step     = 0; // the accepted length
+      NonlinearSystem::Evaluation evaluation;   // at the accepted state
+      bool         last_evaluated   = false;    // the system holds the accepted state's Jacobian
+      unsigned int evaluations      = 0;
+      double       assembly_seconds = 0; // per evaluation
+      std::string  failure;              // why, if none was accepted
+    };
+
+    /** The step along @p dx from @p x (@p trial: scratch), as solve() takes it. */
+    LineSearch
+    line_search(NonlinearSystem                   &system,
+                const BlockVector                 &x,
+                const BlockVector                 &dx,
+                double                             load,
+                const NonlinearSystem::Evaluation &current,
+                unsigned int                       iteration,
+                const Hooks                       &hooks,
+                BlockVector                       &trial) const;
+
+    const Parameters                 &parameters;
     const dealii::ConditionalOStream &log;
   };
 } // namespace buckle

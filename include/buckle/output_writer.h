@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/load_path.h>
@@ -47,10 +48,10 @@ namespace buckle
      * solutions.pvd.
      */
     void
-    write_solution(const Problem &     problem,
-                   const BlockVector & ghosted,
-                   const std::string & name,
-                   unsigned int        number);
+    write_solution(const Problem     &problem,
+                   const BlockVector &ghosted,
+                   const std::string &name,
+                   unsigned int       number);
 
     void
     write_profile(const std::string &name, const std::vector<ProfilePoint> &profile) const;
@@ -69,7 +70,7 @@ namespace buckle
     }
 
   private:
-    const Parameters &                          parameters;
+    const Parameters                           &parameters;
     MPI_Comm                                    comm;
     std::string                                 dir;
     std::vector<std::pair<double, std::string>> pvd_records;

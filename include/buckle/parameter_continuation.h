@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/newton_solver.h>
@@ -27,14 +28,14 @@ namespace buckle
   public:
     struct Parameters
     {
-      bool         enabled    = false;
-      std::string  parameter  = "kappa";
-      double       step       = 0.05;
-      double       minimum    = 0.0;
-      double       maximum    = 1.5;
-      double       jump_ratio = 4.0;
-      double       jump_floor = 0.5;
-      bool         from_all   = true;
+      bool        enabled    = false;
+      std::string parameter  = "kappa";
+      double      step       = 0.05;
+      double      minimum    = 0.0;
+      double      maximum    = 1.5;
+      double      jump_ratio = 4.0;
+      double      jump_floor = 0.5;
+      bool        from_all   = true;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -45,7 +46,7 @@ namespace buckle
     /** What the caller supplies: how kappa changes, distances, what to do with a result. */
     struct Callbacks
     {
-      std::function<void(double)>                                    set_parameter;
+      std::function<void(double)>                                     set_parameter;
       std::function<double(const BlockVector &, const BlockVector &)> distance;
       /**
        * A state converged at the starting value, how it was reached, the
@@ -55,16 +56,17 @@ namespace buckle
         found;
     };
 
-    ParameterContinuation(const Parameters &                parameters,
-                      const NewtonSolver &              newton,
-                      const dealii::ConditionalOStream &log);
+    ParameterContinuation(const Parameters                 &parameters,
+                          const NewtonSolver               &newton,
+                          const dealii::ConditionalOStream &log);
 
-    /** Continue from each of @p starts (solutions at @p value0, the parameter's value) up and down. */
+    /** Continue from each of @p starts (solutions at @p value0, the parameter's value) up and down.
+     */
     void
-    run(NonlinearSystem &               system,
+    run(NonlinearSystem                &system,
         const std::vector<BlockVector> &starts,
         double                          value0,
-        const Callbacks &               callbacks) const;
+        const Callbacks                &callbacks) const;
 
     /**
      * Follow the branch through @p x (a solution at @p from) to @p to in
@@ -75,11 +77,11 @@ namespace buckle
      */
     bool
     follow(NonlinearSystem &system,
-           BlockVector &    x,
+           BlockVector     &x,
            double           from,
            double           to,
            const Callbacks &callbacks,
-           unsigned int &   iterations) const;
+           unsigned int    &iterations) const;
 
   private:
     /**
@@ -88,15 +90,15 @@ namespace buckle
      */
     bool
     trace(NonlinearSystem &system,
-          BlockVector &    x,
+          BlockVector     &x,
           double           value0,
           int              direction,
           const Callbacks &callbacks,
-          std::string &    how,
-          unsigned int &   iterations) const;
+          std::string     &how,
+          unsigned int    &iterations) const;
 
-    const Parameters &                parameters;
-    const NewtonSolver &              newton;
+    const Parameters                 &parameters;
+    const NewtonSolver               &newton;
     const dealii::ConditionalOStream &log;
   };
 } // namespace buckle

@@ -1,7 +1,9 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
@@ -56,8 +58,8 @@ namespace buckle
     /** Parse a given entry as a finite double, or throw InputError naming it. */
     double
     get_finite_double(const dealii::ParameterHandler &prm,
-                      const std::string &             entry,
-                      const std::string &             subsection);
+                      const std::string              &entry,
+                      const std::string              &subsection);
 
     /** Throw InputError "subsection/entry: why" unless @p condition holds. */
     void
@@ -92,5 +94,14 @@ namespace buckle
      */
     void
     parse_input_file(dealii::ParameterHandler &prm, const std::string &filename);
+
+    /**
+     * Every entry of @p prm (declared, not parsed) as Markdown: one section
+     * per subsection, each entry with its default, its pattern and its
+     * documentation. doc/parameters.md is this output
+     * (scripts/make-parameter-doc.sh; the test parameter_doc checks it).
+     */
+    void
+    print_markdown(const dealii::ParameterHandler &prm, std::ostream &out);
   } // namespace ParameterTools
 } // namespace buckle

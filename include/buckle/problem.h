@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/linear_algebra.h>
@@ -52,15 +53,13 @@ namespace buckle
        * @p scene_subsection if the coarse mesh alone is too large.
        */
       void
-      check_size(double             coarse_cells,
-                 const std::string &scene_subsection,
-                 MPI_Comm           comm) const;
+      check_size(double coarse_cells, const std::string &scene_subsection, MPI_Comm comm) const;
 
       /**
        * The memory a DoF needs at least: the Trilinos Jacobian alone (about
        * 210 nonzeros per row of a Q2-Q1 hexahedral mesh at 8 bytes of value
        * and 4 of column index, plus its sparsity graph). Measured runs need
-       * 10-18 kB per DoF (README, prm/disc.prm).
+       * 10-18 kB per DoF (doc/findings.md, prm/disc.prm).
        */
       static constexpr double bytes_per_dof = 3000;
     };
@@ -86,7 +85,7 @@ namespace buckle
      * component constrained) shifts every later ghost column by one.
      */
     void
-    reinit_block_matrix(LA::MPI::BlockSparseMatrix &                        matrix,
+    reinit_block_matrix(LA::MPI::BlockSparseMatrix                         &matrix,
                         const dealii::Table<2, dealii::DoFTools::Coupling> &coupling,
                         bool keep_constrained_entries = false) const;
 
@@ -112,12 +111,12 @@ namespace buckle
       return dof_handler.n_dofs();
     }
 
-    MPI_Comm                                      comm;
-    const Scene &                                 scene;
+    MPI_Comm                                        comm;
+    const Scene                                    &scene;
     dealii::parallel::distributed::Triangulation<3> triangulation;
-    dealii::FESystem<3>                           fe;
-    dealii::MappingQ<3>                           mapping;
-    dealii::DoFHandler<3>                         dof_handler;
+    dealii::FESystem<3>                             fe;
+    dealii::MappingQ<3>                             mapping;
+    dealii::DoFHandler<3>                           dof_handler;
 
     std::vector<dealii::types::global_dof_index> dofs_per_block;
     std::vector<dealii::IndexSet>                owned_partitioning;

@@ -26,8 +26,8 @@ namespace buckle
     /** One mesh the first solution was solved on, with its Newton steps. */
     struct Mesh
     {
-      unsigned int                    level  = 0;
-      dealii::types::global_dof_index n_dofs = 0;
+      unsigned int                    level   = 0;
+      dealii::types::global_dof_index n_dofs  = 0;
       unsigned int                    n_cells = 0;
       std::vector<NewtonStep>         newton_steps; // on a refined mesh (the load path's: none)
     };
@@ -37,16 +37,16 @@ namespace buckle
     std::string  linear_solver; // its description, as in the log
     unsigned int n_ranks = 1;
 
-    dealii::types::global_dof_index n_dofs  = 0; // final mesh
-    unsigned int                    n_cells = 0;
-    unsigned int                    load_steps        = 0; // converged
-    unsigned int                    newton_iterations = 0; // all meshes, all steps
-    unsigned int                    fine_newton_iterations = 0; // on the final mesh
-    std::vector<LoadStep>           load_path; // every attempted step
-    std::vector<Mesh>               meshes;    // the load path's mesh, then each refined one
-    SolutionRecord                  solution;  // the first one found
-    std::vector<SolutionRecord>     solutions; // all, in the order found
-    std::optional<ErrorNorms>       errors;
+    dealii::types::global_dof_index           n_dofs                 = 0; // final mesh
+    unsigned int                              n_cells                = 0;
+    unsigned int                              load_steps             = 0; // converged
+    unsigned int                              newton_iterations      = 0; // all meshes, all steps
+    unsigned int                              fine_newton_iterations = 0; // on the final mesh
+    std::vector<LoadStep>                     load_path;                  // every attempted step
+    std::vector<Mesh>                         meshes; // the load path's mesh, then each refined one
+    SolutionRecord                            solution;  // the first one found
+    std::vector<SolutionRecord>               solutions; // all, in the order found
+    std::optional<ErrorNorms>                 errors;
     std::optional<SolutionSearch::Statistics> search;
 
     std::map<std::string, double> timings; // wall seconds per section of the timer

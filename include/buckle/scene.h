@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <deal.II/base/function.h>
@@ -119,7 +120,7 @@ namespace buckle
     virtual bool
     ripple_path(const unsigned int             samples,
                 std::vector<dealii::Point<3>> &points,
-                double &                       length) const
+                double                        &length) const
     {
       (void)samples;
       (void)points;
@@ -151,7 +152,9 @@ namespace buckle
 
     /** The mirror X -> S X + b with S = diag(@p diagonal). */
     static Symmetry
-    axis_mirror(const std::string &name, const std::array<double, 3> &diagonal, const dealii::Tensor<1, 3> &shift);
+    axis_mirror(const std::string           &name,
+                const std::array<double, 3> &diagonal,
+                const dealii::Tensor<1, 3>  &shift);
 
     /**
      * The electrode loads the scene applies, or nullptr if it has none (the
@@ -179,13 +182,13 @@ namespace buckle
     struct Registration
     {
       using Declare = std::function<void(dealii::ParameterHandler &)>;
-      using Create  = std::function<std::unique_ptr<Scene>(dealii::ParameterHandler &,
-                                                          const ElectrodeLoads &)>;
+      using Create =
+        std::function<std::unique_ptr<Scene>(dealii::ParameterHandler &, const ElectrodeLoads &)>;
       /** @p documentation: a few words for the 'Scene' entry ("annular electrode, ..."). */
       Registration(const std::string &name,
                    const std::string &documentation,
-                   const Declare &    declare,
-                   const Create &     create);
+                   const Declare     &declare,
+                   const Create      &create);
     };
 
     /** The registered names, as a Patterns::Selection list ("annulus|box|..."). */
@@ -202,8 +205,6 @@ namespace buckle
 
     /** Build the registered scene @p name from its subsection of @p prm. */
     static std::unique_ptr<Scene>
-    create(const std::string &       name,
-           dealii::ParameterHandler &prm,
-           const ElectrodeLoads &    loads);
+    create(const std::string &name, dealii::ParameterHandler &prm, const ElectrodeLoads &loads);
   };
 } // namespace buckle

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/assembler.h>
@@ -36,7 +37,7 @@ namespace buckle
     unsigned int newton_iterations  = 0;
     double       residual           = 0;
     std::string  found_by;
-    double       shift          = 0; // deflation alpha that found it (0: not deflation)
+    double       shift          = 0;  // deflation alpha that found it (0: not deflation)
     double       ripples        = -1; // ripples in the simulated sector (-1: not counted)
     double       wavelength     = 0;
     bool         minimum_energy = false;
@@ -51,10 +52,10 @@ namespace buckle
   {
     /** Component @p component of the solution at reference point @p X. */
     double
-    point_value(const Problem &problem,
-                const BlockVector &ghosted,
+    point_value(const Problem          &problem,
+                const BlockVector      &ghosted,
                 const dealii::Point<3> &X,
-                unsigned int component);
+                unsigned int            component);
 
     /** The nodal u_z of largest magnitude, with its sign. */
     double
@@ -72,11 +73,11 @@ namespace buckle
      * paper's circumference over the wavenumber (0 if flat).
      */
     double
-    ripple_count(const Problem &                      problem,
-                 const BlockVector &                  ghosted,
+    ripple_count(const Problem                       &problem,
+                 const BlockVector                   &ghosted,
                  const std::vector<dealii::Point<3>> &points,
                  double                               length,
-                 double &                             wavelength);
+                 double                              &wavelength);
 
     ErrorNorms
     errors(const Problem &problem, const BlockVector &ghosted, const dealii::Function<3> &exact);

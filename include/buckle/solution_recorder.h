@@ -24,9 +24,9 @@ namespace buckle
   class SolutionRecorder
   {
   public:
-    SolutionRecorder(const Scene &                     scene,
-                     OutputWriter &                    writer,
-                     dealii::TimerOutput &             timer,
+    SolutionRecorder(const Scene                      &scene,
+                     OutputWriter                     &writer,
+                     dealii::TimerOutput              &timer,
                      const dealii::ConditionalOStream &log);
 
     /** Measure, write and list @p x (on @p level) as the next solution; returns its record. */
@@ -40,9 +40,9 @@ namespace buckle
     }
 
   private:
-    const Scene &                     scene;
-    OutputWriter &                    writer;
-    dealii::TimerOutput &             timer;
+    const Scene                      &scene;
+    OutputWriter                     &writer;
+    dealii::TimerOutput              &timer;
     const dealii::ConditionalOStream &log;
     std::vector<SolutionRecord>       solutions;
   };

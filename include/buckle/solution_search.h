@@ -44,7 +44,7 @@ namespace buckle
       bool                              deflate_images        = true;
       bool                              search_on_coarse_mesh = true;
       bool                              resume                = false;
-      double                            search_kappa = -1; // negative: the given kappa
+      double                            search_kappa          = -1; // negative: the given kappa
 
       /** True if any strategy is on. */
       bool
@@ -64,19 +64,19 @@ namespace buckle
     struct Context
     {
       MPI_Comm                          comm;
-      const dealii::ParameterHandler &  prm; // the checkpoint compares them
-      Scene &                           scene;
-      const ElectrodeLoads &            given_loads;
-      const MooneyRivlin &              material;
+      const dealii::ParameterHandler   &prm; // the checkpoint compares them
+      Scene                            &scene;
+      const ElectrodeLoads             &given_loads;
+      const MooneyRivlin               &material;
       unsigned int                      degree;
       unsigned int                      path_level;  // the load path's mesh
       unsigned int                      final_level; // the final mesh
-      const LinearSolver::Parameters &  path_solver;
-      const LinearSolver::Parameters &  final_solver;
-      const NewtonSolver::Parameters &  newton_parameters;
-      const NewtonSolver &              newton; // logged, for finishing
+      const LinearSolver::Parameters   &path_solver;
+      const LinearSolver::Parameters   &final_solver;
+      const NewtonSolver::Parameters   &newton_parameters;
+      const NewtonSolver               &newton; // logged, for finishing
       std::string                       checkpoint_directory;
-      dealii::TimerOutput &             timer;
+      dealii::TimerOutput              &timer;
       const dealii::ConditionalOStream &log;
     };
 
@@ -86,12 +86,12 @@ namespace buckle
       DeflationSweep::Statistics sweep;
       unsigned int               same       = 0; // converged to a known solution
       unsigned int               equivalent = 0; // converged to a known solution's image
-      unsigned int               not_finished = 0; // new on the search mesh, failed on the final one
+      unsigned int not_finished             = 0; // new on the search mesh, failed on the final one
     };
 
     SolutionSearch(const Parameters &parameters,
-                   const Context &   context,
-                   Level &           final_level,
+                   const Context    &context,
+                   Level            &final_level,
                    SolutionRecorder &recorder);
 
     /**
@@ -124,9 +124,9 @@ namespace buckle
      * there? then follow it back to the given kappa and accept it there.
      */
     DeflationSweep::Verdict
-    classify_elsewhere(const BlockVector &             x,
-                       SolutionRecord                  r,
-                       std::vector<BlockVector> &      also_deflate);
+    classify_elsewhere(const BlockVector        &x,
+                       SolutionRecord            r,
+                       std::vector<BlockVector> &also_deflate);
 
     /** The callbacks that step kappa on the search mesh (the detour's path). */
     ParameterContinuation::Callbacks
@@ -148,19 +148,19 @@ namespace buckle
     distance(const BlockVector &a, const BlockVector &b) const;
 
     const Parameters &parameters;
-    const Context &   context;
-    Level &           final;
+    const Context    &context;
+    Level            &final;
     SolutionRecorder &recorder;
     Statistics        statistics;
 
-    bool                              on_coarse_mesh; // search on the load path's mesh
-    std::unique_ptr<Level>            coarse;         // that mesh, if so
-    Level *                           search = nullptr;
-    std::unique_ptr<SolutionSet>      search_set;
-    std::unique_ptr<SolutionSet>      final_set;
-    std::unique_ptr<DeflationNorm>    search_norm;
-    std::vector<int>                  record_of; // record id of each search solution (-1: none)
-    unsigned int                      n_searched = 1;
+    bool                           on_coarse_mesh; // search on the load path's mesh
+    std::unique_ptr<Level>         coarse;         // that mesh, if so
+    Level                         *search = nullptr;
+    std::unique_ptr<SolutionSet>   search_set;
+    std::unique_ptr<SolutionSet>   final_set;
+    std::unique_ptr<DeflationNorm> search_norm;
+    std::vector<int>               record_of; // record id of each search solution (-1: none)
+    unsigned int                   n_searched = 1;
     // The detour at kappa_s: its set of states and the kappa path.
     std::unique_ptr<SolutionSet>      elsewhere_set;
     unsigned int                      n_elsewhere = 1;

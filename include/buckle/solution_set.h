@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/problem.h>
@@ -58,8 +59,8 @@ namespace buckle
       std::string  image;
     };
 
-    const Problem &                 problem;
-    const Scene &                   scene;
+    const Problem                  &problem;
+    const Scene                    &scene;
     double                          tolerance;
     std::unique_ptr<SymmetryImages> images;
     std::vector<Known>              known;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/problem.h>
@@ -51,11 +52,11 @@ namespace buckle
      * it found; without, or if there is none or it does not match, clears the
      * directory for a new sweep.
      */
-    SweepCheckpoint(const std::string &             directory,
+    SweepCheckpoint(const std::string              &directory,
                     const dealii::ParameterHandler &prm,
                     bool                            resume,
                     MPI_Comm                        comm,
-                    std::ostream &                  log);
+                    std::ostream                   &log);
 
     /** The journal to replay (empty for a new sweep). */
     const std::vector<Entry> &

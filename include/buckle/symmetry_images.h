@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/problem.h>
@@ -43,10 +44,10 @@ namespace buckle
     image(const BlockVector &x, unsigned int k) const;
 
   private:
-    const Problem &                                                          problem;
-    std::vector<Symmetry>                                                    symmetries;
-    std::vector<dealii::types::global_dof_index>                             dofs; // owned
-    std::vector<unsigned int>                                                components;
+    const Problem                               &problem;
+    std::vector<Symmetry>                        symmetries;
+    std::vector<dealii::types::global_dof_index> dofs; // owned
+    std::vector<unsigned int>                    components;
     /** A signed permutation: image[dofs[target]] += weight x[source]. */
     struct Map
     {
@@ -60,7 +61,7 @@ namespace buckle
       std::vector<dealii::IndexSet> ghosts; // owned + sources, per block
     };
     std::vector<Map> maps;
-    std::vector<std::unique_ptr<dealii::Utilities::MPI::RemotePointEvaluation<3>>> caches; // null: map
-
+    std::vector<std::unique_ptr<dealii::Utilities::MPI::RemotePointEvaluation<3>>>
+      caches; // null: map
   };
 } // namespace buckle

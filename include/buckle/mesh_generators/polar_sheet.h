@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
 #include <buckle/mesh_generators/grading.h>
@@ -68,10 +69,7 @@ namespace buckle
      * ParameterTools::max_elements_per_direction rings.
      */
     void
-    grow_to_clamp(double             h_first,
-                  double             ratio,
-                  double             h_max,
-                  const std::string &subsection);
+    grow_to_clamp(double h_first, double ratio, double h_max, const std::string &subsection);
 
     void
     create(dealii::Triangulation<3> &tria) const;
@@ -84,12 +82,12 @@ namespace buckle
     n_cells() const;
 
   private:
-    double              outer_radius;
-    std::string         domain;
-    unsigned int        layers;
-    unsigned int        n_angular;
-    double              core_side;
-    unsigned int        n_transition;
-    Grading             ring_radii;
+    double       outer_radius;
+    std::string  domain;
+    unsigned int layers;
+    unsigned int n_angular;
+    double       core_side;
+    unsigned int n_transition;
+    Grading      ring_radii;
   };
 } // namespace buckle

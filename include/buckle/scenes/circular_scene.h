@@ -40,8 +40,6 @@ namespace buckle
     central_point() const override;
     bool
     on_midline(const dealii::Point<3> &X, double &coordinate) const override;
-    void
-    check_resolution(unsigned int global_refinements) const override;
     /**
      * The in-plane mirrors that map the simulated sector onto itself (the
      * diagonal x = y of a quarter disc, x -> -x of a half or full one, y -> -y
@@ -52,6 +50,16 @@ namespace buckle
     symmetries() const override;
 
   protected:
+    /**
+     * The entries every circular scene has (disc diameter, domain, clamp
+     * size, growth ratio, fringe band elements, layers), declared in and
+     * parsed from the subsection @p prm is in.
+     */
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
     /** @p section names the scene's subsection in error messages. */
     CircularScene(const ElectrodeLoads &loads, const std::string &section);
 
@@ -75,9 +83,12 @@ namespace buckle
     radial_direction(const dealii::Point<3> &X);
 
     const std::string           subsection_name;
-    double                      outer_radius = 0;
-    std::string                 domain       = "quarter";
+    double                      outer_radius    = 0;
+    std::string                 domain          = "quarter";
+    double                      clamp_size      = 0;
+    double                      growth_ratio    = 1;
+    unsigned int                fringe_elements = 2;
+    unsigned int                layers          = 1;
     std::unique_ptr<PolarSheet> sheet;
-    unsigned int                band_elements = 0; // fewest coarse elements across a band
   };
 } // namespace buckle

@@ -24,11 +24,20 @@ namespace buckle
     void
     set_electrode_loads(const ElectrodeLoads &new_loads) override;
 
+    /**
+     * InputError unless the fringe band holds at least two elements after
+     * @p global_refinements (band_elements coarse ones, halved per refinement).
+     */
+    void
+    check_resolution(unsigned int global_refinements) const override;
+
   protected:
     explicit ElectrodeScene(const ElectrodeLoads &loads)
       : loads(loads)
     {}
 
     ElectrodeLoads loads;
+    /** The fewest coarse elements across a fringe band, set by the mesh plan. */
+    unsigned int band_elements = 0;
   };
 } // namespace buckle
