@@ -44,6 +44,9 @@ set(BUCKLE_SOURCES
   source/solution_set.cc
   source/solution_recorder.cc
   source/solution_search.cc
+  source/stability.cc
+  source/branch_follower.cc
+  source/elasticity_branch.cc
   source/symmetry_images.cc
   source/output_writer.cc
   source/run_summary.cc

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/driver.h>
+#include <buckle/elasticity_branch.h>
+#include <buckle/load_parameter.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
@@ -25,6 +27,8 @@ namespace buckle
     LinearSolver::Parameters::declare_parameters(prm);
     OutputWriter::Parameters::declare_parameters(prm);
     SolutionSearch::Parameters::declare_parameters(prm);
+    Stability::Parameters::declare_parameters(prm);
+    BranchFollower::Parameters::declare_parameters(prm);
   }
 
   Driver::Driver(MPI_Comm comm, ParameterHandler &prm, std::ostream &log)
@@ -32,6 +36,7 @@ namespace buckle
     , prm(prm)
     , pcout(log, Utilities::MPI::this_mpi_process(comm) == 0)
     , newton(newton_parameters, pcout)
+    , stability(stability_parameters, pcout)
   {
     run_parameters.parse_parameters(prm);
     material_parameters.parse_parameters(prm);
@@ -42,6 +47,8 @@ namespace buckle
     solver_parameters.parse_parameters(prm);
     output_parameters.parse_parameters(prm);
     search_parameters.parse_parameters(prm, loads);
+    stability_parameters.parse_parameters(prm);
+    branch_parameters.parse_parameters(prm);
     scene = Scene::create(run_parameters.scene, prm, loads);
     ParameterTools::require(!search_parameters.continuation.enabled ||
                               scene->electrode_loads() != nullptr,
@@ -49,6 +56,29 @@ namespace buckle
                             "Enabled",
                             "the scene '" + run_parameters.scene +
                               "' has no electrode loads to follow");
+    if (branch_parameters.enabled)
+      {
+        ParameterTools::require(scene->electrode_loads() != nullptr,
+                                "Branches",
+                                "Enabled",
+                                "the scene '" + run_parameters.scene +
+                                  "' has no electrode loads to follow");
+        const double value =
+          LoadParameter(branch_parameters.parameter, *scene, loads).given_value();
+        ParameterTools::require(value >= branch_parameters.minimum &&
+                                  value <= branch_parameters.maximum,
+                                "Branches",
+                                "Minimum",
+                                "the starting value " + branch_parameters.parameter + " = " +
+                                  std::to_string(value) +
+                                  " (subsection 'Loads') lies outside [Minimum, Maximum]");
+        ParameterTools::require(branch_parameters.parameter != "kappa" ||
+                                  (loads.tau_n > 0 && loads.fringe_width > 0),
+                                "Branches",
+                                "Parameter",
+                                "kappa can only be followed with a normal traction and a "
+                                "fringe width (Loads: tau_n > 0, s0 > 0)");
+      }
     scene->check_resolution(discretisation.global_refinements);
     discretisation.check_size(scene->n_coarse_cells(), scene->subsection(), comm);
   }
@@ -79,10 +109,12 @@ namespace buckle
         BlockVector       state    = follow_load_path(level, material, writer, summary, residual);
         const BlockVector first_on_path_mesh = state;
         finish_on_final_mesh(level, state, writer, summary, residual);
-        SolutionRecorder recorder(*scene, writer, timer, pcout);
+        SolutionRecorder recorder(*scene, writer, stability, timer, pcout);
         record_first_solution(level, state, residual, recorder, summary);
         if (search_parameters.enabled())
           search(level, material, state, first_on_path_mesh, recorder, timer, summary);
+        if (branch_parameters.enabled)
+          follow_branches(level, state, writer, summary);
         summary.solutions = recorder.records();
         summary.solution  = summary.solutions.front();
       }
@@ -207,7 +239,7 @@ namespace buckle
   }
 
   void
-  Driver::record_first_solution(const Level       &level,
+  Driver::record_first_solution(Level             &level,
                                 const BlockVector &state,
                                 const double       residual,
                                 SolutionRecorder  &recorder,
@@ -252,6 +284,53 @@ namespace buckle
                                           pcout};
     SolutionSearch                 search(search_parameters, context, level, recorder);
     summary.search = search.run(first, first_on_path_mesh);
+  }
+
+  void
+  Driver::follow_branches(Level             &level,
+                          const BlockVector &first,
+                          OutputWriter      &writer,
+                          RunSummary        &summary)
+  {
+    const bool                     factor = branch_parameters.parameter == "load factor";
+    std::unique_ptr<LoadParameter> parameter;
+    if (!factor)
+      parameter = std::make_unique<LoadParameter>(branch_parameters.parameter, *scene, loads);
+    const double          start               = factor ? 1.0 : parameter->given_value();
+    Stability::Parameters analysis_parameters = stability_parameters;
+    analysis_parameters.enabled               = true;
+    analysis_parameters.n_eigenvalues         = std::max(2u, stability_parameters.n_eigenvalues);
+    const Stability      analysis(analysis_parameters, pcout);
+    ElasticityBranch     problem(level, *scene, parameter.get(), analysis, newton_parameters);
+    const BranchFollower follower(branch_parameters, pcout);
+    pcout << "Following branches in " << branch_parameters.parameter << " from " << start
+          << " within [" << branch_parameters.minimum << ", " << branch_parameters.maximum
+          << "]:" << std::endl;
+    std::ostringstream table;
+    table << "branch,point," << branch_parameters.parameter
+          << ",energy,central_deflection,ripples,ripple_amplitude,index,smallest_eigenvalue,"
+             "type\n";
+    const auto on_point = [&](const BranchFollower::Point &p, const BlockVector &) {
+      table << p.branch << ',' << p.number << ',' << std::setprecision(10) << p.parameter << ','
+            << p.measures.energy << ',' << p.measures.central_deflection << ','
+            << (p.measures.ripples < 0 ? std::string() : std::to_string(p.measures.ripples)) << ','
+            << p.measures.ripple_amplitude << ',' << p.index << ',' << p.smallest_eigenvalue << ','
+            << p.type << '\n';
+      writer.write_file("branches.csv", table.str());
+    };
+    BranchFollower::Result result = follower.run(problem, first, start, on_point);
+    unsigned int           k      = 0;
+    for (const auto &p : result.special_points)
+      if (p.type == "bifurcation" && p.mode.size() > 0)
+        {
+          writer.write_solution(
+            level.problem, level.problem.make_ghosted(p.mode), "critical-mode", k, false);
+          writer.write_solution(
+            level.problem, level.problem.make_ghosted(p.state), "critical-state", k++, false);
+        }
+    if (parameter)
+      parameter->set(start, level.system);
+    summary.branches = std::move(result);
   }
 
   void

@@ -32,10 +32,10 @@ namespace buckle
   {
     TimerOutput::Scope scope(timer, "setup");
     linear_solver->reset();
-    residual       = problem.make_vector();
-    external_force = problem.make_vector();
-    assembly.assemble_external_force(external_force);
-    external_force_norm = external_force.l2_norm();
+    residual              = problem.make_vector();
+    external_force_vector = problem.make_vector();
+    assembly.assemble_external_force(external_force_vector);
+    external_force_norm = external_force_vector.l2_norm();
     if (!direct)
       assembly.assemble_pressure_mass(problem.pressure_mass, 1.0);
     jacobian_ready  = false;
@@ -46,8 +46,8 @@ namespace buckle
   ElasticitySystem::update_external_force()
   {
     TimerOutput::Scope scope(timer, "setup");
-    assembly.assemble_external_force(external_force);
-    external_force_norm = external_force.l2_norm();
+    assembly.assemble_external_force(external_force_vector);
+    external_force_norm = external_force_vector.l2_norm();
   }
 
   void
@@ -70,7 +70,7 @@ namespace buckle
       report = assembly.assemble_internal(ghosted, &problem.monolithic_jacobian, residual);
     else
       report = assembly.assemble_internal(ghosted, &problem.block_jacobian, residual);
-    residual.add(-load, external_force);
+    residual.add(-load, external_force_vector);
     jacobian_ready  = with_jacobian;
     solver_prepared = false;
 

@@ -11,14 +11,16 @@ namespace buckle
     , scene(scene)
     , given(given)
   {
-    if (name != "kappa" && name != "rho_g")
-      throw InputError("unknown load parameter '" + name + "' (kappa or rho_g)");
+    if (name != "kappa" && name != "rho_g" && name != "tau_n")
+      throw InputError("unknown load parameter '" + name + "' (tau_n, kappa or rho_g)");
   }
 
   double
   LoadParameter::given_value() const
   {
-    return parameter_name == "kappa" ? given.kappa : given.rho_g;
+    return parameter_name == "kappa" ? given.kappa :
+           parameter_name == "tau_n" ? given.tau_n :
+                                       given.rho_g;
   }
 
   void
@@ -29,6 +31,14 @@ namespace buckle
       loads.set_fringing_strength(value);
     else if (parameter_name == "rho_g" && value != given.rho_g)
       loads.rho_g = value;
+    else if (parameter_name == "tau_n" && value != given.tau_n)
+      {
+        // tau_t follows at fixed kappa and s0.
+        loads.tau_n = value;
+        loads.tau_t = loads.fringe_width > 0 ?
+                        loads.kappa * ElectrodeLoads::thickness * value / loads.fringe_width :
+                        0.0;
+      }
     scene.set_electrode_loads(loads);
     system.update_external_force();
   }

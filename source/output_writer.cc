@@ -126,7 +126,8 @@ namespace buckle
   OutputWriter::write_solution(const Problem     &problem,
                                const BlockVector &ghosted,
                                const std::string &name,
-                               const unsigned int number)
+                               const unsigned int number,
+                               const bool         list_in_pvd)
   {
     if (!parameters.write_vtu)
       return;
@@ -185,6 +186,8 @@ namespace buckle
         write_atomically(dir + "/" + pvtu,
                          [&](std::ostream &out) { data_out.write_pvtu_record(out, pieces); });
       }
+    if (!list_in_pvd)
+      return;
     pvd_records.emplace_back(pvd_records.size(), pvtu);
     if (this_rank == 0)
       {
@@ -216,7 +219,7 @@ namespace buckle
     std::ostringstream s;
     s << "id,energy,strain_energy,gravity_potential,traction_potential,central_deflection,"
          "max_deflection,newton_iterations,residual,found_by,alpha,ripples,wavelength,"
-         "minimum_energy\n";
+         "minimum_energy,index,smallest_eigenvalue\n";
     for (const auto &r : records)
       s << r.id << ',' << csv(r.energy.total()) << ',' << csv(r.energy.strain) << ','
         << csv(r.energy.gravity) << ',' << csv(r.energy.traction) << ','
@@ -224,7 +227,8 @@ namespace buckle
         << ',' << csv(r.residual) << ',' << r.found_by << ',' << csv(r.shift) << ','
         << (r.ripples < 0 ? std::string() : std::to_string(r.ripples)) << ','
         << (r.ripples < 0 ? std::string() : csv(r.wavelength)) << ',' << (r.minimum_energy ? 1 : 0)
-        << '\n';
+        << ',' << (r.index < 0 ? std::string() : std::to_string(r.index)) << ','
+        << (r.eigenvalues.empty() ? std::string() : csv(r.eigenvalues.front())) << '\n';
     write_file("solutions.csv", s.str());
   }
 } // namespace buckle

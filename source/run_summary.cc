@@ -151,6 +151,16 @@ namespace buckle
         .entry("shift", r.shift);
       if (r.ripples >= 0)
         json.entry("ripples", r.ripples).entry("wavelength", r.wavelength);
+      if (r.index >= 0)
+        {
+          json.entry("index", r.index).key("eigenvalues").open('[');
+          for (const double lambda : r.eigenvalues)
+            json.value(lambda);
+          json.close(']').key("eigenvalue_residuals").open('[');
+          for (const double e : r.eigenvalue_residuals)
+            json.value(e);
+          json.close(']');
+        }
       json.entry("minimum_energy", r.minimum_energy).close('}');
     }
 
@@ -231,6 +241,26 @@ namespace buckle
         .close('}');
     if (search)
       write_search(json, *search);
+    if (branches)
+      {
+        json.key("branches")
+          .open('{')
+          .entry("followed", branches->n_branches)
+          .entry("points", branches->points.size())
+          .key("special_points")
+          .open('[');
+        for (const auto &p : branches->special_points)
+          json.open('{')
+            .entry("type", p.type)
+            .entry("branch", p.branch)
+            .entry("parameter", p.parameter)
+            .entry("index_before", p.index_before)
+            .entry("index_after", p.index_after)
+            .entry("wavenumber", p.wavenumber)
+            .entry("wavelength", p.wavelength)
+            .close('}');
+        json.close(']').close('}');
+      }
     json.key("timings").open('{');
     for (const auto &[section, seconds] : timings)
       json.entry(section, seconds);

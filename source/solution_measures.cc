@@ -121,6 +121,18 @@ namespace buckle
       return profile;
     }
 
+    std::vector<double>
+    path_values(const Problem               &problem,
+                const BlockVector           &ghosted,
+                const std::vector<Point<3>> &points,
+                const unsigned int           component)
+    {
+      std::vector<double> values(points.size());
+      for (unsigned int k = 0; k < points.size(); ++k)
+        values[k] = point_value(problem, ghosted, points[k], component);
+      return values;
+    }
+
     double
     ripple_count(const Problem               &problem,
                  const BlockVector           &ghosted,
@@ -129,13 +141,10 @@ namespace buckle
                  double                      &wavelength)
     {
       AssertThrow(points.size() >= 2, ExcMessage("a ripple path needs at least two points"));
-      std::vector<double> uz(points.size());
-      double              mean = 0;
-      for (unsigned int k = 0; k < points.size(); ++k)
-        {
-          uz[k] = point_value(problem, ghosted, points[k], 2);
-          mean += uz[k] / points.size();
-        }
+      const std::vector<double> uz   = path_values(problem, ghosted, points, 2);
+      double                    mean = 0;
+      for (const double v : uz)
+        mean += v / points.size();
       const double amplitude =
         *std::max_element(uz.begin(), uz.end()) - *std::min_element(uz.begin(), uz.end());
       // A sheet whose u_z varies along the path by less than 1 % of the

@@ -17,16 +17,18 @@ namespace buckle
 
   SolutionRecorder::SolutionRecorder(const Scene              &scene,
                                      OutputWriter             &writer,
+                                     const Stability          &stability,
                                      TimerOutput              &timer,
                                      const ConditionalOStream &log)
     : scene(scene)
     , writer(writer)
+    , stability(stability)
     , timer(timer)
     , log(log)
   {}
 
   SolutionRecord
-  SolutionRecorder::record(const Level &level, const BlockVector &x, SolutionRecord r)
+  SolutionRecorder::record(Level &level, const BlockVector &x, SolutionRecord r)
   {
     TimerOutput::Scope scope(timer, "postprocessing and output");
     const Problem     &problem = level.problem;
@@ -43,6 +45,17 @@ namespace buckle
     std::ostringstream number;
     number << std::setw(4) << std::setfill('0') << r.id;
     writer.write_solution(problem, g, "solution", r.id);
+    const Stability::Result stable = stability.analyse(level, x);
+    if (stable.computed)
+      {
+        r.index                = stable.index;
+        r.eigenvalues          = stable.eigenvalues;
+        r.eigenvalue_residuals = stable.residuals;
+        if (stability.writes_modes())
+          for (unsigned int k = 0; k < stable.modes.size(); ++k)
+            writer.write_solution(
+              problem, problem.make_ghosted(stable.modes[k]), "mode-" + number.str(), k, false);
+      }
     const auto profile = SolutionMeasures::midline_profile(problem, g);
     if (profile.empty())
       log << "  warning: no displacement node lies on the midline (z = D0/2); "

@@ -48,6 +48,13 @@ namespace buckle
     void
     riesz(const BlockVector &a, BlockVector &b) const;
 
+    /** The norm's matrix (block (0, 0); empty for the Euclidean norm), unscaled. */
+    const LA::MPI::BlockSparseMatrix &
+    gram_matrix() const
+    {
+      return matrix;
+    }
+
     /** A line for the log. */
     std::string
     description() const;

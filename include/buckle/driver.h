@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
+#include <buckle/branch_follower.h>
 #include <buckle/electrode_loads.h>
 #include <buckle/level.h>
 #include <buckle/linear_solver.h>
@@ -14,6 +15,7 @@
 #include <buckle/scene.h>
 #include <buckle/solution_recorder.h>
 #include <buckle/solution_search.h>
+#include <buckle/stability.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
@@ -68,7 +70,7 @@ namespace buckle
 
     /** The first solution into the table, with its error norms if the scene has an exact one. */
     void
-    record_first_solution(const Level       &level,
+    record_first_solution(Level             &level,
                           const BlockVector &state,
                           double             residual,
                           SolutionRecorder  &recorder,
@@ -83,6 +85,16 @@ namespace buckle
            SolutionRecorder    &recorder,
            dealii::TimerOutput &timer,
            RunSummary          &summary);
+
+    /**
+     * Follow the first solution's branch in a load parameter, switching onto
+     * the branches that leave it; branches.csv and the critical modes.
+     */
+    void
+    follow_branches(Level             &level,
+                    const BlockVector &first,
+                    OutputWriter      &writer,
+                    RunSummary        &summary);
 
     /** Timings, memory and wall time into @p summary, written as summary.json. */
     void
@@ -112,7 +124,10 @@ namespace buckle
     LinearSolver::Parameters   solver_parameters;
     OutputWriter::Parameters   output_parameters;
     SolutionSearch::Parameters search_parameters;
+    Stability::Parameters      stability_parameters;
+    BranchFollower::Parameters branch_parameters;
     std::unique_ptr<Scene>     scene;
     const NewtonSolver         newton;
+    const Stability            stability;
   };
 } // namespace buckle

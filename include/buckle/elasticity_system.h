@@ -52,6 +52,13 @@ namespace buckle
     double
     load_scale(double load) const override;
 
+    /** The external force at full load (dead loads of the scene's current loads). */
+    const BlockVector &
+    external_force() const
+    {
+      return external_force_vector;
+    }
+
     const Assembler &
     assembler() const
     {
@@ -67,7 +74,7 @@ namespace buckle
     bool                          monolithic = true; // assemble the monolithic Jacobian
     dealii::TimerOutput          &timer;
     BlockVector                   residual;
-    BlockVector                   external_force; // F_ext at full load, once per mesh
+    BlockVector                   external_force_vector; // F_ext at full load, once per mesh
     double                        external_force_norm = 0;
     bool                          jacobian_ready      = false;
     bool                          solver_prepared     = false; // for the current Jacobian

@@ -11,7 +11,8 @@ namespace buckle
   class Scene;
 
   /**
-   * The one knob a continuation turns: the fringing strength kappa (tau_t
+   * The one knob a continuation turns: the normal traction tau_n (tau_t
+   * follows at fixed kappa and s0), the fringing strength kappa (tau_t
    * follows at fixed tau_n and s0) or the gravity rho_g. It changes the
    * scene's loads through Scene::set_electrode_loads(), always starting from
    * the loads of subsection 'Loads' (so the given value restores them
@@ -21,7 +22,7 @@ namespace buckle
   class LoadParameter
   {
   public:
-    /** @p name: "kappa" or "rho_g"; @p given: the loads of subsection 'Loads'. */
+    /** @p name: "tau_n", "kappa" or "rho_g"; @p given: the loads of subsection 'Loads'. */
     LoadParameter(const std::string &name, Scene &scene, const ElectrodeLoads &given);
 
     const std::string &

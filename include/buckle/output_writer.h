@@ -45,13 +45,14 @@ namespace buckle
     /**
      * Write a solution (displacement, pressure, region marker, J, rank) as
      * NAME_NNNN.pvtu + NAME_NNNN.R.vtu for each rank R, and list it in
-     * solutions.pvd.
+     * solutions.pvd (unless @p list_in_pvd is false, as for eigenmodes).
      */
     void
     write_solution(const Problem     &problem,
                    const BlockVector &ghosted,
                    const std::string &name,
-                   unsigned int       number);
+                   unsigned int       number,
+                   bool               list_in_pvd = true);
 
     void
     write_profile(const std::string &name, const std::vector<ProfilePoint> &profile) const;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
+#include <buckle/branch_follower.h>
 #include <buckle/load_path.h>
 #include <buckle/newton_solver.h>
 #include <buckle/solution_measures.h>
@@ -48,6 +49,7 @@ namespace buckle
     std::vector<SolutionRecord>               solutions; // all, in the order found
     std::optional<ErrorNorms>                 errors;
     std::optional<SolutionSearch::Statistics> search;
+    std::optional<BranchFollower::Result>     branches; // if followed
 
     std::map<std::string, double> timings; // wall seconds per section of the timer
     double                        wall_time       = 0;

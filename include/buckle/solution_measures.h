@@ -41,6 +41,11 @@ namespace buckle
     double       ripples        = -1; // ripples in the simulated sector (-1: not counted)
     double       wavelength     = 0;
     bool         minimum_energy = false;
+    // Stability (-1: not analysed): the index, and the softest eigenvalues
+    // with their relative residuals, ascending.
+    int                 index = -1;
+    std::vector<double> eigenvalues;
+    std::vector<double> eigenvalue_residuals;
   };
 
   /**
@@ -72,6 +77,13 @@ namespace buckle
      * crest). @p wavelength is the length over the count, for the annulus the
      * paper's circumference over the wavenumber (0 if flat).
      */
+    /** Component @p component of the state at each of @p points (every rank). */
+    std::vector<double>
+    path_values(const Problem                       &problem,
+                const BlockVector                   &ghosted,
+                const std::vector<dealii::Point<3>> &points,
+                unsigned int                         component);
+
     double
     ripple_count(const Problem                       &problem,
                  const BlockVector                   &ghosted,

@@ -4,6 +4,7 @@
 #include <buckle/level.h>
 #include <buckle/output_writer.h>
 #include <buckle/solution_measures.h>
+#include <buckle/stability.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
@@ -16,7 +17,7 @@ namespace buckle
 
   /**
    * The record of a run's solutions: measures each one on its level (energy
-   * and its parts, central and maximum deflection, ripples), writes its VTU
+   * and its parts, central and maximum deflection, ripples, stability), writes its VTU
    * and midline profile, and rewrites the solution table with the
    * minimum-energy row marked, so that a run stopped half way keeps every
    * solution it had. Decides nothing about which states are solutions.
@@ -26,12 +27,13 @@ namespace buckle
   public:
     SolutionRecorder(const Scene                      &scene,
                      OutputWriter                     &writer,
+                     const Stability                  &stability,
                      dealii::TimerOutput              &timer,
                      const dealii::ConditionalOStream &log);
 
     /** Measure, write and list @p x (on @p level) as the next solution; returns its record. */
     SolutionRecord
-    record(const Level &level, const BlockVector &x, SolutionRecord r);
+    record(Level &level, const BlockVector &x, SolutionRecord r);
 
     const std::vector<SolutionRecord> &
     records() const
@@ -42,6 +44,7 @@ namespace buckle
   private:
     const Scene                      &scene;
     OutputWriter                     &writer;
+    const Stability                  &stability;
     dealii::TimerOutput              &timer;
     const dealii::ConditionalOStream &log;
     std::vector<SolutionRecord>       solutions;

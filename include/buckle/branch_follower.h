@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#pragma once
+
+#include <buckle/linear_algebra.h>
+#include <buckle/nonlinear_system.h>
+#include <buckle/stability.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace buckle
+{
+  /**
+   * Follows branches of equilibria F(u, lambda) = 0 in a load parameter by
+   * pseudo-arclength continuation (Keller's bordered corrector, secant
+   * predictor, step-size control), so that it passes folds; tracks the index
+   * and the softest eigenvalues at every point; locates bifurcations (where
+   * the index changes and the parameter does not turn) by regula falsi on the
+   * eigenvalue that crosses zero, and folds (where the parameter turns); and
+   * switches branches at each located bifurcation (Newton from the critical
+   * state plus and minus a multiple of the critical mode, with the
+   * arclength constraint along the mode), following every new branch both
+   * ways. Knows nothing of meshes: the Problem interface is all it sees.
+   */
+  class BranchFollower
+  {
+  public:
+    struct Parameters
+    {
+      bool         enabled                   = false;
+      std::string  parameter                 = "tau_n";
+      int          direction                 = 1;
+      double       step                      = 1.0;
+      double       minimum_step              = 1e-3;
+      double       maximum_step              = 10.0;
+      double       parameter_weight          = 1e4;
+      double       minimum                   = 0.0;
+      double       maximum                   = 1.0;
+      unsigned int max_points                = 100;
+      unsigned int max_corrector_iterations  = 12;
+      double       locate_tolerance          = 1e-3;
+      bool         stop_at_first_bifurcation = false;
+      bool         switch_branches           = true;
+      unsigned int max_branches              = 5;
+      double       switch_amplitude          = 1.0;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** The measures of a point the branch table lists. */
+    struct Measures
+    {
+      double energy             = 0;
+      double central_deflection = 0;
+      double ripples            = -1; // -1: the scene does not count them
+      double ripple_amplitude   = 0;
+    };
+
+    /** What the follower needs of a parametrised problem. */
+    class Problem
+    {
+    public:
+      virtual ~Problem() = default;
+
+      /** The equations at the current parameter (load factor 1). */
+      virtual NonlinearSystem &
+      system() = 0;
+
+      virtual void
+      set_parameter(double lambda) = 0;
+
+      /** The residual (and Jacobian) at @p u and the current parameter. */
+      virtual NonlinearSystem::Evaluation
+      evaluate(const BlockVector &u, const bool with_jacobian)
+      {
+        return system().evaluate(u, 1.0, with_jacobian);
+      }
+
+      /** dF/dlambda at the current parameter (and state @p x). */
+      virtual void
+      parameter_derivative(const BlockVector &x, BlockVector &dF) = 0;
+
+      /** The inner product of states in the arclength (displacement, scaled). */
+      virtual double
+      inner(const BlockVector &a, const BlockVector &b) const = 0;
+
+      /** Index, softest eigenvalues and modes of the equilibrium @p x. */
+      virtual Stability::Result
+      stability(const BlockVector &x) = 0;
+
+      virtual Measures
+      measure(const BlockVector &x) = 0;
+
+      /** Full-circle wavenumber and wavelength of a mode (0 if not counted). */
+      virtual std::pair<double, double>
+      wavenumber(const BlockVector &mode)
+      {
+        (void)mode;
+        return {0, 0};
+      }
+
+      /** Residual tolerance of the corrector at the current parameter. */
+      virtual double
+      tolerance() const = 0;
+    };
+
+    /** One point of a branch, as the branch table lists it. */
+    struct Point
+    {
+      unsigned int branch;
+      unsigned int number;
+      double       parameter;
+      Measures     measures;
+      int          index;
+      double       smallest_eigenvalue;
+      std::string  type; // start, regular, fold, bifurcation, end
+    };
+
+    /** A located fold or bifurcation. */
+    struct SpecialPoint
+    {
+      std::string  type; // fold or bifurcation
+      unsigned int branch;
+      double       parameter;
+      int          index_before, index_after;
+      double       wavenumber = 0, wavelength = 0; // of the critical mode
+      BlockVector  state, mode;
+    };
+
+    struct Result
+    {
+      std::vector<Point>        points;
+      std::vector<SpecialPoint> special_points;
+      unsigned int              n_branches = 0;
+    };
+
+    BranchFollower(const Parameters &parameters, const dealii::ConditionalOStream &log);
+
+    /**
+     * Follow the branch through the equilibrium @p x at parameter @p lambda
+     * (in 'Direction'), then every branch switched onto; @p on_point is called
+     * with every new point (for tables written as the run goes).
+     */
+    Result
+    run(Problem                                                       &problem,
+        const BlockVector                                             &x,
+        double                                                         lambda,
+        const std::function<void(const Point &, const BlockVector &)> &on_point = {}) const;
+
+    /**
+     * Pseudo-arclength corrector from (@p u0, @p lambda0) along the tangent
+     * (@p tu, @p tlambda) by arclength @p ds: on return (u, lambda) solve
+     * F = 0 and <tu, u - u0> + w tlambda (lambda - lambda0) = ds. False if
+     * Newton does not converge in 'Maximum corrector iterations'.
+     */
+    bool
+    correct(Problem           &problem,
+            const BlockVector &u0,
+            double             lambda0,
+            const BlockVector &tu,
+            double             tlambda,
+            double             ds,
+            BlockVector       &u,
+            double            &lambda,
+            unsigned int      &iterations) const;
+
+  private:
+    struct Start
+    {
+      BlockVector  x, tangent;
+      double       lambda, tangent_lambda;
+      unsigned int parent;
+    };
+
+    /** Follow one branch from @p start; queue the branches that leave it. */
+    void
+    follow(Problem                                                       &problem,
+           const Start                                                   &start,
+           unsigned int                                                   id,
+           std::deque<Start>                                             &queue,
+           Result                                                        &result,
+           const std::function<void(const Point &, const BlockVector &)> &on_point) const;
+
+    /** The unit tangent (du/dlambda, 1) at @p x, oriented by @p sign in lambda. */
+    void
+    initial_tangent(Problem &problem, const BlockVector &x, int sign, BlockVector &tu, double &tl)
+      const;
+
+    /**
+     * Regula falsi (Illinois) along the step from (@p u0, @p l0) along
+     * (@p tu, @p tl), between arclength 0 (where g = @p g0) and @p ds (where
+     * g = @p g1), on g(u, lambda), to 'Locate tolerance' in the parameter; g
+     * may set the stability result it used in its third argument, and @p at
+     * holds the last one.
+     */
+    SpecialPoint
+    locate(Problem                                                                       &problem,
+           const BlockVector                                                             &u0,
+           double                                                                         l0,
+           const BlockVector                                                             &tu,
+           double                                                                         tl,
+           double                                                                         ds,
+           double                                                                         g0,
+           double                                                                         g1,
+           const std::function<double(const BlockVector &, double, Stability::Result &)> &g,
+           Stability::Result                                                             &at) const;
+
+    /** The parameter component of the unit tangent at @p u, oriented along (@p tu, @p tl). */
+    double
+    tangent_lambda(Problem &problem, const BlockVector &u, const BlockVector &tu, double tl) const;
+
+    double
+    norm(Problem &problem, const BlockVector &u, double lambda) const;
+
+    const Parameters                 &parameters;
+    const dealii::ConditionalOStream &log;
+  };
+} // namespace buckle

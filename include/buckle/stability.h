@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#pragma once
+
+#include <buckle/linear_algebra.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace buckle
+{
+  class Level;
+
+  /**
+   * The stability of an equilibrium (SPEC 4b): its index, the number of
+   * unstable directions of the second variation of Pi on the incompressible
+   * space, exactly, from the inertia of a symmetric-indefinite (LDL^T, MUMPS)
+   * factorisation of the symmetric saddle-point Jacobian [K -B^T; -B 0]: by
+   * Sylvester's law its negative pivots are the index plus the number of
+   * pressure unknowns. And the softest eigenpairs of K v = lambda M v on
+   * ker B (M the displacement mass on the reference domain) from SLEPc's
+   * Krylov-Schur with shift-and-invert, with their residuals. Works on
+   * either back end (the Jacobian is copied into a PETSc matrix). It does
+   * not decide what a solution is.
+   */
+  class Stability
+  {
+  public:
+    struct Parameters
+    {
+      bool         enabled       = true;
+      unsigned int n_eigenvalues = 4;
+      double       shift         = 0;
+      double       tolerance     = 1e-8;
+      bool         write_modes   = false;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** What the analysis of one state found. */
+    struct Result
+    {
+      bool                     computed          = false;
+      int                      index             = -1; // unstable directions (inertia)
+      unsigned int             negative_pivots   = 0;
+      unsigned int             zero_pivots       = 0;
+      unsigned int             pressure_unknowns = 0;
+      std::vector<double>      eigenvalues; // ascending
+      std::vector<double>      residuals;   // relative, |K v - lambda M v| / (|lambda| |v|)
+      std::vector<BlockVector> modes;       // M-normalised, with their pressure part
+      unsigned int             negative_eigenvalues = 0; // among those computed
+
+      /** The smallest computed eigenvalue (NaN if none). */
+      double
+      smallest() const;
+      /** True if the computed eigenvalues account for the whole index. */
+      bool
+      consistent() const;
+    };
+
+    Stability(const Parameters &parameters, const dealii::ConditionalOStream &log);
+
+    /**
+     * Analyse @p x (an equilibrium on @p level at full load): assembles the
+     * Jacobian there, factorises it for the inertia and solves the
+     * eigenproblem. Logs one line.
+     */
+    Result
+    analyse(Level &level, const BlockVector &x) const;
+
+    /** 'Write modes'. */
+    bool
+    writes_modes() const
+    {
+      return parameters.write_modes;
+    }
+
+  private:
+    const Parameters                 &parameters;
+    const dealii::ConditionalOStream &log;
+  };
+} // namespace buckle

@@ -1,0 +1,467 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/branch_follower.h>
+#include <buckle/parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  void
+  BranchFollower::Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Branches");
+    prm.declare_entry("Enabled",
+                      "false",
+                      Patterns::Bool(),
+                      "After the first solution (and any search), follow its branch in "
+                      "'Parameter' by pseudo-arclength continuation, with the index and the "
+                      "softest eigenvalues at every point (subsection 'Stability'); locate "
+                      "folds and bifurcations and switch onto the branches that leave them. "
+                      "Writes branches.csv and the critical modes.");
+    prm.declare_entry("Parameter",
+                      "tau_n",
+                      Patterns::Selection("tau_n|kappa|rho_g|load factor"),
+                      "The load parameter followed: the normal traction tau_n (tau_t "
+                      "follows at fixed kappa and s0), the fringing strength kappa (tau_t "
+                      "follows at fixed tau_n), the gravity rho_g, or the factor that scales "
+                      "all loads (1 is the loads as given; the only one for the box).");
+    prm.declare_entry("Direction",
+                      "up",
+                      Patterns::Selection("up|down"),
+                      "Whether the first branch is followed towards larger or smaller "
+                      "values of the parameter.");
+    prm.declare_entry("Step",
+                      "1",
+                      Patterns::Double(0.0),
+                      "First arclength step. Arclength is sqrt(<du, du> + w dlambda^2) with "
+                      "<du, du> the mean square displacement change (D0^2) and w the "
+                      "'Parameter weight'; the step grows after easy steps up to 'Maximum "
+                      "step' and halves after failed ones down to 'Minimum step'.");
+    prm.declare_entry("Minimum step", "1e-3", Patterns::Double(0.0), "Smallest arclength step.");
+    prm.declare_entry("Maximum step", "10", Patterns::Double(0.0), "Largest arclength step.");
+    prm.declare_entry("Parameter weight",
+                      "1e4",
+                      Patterns::Double(0.0),
+                      "Weight w of the parameter in the arclength (see 'Step'): with 1e4 a "
+                      "change of 0.01 in the parameter counts as much as an RMS "
+                      "displacement change of one thickness.");
+    prm.declare_entry("Minimum",
+                      "0",
+                      Patterns::Double(),
+                      "A branch ends where the parameter leaves [Minimum, Maximum].");
+    prm.declare_entry("Maximum", "1", Patterns::Double(), "See 'Minimum'.");
+    prm.declare_entry("Maximum points",
+                      "100",
+                      Patterns::Integer(1),
+                      "Most continuation points per branch.");
+    prm.declare_entry("Maximum corrector iterations",
+                      "12",
+                      Patterns::Integer(1),
+                      "Newton iterations of one pseudo-arclength corrector before the step "
+                      "is halved.");
+    prm.declare_entry("Locate tolerance",
+                      "1e-3",
+                      Patterns::Double(0.0, 1.0),
+                      "A bifurcation is located when the parameter changes by less than "
+                      "this, relative, between two regula falsi iterates on the eigenvalue "
+                      "that crosses zero.");
+    prm.declare_entry("Stop at first bifurcation",
+                      "false",
+                      Patterns::Bool(),
+                      "Stop at the first located bifurcation (the onset): report its "
+                      "parameter, the critical mode's wavenumber and wavelength.");
+    prm.declare_entry("Switch branches",
+                      "true",
+                      Patterns::Bool(),
+                      "At every located bifurcation, start Newton from the critical state "
+                      "plus and minus 'Switch amplitude' times the critical mode and follow "
+                      "both new half-branches.");
+    prm.declare_entry("Maximum branches",
+                      "5",
+                      Patterns::Integer(1),
+                      "Most branches followed in all, the first included.");
+    prm.declare_entry("Switch amplitude",
+                      "1",
+                      Patterns::Double(0.0),
+                      "Arclength (RMS displacement, D0) along the critical mode of the first "
+                      "step onto a new branch.");
+    prm.leave_subsection();
+  }
+
+  void
+  BranchFollower::Parameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Branches");
+    enabled                   = prm.get_bool("Enabled");
+    parameter                 = prm.get("Parameter");
+    direction                 = prm.get("Direction") == "up" ? 1 : -1;
+    step                      = prm.get_double("Step");
+    minimum_step              = prm.get_double("Minimum step");
+    maximum_step              = prm.get_double("Maximum step");
+    parameter_weight          = prm.get_double("Parameter weight");
+    minimum                   = prm.get_double("Minimum");
+    maximum                   = prm.get_double("Maximum");
+    max_points                = prm.get_integer("Maximum points");
+    max_corrector_iterations  = prm.get_integer("Maximum corrector iterations");
+    locate_tolerance          = prm.get_double("Locate tolerance");
+    stop_at_first_bifurcation = prm.get_bool("Stop at first bifurcation");
+    switch_branches           = prm.get_bool("Switch branches");
+    max_branches              = prm.get_integer("Maximum branches");
+    switch_amplitude          = prm.get_double("Switch amplitude");
+    prm.leave_subsection();
+    ParameterTools::require(minimum < maximum, "Branches", "Maximum", "must exceed 'Minimum'");
+    ParameterTools::require(minimum_step > 0 && minimum_step <= step && step <= maximum_step,
+                            "Branches",
+                            "Step",
+                            "must lie in [Minimum step, Maximum step], with Minimum step > 0");
+  }
+
+  BranchFollower::BranchFollower(const Parameters &parameters, const ConditionalOStream &log)
+    : parameters(parameters)
+    , log(log)
+  {}
+
+  double
+  BranchFollower::norm(Problem &problem, const BlockVector &u, const double lambda) const
+  {
+    return std::sqrt(problem.inner(u, u) + parameters.parameter_weight * lambda * lambda);
+  }
+
+  bool
+  BranchFollower::correct(Problem           &problem,
+                          const BlockVector &u0,
+                          const double       lambda0,
+                          const BlockVector &tu,
+                          const double       tlambda,
+                          const double       ds,
+                          BlockVector       &u,
+                          double            &lambda,
+                          unsigned int      &iterations) const
+  {
+    NonlinearSystem &system = problem.system();
+    const double     w      = parameters.parameter_weight;
+    BlockVector      a(u), b(u), dF(u), rhs(u), d(u);
+    for (iterations = 0; iterations <= parameters.max_corrector_iterations; ++iterations)
+      {
+        problem.set_parameter(lambda);
+        const NonlinearSystem::Evaluation e = problem.evaluate(u, true);
+        if (!e.admissible)
+          return false;
+        d = u;
+        d -= u0;
+        const double N = problem.inner(tu, d) + w * tlambda * (lambda - lambda0) - ds;
+        if (e.residual_norm <= problem.tolerance() && std::abs(N) <= 1e-8 * std::max(ds, 1.0))
+          return true;
+        if (iterations == parameters.max_corrector_iterations)
+          return false;
+        // Keller's bordering: J a = -F, J b = -dF/dlambda, then the constraint.
+        a = 0;
+        system.solve_for_update(a);
+        problem.parameter_derivative(u, dF);
+        rhs = dF;
+        rhs *= -1.0;
+        b = 0;
+        system.solve_linear(rhs, b);
+        const double dlambda = (-N - problem.inner(tu, a)) / (problem.inner(tu, b) + w * tlambda);
+        if (!std::isfinite(dlambda))
+          return false;
+        u += a;
+        u.add(dlambda, b);
+        lambda += dlambda;
+      }
+    return false;
+  }
+
+  void
+  BranchFollower::initial_tangent(Problem           &problem,
+                                  const BlockVector &x,
+                                  const int          sign,
+                                  BlockVector       &tu,
+                                  double            &tl) const
+  {
+    NonlinearSystem &system = problem.system();
+    problem.evaluate(x, true);
+    BlockVector dF(x), rhs(x);
+    problem.parameter_derivative(x, dF);
+    rhs = dF;
+    rhs *= -1.0;
+    tu = 0;
+    system.solve_linear(rhs, tu); // du/dlambda
+    const double n = norm(problem, tu, 1.0);
+    tu *= sign / n;
+    tl = sign / n;
+  }
+
+  double
+  BranchFollower::tangent_lambda(Problem           &problem,
+                                 const BlockVector &u,
+                                 const BlockVector &tu,
+                                 const double       tl) const
+  {
+    BlockVector t(u);
+    double      t_lambda;
+    initial_tangent(problem, u, 1, t, t_lambda);
+    // Oriented along the step's direction.
+    const double along = problem.inner(t, tu) + parameters.parameter_weight * t_lambda * tl;
+    return along >= 0 ? t_lambda : -t_lambda;
+  }
+
+  BranchFollower::SpecialPoint
+  BranchFollower::locate(
+    Problem                                                                       &problem,
+    const BlockVector                                                             &u0,
+    const double                                                                   l0,
+    const BlockVector                                                             &tu,
+    const double                                                                   tl,
+    const double                                                                   ds,
+    double                                                                         g0,
+    double                                                                         g1,
+    const std::function<double(const BlockVector &, double, Stability::Result &)> &g,
+    Stability::Result                                                             &at) const
+  {
+    // Regula falsi (Illinois) on g(s) along the step, from g(0) = g0 to g(ds) = g1.
+    double      s0 = 0, s1 = ds, lambda = l0 + ds * tl, previous = l0;
+    BlockVector u(u0);
+    int         side = 0;
+    for (unsigned int iteration = 0; iteration < 40; ++iteration)
+      {
+        double s = s1 - g1 * (s1 - s0) / (g1 - g0);
+        if (!(s > std::min(s0, s1) && s < std::max(s0, s1)))
+          s = 0.5 * (s0 + s1);
+        u = u0;
+        u.add(s, tu);
+        lambda = l0 + s * tl;
+        unsigned int its;
+        if (!correct(problem, u0, l0, tu, tl, s, u, lambda, its))
+          break;
+        const double value = g(u, lambda, at);
+        log << "      locating: " << parameters.parameter << " = " << std::setprecision(8) << lambda
+            << ", " << std::setprecision(4) << value << std::endl;
+        if ((value > 0) == (g0 > 0))
+          {
+            s0 = s, g0 = value;
+            if (side == -1)
+              g1 *= 0.5;
+            side = -1;
+          }
+        else
+          {
+            s1 = s, g1 = value;
+            if (side == 1)
+              g0 *= 0.5;
+            side = 1;
+          }
+        if (std::abs(lambda - previous) <= parameters.locate_tolerance * std::abs(lambda))
+          break;
+        previous = lambda;
+      }
+    SpecialPoint p;
+    p.parameter = lambda;
+    p.state     = u;
+    return p;
+  }
+
+  BranchFollower::Result
+  BranchFollower::run(Problem                                                       &problem,
+                      const BlockVector                                             &x,
+                      const double                                                   lambda,
+                      const std::function<void(const Point &, const BlockVector &)> &on_point) const
+  {
+    Result            result;
+    std::deque<Start> queue;
+    Start             first{x, x, lambda, 0, 0};
+    problem.set_parameter(lambda);
+    initial_tangent(problem, x, parameters.direction, first.tangent, first.tangent_lambda);
+    queue.push_back(first);
+    while (!queue.empty() && result.n_branches < parameters.max_branches)
+      {
+        const Start start = queue.front();
+        queue.pop_front();
+        follow(problem, start, result.n_branches++, queue, result, on_point);
+        if (parameters.stop_at_first_bifurcation && !result.special_points.empty() &&
+            result.special_points.back().type == "bifurcation")
+          break;
+      }
+    log << "Branches: " << result.n_branches << " followed, special points:" << std::endl;
+    for (const auto &p : result.special_points)
+      {
+        log << "  " << p.type << " on branch " << p.branch << " at " << parameters.parameter
+            << " = " << std::setprecision(6) << p.parameter << " (index " << p.index_before
+            << " -> " << p.index_after << ")";
+        if (p.wavenumber > 0)
+          log << ", critical wavenumber " << p.wavenumber << ", wavelength " << std::setprecision(4)
+              << p.wavelength;
+        log << std::endl;
+      }
+    return result;
+  }
+
+  void
+  BranchFollower::follow(
+    Problem                                                       &problem,
+    const Start                                                   &start,
+    const unsigned int                                             id,
+    std::deque<Start>                                             &queue,
+    Result                                                        &result,
+    const std::function<void(const Point &, const BlockVector &)> &on_point) const
+  {
+    BlockVector u0 = start.x, tu = start.tangent, u(start.x), secant(start.x);
+    double      l0 = start.lambda, tl = start.tangent_lambda, ds = parameters.step;
+    const bool  switched = id > 0;
+    if (switched)
+      ds = parameters.switch_amplitude;
+    problem.set_parameter(l0);
+    Stability::Result previous = problem.stability(u0);
+    auto              add      = [&](const BlockVector       &x,
+                   const double             l,
+                   const Stability::Result &s,
+                   const std::string       &type,
+                   const unsigned int       number) {
+      const Point p{id, number, l, problem.measure(x), s.index, s.smallest(), type};
+      result.points.push_back(p);
+      if (on_point)
+        on_point(p, x);
+      log << "    branch " << id << " point " << number << ": " << parameters.parameter << " = "
+          << std::setprecision(6) << l << ", Pi = " << std::setprecision(8) << p.measures.energy
+          << ", index " << s.index << (type == "regular" ? "" : ", " + type) << std::endl;
+    };
+    log << "Branch " << id
+        << (switched ? " (switched from branch " + std::to_string(start.parent) + ")" : "")
+        << " from " << parameters.parameter << " = " << l0 << ":" << std::endl;
+    add(u0, l0, previous, switched ? "bifurcation" : "start", 0);
+
+    for (unsigned int n = 1; n <= parameters.max_points; ++n)
+      {
+        double       l         = 0;
+        unsigned int its       = 0;
+        bool         converged = false;
+        while (!converged)
+          {
+            u = u0;
+            u.add(ds, tu);
+            l         = l0 + ds * tl;
+            converged = correct(problem, u0, l0, tu, tl, ds, u, l, its);
+            if (!converged)
+              {
+                ds *= 0.5;
+                if (ds < parameters.minimum_step)
+                  {
+                    log << "    branch " << id << " ends: the corrector fails down to step "
+                        << parameters.minimum_step << std::endl;
+                    return;
+                  }
+              }
+          }
+        const Stability::Result now = problem.stability(u);
+        secant                      = u;
+        secant -= u0;
+        double       secant_l = l - l0;
+        const double length   = norm(problem, secant, secant_l);
+        secant /= length;
+        secant_l /= length;
+
+        std::string type   = "regular";
+        const bool  turned = secant_l * tl < 0;
+        if (turned && !(switched && n == 1))
+          {
+            // A fold: located where the tangent's parameter component vanishes.
+            type                 = "fold";
+            Stability::Result at = now;
+            SpecialPoint      p  = locate(
+              problem,
+              u0,
+              l0,
+              tu,
+              tl,
+              ds,
+              tl,
+              tangent_lambda(problem, u, tu, tl),
+              [&](const BlockVector &x, double, Stability::Result &) {
+                return tangent_lambda(problem, x, tu, tl);
+              },
+              at);
+            p.type         = "fold";
+            p.branch       = id;
+            p.index_before = previous.index;
+            p.index_after  = now.index;
+            result.special_points.push_back(p);
+          }
+        else if (now.index != previous.index && !(switched && n == 1))
+          {
+            // A bifurcation: located where the k-th eigenvalue crosses zero.
+            type                          = "bifurcation";
+            const unsigned int k          = std::max(0, std::min(previous.index, now.index));
+            const auto         eigenvalue = [k](const Stability::Result &r) {
+              return k < r.eigenvalues.size() ? r.eigenvalues[k] : r.smallest();
+            };
+            Stability::Result at = now;
+            SpecialPoint      p  = locate(
+              problem,
+              u0,
+              l0,
+              tu,
+              tl,
+              ds,
+              eigenvalue(previous),
+              eigenvalue(now),
+              [&](const BlockVector &x, double, Stability::Result &r) {
+                r = problem.stability(x);
+                return eigenvalue(r);
+              },
+              at);
+            p.type         = "bifurcation";
+            p.branch       = id;
+            p.index_before = previous.index;
+            p.index_after  = now.index;
+            if (!at.modes.empty())
+              {
+                // The mode whose eigenvalue is nearest zero.
+                unsigned int nearest = 0;
+                for (unsigned int j = 0; j < at.eigenvalues.size(); ++j)
+                  if (std::abs(at.eigenvalues[j]) < std::abs(at.eigenvalues[nearest]))
+                    nearest = j;
+                p.mode = at.modes[nearest];
+              }
+            std::tie(p.wavenumber, p.wavelength) = problem.wavenumber(p.mode);
+            result.special_points.push_back(p);
+            if (parameters.switch_branches && p.mode.size() > 0)
+              for (const int sign : {1, -1})
+                {
+                  Start s{p.state, p.mode, p.parameter, 0, id};
+                  s.tangent *= sign / norm(problem, p.mode, 0);
+                  queue.push_back(s);
+                }
+            if (parameters.stop_at_first_bifurcation)
+              {
+                add(u, l, now, type, n);
+                return;
+              }
+          }
+        add(u, l, now, type, n);
+        u0       = u;
+        l0       = l;
+        tu       = secant;
+        tl       = secant_l;
+        previous = now;
+        if (its <= 3)
+          ds = std::min(1.5 * ds, parameters.maximum_step);
+        else if (its >= 8)
+          ds = std::max(0.7 * ds, parameters.minimum_step);
+        if (switched && n == 1)
+          ds = parameters.step;
+        // Ends where it leaves [Minimum, Maximum] (a start outside may come in).
+        if ((l < parameters.minimum && tl < 0) || (l > parameters.maximum && tl > 0))
+          {
+            log << "    branch " << id << " ends: " << parameters.parameter << " left ["
+                << parameters.minimum << ", " << parameters.maximum << "]" << std::endl;
+            return;
+          }
+      }
+    log << "    branch " << id << " ends: 'Maximum points' reached" << std::endl;
+  }
+} // namespace buckle

@@ -1,0 +1,344 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/deflation_norm.h>
+#include <buckle/level.h>
+#include <buckle/parameters.h>
+#include <buckle/stability.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/lac/exceptions.h>
+
+#include <petscksp.h>
+#include <petscmat.h>
+
+#include <slepceps.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <numeric>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  void
+  Stability::Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Stability");
+    prm.declare_entry("Enabled",
+                      "true",
+                      Patterns::Bool(),
+                      "Analyse every solution: its index (the number of unstable directions, "
+                      "exact, from the inertia of an LDL^T factorisation of the Jacobian) and "
+                      "its softest eigenpairs; both go into solutions.csv and summary.json.");
+    prm.declare_entry("Eigenvalues",
+                      "4",
+                      Patterns::Integer(0, 200),
+                      "How many eigenvalues of K v = lambda M v on the incompressible space "
+                      "(M the displacement mass on the reference domain) to compute beyond "
+                      "the index: the index's negative ones and this many more nearest to "
+                      "'Shift'. 0: the index only.");
+    prm.declare_entry("Shift",
+                      "0",
+                      Patterns::Double(),
+                      "The shift-and-invert target: the eigenvalues nearest to it are "
+                      "computed (0: the softest, stable or not).");
+    prm.declare_entry("Tolerance",
+                      "1e-8",
+                      Patterns::Double(0.0, 1.0),
+                      "Relative residual to which the eigenpairs are converged.");
+    prm.declare_entry("Write modes",
+                      "false",
+                      Patterns::Bool(),
+                      "Write the computed eigenvectors of every solution as VTU "
+                      "(mode-SSSS-K, S the solution, K the mode by ascending eigenvalue).");
+    prm.leave_subsection();
+  }
+
+  void
+  Stability::Parameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Stability");
+    enabled       = prm.get_bool("Enabled");
+    n_eigenvalues = prm.get_integer("Eigenvalues");
+    shift         = prm.get_double("Shift");
+    tolerance     = prm.get_double("Tolerance");
+    write_modes   = prm.get_bool("Write modes");
+    prm.leave_subsection();
+  }
+
+  double
+  Stability::Result::smallest() const
+  {
+    return eigenvalues.empty() ? std::numeric_limits<double>::quiet_NaN() : eigenvalues.front();
+  }
+
+  bool
+  Stability::Result::consistent() const
+  {
+    return index >= 0 && negative_eigenvalues == static_cast<unsigned int>(index);
+  }
+
+  Stability::Stability(const Parameters &parameters, const ConditionalOStream &log)
+    : parameters(parameters)
+    , log(log)
+  {}
+
+  namespace
+  {
+    void
+    check(const PetscErrorCode error)
+    {
+      AssertThrow(error == 0, ExcPETScError(error));
+    }
+
+    /**
+     * The DoFs in a numbering PETSc can take: each rank's owned DoFs one
+     * contiguous range, in the order of Problem::owned_dofs; the new index of
+     * every locally relevant DoF through a ghosted vector.
+     */
+    struct ContiguousNumbering
+    {
+      explicit ContiguousNumbering(const Problem &problem)
+        : comm(problem.comm)
+        , n_local(problem.owned_dofs.n_elements())
+      {
+        PetscInt local = n_local;
+        check(MPI_Exscan(&local, &first, 1, MPIU_INT, MPI_SUM, comm));
+        if (Utilities::MPI::this_mpi_process(comm) == 0)
+          first = 0;
+        n_global          = problem.n_dofs();
+        BlockVector  next = problem.make_vector();
+        unsigned int k    = 0;
+        for (const auto i : problem.owned_dofs)
+          next(i) = first + k++;
+        next.compress(VectorOperation::insert);
+        index = problem.make_ghosted(next);
+      }
+
+      PetscInt
+      operator()(const types::global_dof_index i) const
+      {
+        return static_cast<PetscInt>(std::llround(index(i)));
+      }
+
+      MPI_Comm    comm;
+      PetscInt    n_local;
+      PetscInt    first = 0;
+      PetscInt    n_global;
+      BlockVector index;
+    };
+
+    /** Call @p f(row, column, value) for every entry of the rank's rows of the Jacobian. */
+    template <typename Visit>
+    void
+    for_each_jacobian_entry(const Problem &problem, const Visit &f)
+    {
+      if (problem.use_monolithic_matrix)
+        {
+          for (const auto r : problem.owned_dofs)
+            for (auto it = problem.monolithic_jacobian.begin(r);
+                 it != problem.monolithic_jacobian.end(r);
+                 ++it)
+              f(r, it->column(), it->value());
+          return;
+        }
+      const types::global_dof_index offset[2] = {0, problem.dofs_per_block[0]};
+      for (unsigned int b = 0; b < 2; ++b)
+        for (const auto r : problem.owned_partitioning[b])
+          for (unsigned int c = 0; c < 2; ++c)
+            {
+              const auto &block = problem.block_jacobian.block(b, c);
+              for (auto it = block.begin(r); it != block.end(r); ++it)
+                f(offset[b] + r, offset[c] + it->column(), it->value());
+            }
+    }
+
+    /**
+     * A PETSc matrix in @p numbering of the entries @p visit gives, each
+     * row's entries in turn (@p visit(f) calls f(row, column, value)).
+     */
+    template <typename Entries>
+    Mat
+    make_petsc_matrix(const ContiguousNumbering &numbering, const Entries &visit)
+    {
+      std::vector<std::vector<std::pair<PetscInt, PetscScalar>>> rows(numbering.n_local);
+      visit([&](const types::global_dof_index r, const types::global_dof_index c, const double v) {
+        rows[numbering(r) - numbering.first].emplace_back(numbering(c), v);
+      });
+      std::vector<PetscInt> diagonal(numbering.n_local, 0), off(numbering.n_local, 0);
+      for (PetscInt i = 0; i < numbering.n_local; ++i)
+        for (const auto &[c, v] : rows[i])
+          (c >= numbering.first && c < numbering.first + numbering.n_local ? diagonal : off)[i]++;
+      Mat A;
+      check(MatCreateAIJ(numbering.comm,
+                         numbering.n_local,
+                         numbering.n_local,
+                         numbering.n_global,
+                         numbering.n_global,
+                         0,
+                         diagonal.data(),
+                         0,
+                         off.data(),
+                         &A));
+      std::vector<PetscInt>    columns;
+      std::vector<PetscScalar> values;
+      for (PetscInt i = 0; i < numbering.n_local; ++i)
+        {
+          columns.clear();
+          values.clear();
+          for (const auto &[c, v] : rows[i])
+            {
+              columns.push_back(c);
+              values.push_back(v);
+            }
+          const PetscInt row = numbering.first + i;
+          check(
+            MatSetValues(A, 1, &row, columns.size(), columns.data(), values.data(), ADD_VALUES));
+        }
+      check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+      check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+      check(MatSetOption(A, MAT_SYMMETRIC, PETSC_TRUE));
+      return A;
+    }
+
+    /** Negative and zero pivots of an LDL^T (MUMPS) factorisation of @p A. */
+    std::pair<PetscInt, PetscInt>
+    inertia(const Mat A)
+    {
+      Mat F;
+      check(MatGetFactor(A, MATSOLVERMUMPS, MAT_FACTOR_CHOLESKY, &F));
+      // The inertia on every rank, without ScaLAPACK on the root node.
+      check(MatMumpsSetIcntl(F, 13, 1));
+      MatFactorInfo info;
+      check(MatFactorInfoInitialize(&info));
+      check(MatCholeskyFactorSymbolic(F, A, nullptr, &info));
+      check(MatCholeskyFactorNumeric(F, A, &info));
+      PetscInt negative, zero, positive;
+      check(MatGetInertia(F, &negative, &zero, &positive));
+      check(MatDestroy(&F));
+      return {negative, zero};
+    }
+  } // namespace
+
+  Stability::Result
+  Stability::analyse(Level &level, const BlockVector &x) const
+  {
+    Result result;
+    if (!parameters.enabled)
+      return result;
+    Timer          timer;
+    const Problem &problem = level.problem;
+    level.system.evaluate(x, 1.0, true); // the Jacobian at x
+    const ContiguousNumbering numbering(problem);
+    Mat                       A =
+      make_petsc_matrix(numbering, [&](const auto &f) { for_each_jacobian_entry(problem, f); });
+
+    const auto [negative, zero] = inertia(A);
+    result.computed             = true;
+    result.negative_pivots      = negative;
+    result.zero_pivots          = zero;
+    result.pressure_unknowns    = problem.dofs_per_block[Problem::p_block];
+    result.index                = static_cast<int>(negative) - int(result.pressure_unknowns);
+
+    const unsigned int wanted = std::max(0, result.index) + parameters.n_eigenvalues;
+    if (wanted > 0)
+      {
+        // The displacement mass, zero on the constrained DoFs (their
+        // eigenvalues are then infinite and never computed).
+        DeflationNorm::Parameters l2;
+        l2.type      = "L2";
+        l2.normalise = false;
+        const DeflationNorm mass(l2, problem);
+        Mat                 M = make_petsc_matrix(numbering, [&](const auto &f) {
+          const auto &m = mass.gram_matrix().block(0, 0);
+          for (const auto r : problem.owned_partitioning[0])
+            if (!problem.constraints.is_constrained(r))
+              for (auto it = m.begin(r); it != m.end(r); ++it)
+                if (!problem.constraints.is_constrained(it->column()))
+                  f(r, it->column(), it->value());
+        });
+
+        EPS eps;
+        check(EPSCreate(problem.comm, &eps));
+        check(EPSSetOperators(eps, A, M));
+        check(EPSSetProblemType(eps, EPS_GHEP));
+        check(EPSSetType(eps, EPSKRYLOVSCHUR));
+        check(EPSSetTarget(eps, parameters.shift));
+        check(EPSSetWhichEigenpairs(eps, EPS_TARGET_REAL));
+        check(EPSSetDimensions(eps, wanted, PETSC_DEFAULT, PETSC_DEFAULT));
+        check(EPSSetTolerances(eps, parameters.tolerance, 500));
+        ST st;
+        check(EPSGetST(eps, &st));
+        check(STSetType(st, STSINVERT));
+        KSP ksp;
+        check(STGetKSP(st, &ksp));
+        check(KSPSetType(ksp, KSPPREONLY));
+        PC pc;
+        check(KSPGetPC(ksp, &pc));
+        check(PCSetType(pc, PCCHOLESKY));
+        check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+        check(EPSSolve(eps));
+        PetscInt n_converged;
+        check(EPSGetConverged(eps, &n_converged));
+        Vec v;
+        check(MatCreateVecs(A, &v, nullptr));
+        std::vector<std::pair<double, BlockVector>> pairs;
+        std::vector<double>                         errors;
+        for (PetscInt i = 0; i < std::min<PetscInt>(n_converged, wanted); ++i)
+          {
+            PetscScalar lambda, lambda_i;
+            check(EPSGetEigenpair(eps, i, &lambda, &lambda_i, v, nullptr));
+            PetscReal error;
+            check(EPSComputeError(eps, i, EPS_ERROR_RELATIVE, &error));
+            BlockVector        mode = problem.make_vector();
+            const PetscScalar *values;
+            check(VecGetArrayRead(v, &values));
+            unsigned int k = 0;
+            for (const auto j : problem.owned_dofs)
+              mode(j) = values[k++];
+            check(VecRestoreArrayRead(v, &values));
+            mode.compress(VectorOperation::insert);
+            pairs.emplace_back(lambda, std::move(mode));
+            errors.push_back(error);
+          }
+        std::vector<unsigned int> order(pairs.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](const auto a, const auto b) {
+          return pairs[a].first < pairs[b].first;
+        });
+        for (const auto i : order)
+          {
+            result.eigenvalues.push_back(pairs[i].first);
+            result.residuals.push_back(errors[i]);
+            result.modes.push_back(std::move(pairs[i].second));
+            result.negative_eigenvalues += pairs[i].first < 0;
+          }
+        check(VecDestroy(&v));
+        check(EPSDestroy(&eps));
+        check(MatDestroy(&M));
+      }
+    check(MatDestroy(&A));
+
+    log << "    stability: index " << result.index << " (" << result.negative_pivots
+        << " negative pivots - " << result.pressure_unknowns << " pressure unknowns";
+    if (result.zero_pivots > 0)
+      log << ", " << result.zero_pivots << " zero pivots: singular";
+    log << ")";
+    if (!result.eigenvalues.empty())
+      {
+        log << ", eigenvalues";
+        for (const double lambda : result.eigenvalues)
+          log << ' ' << std::setprecision(4) << lambda;
+        const double worst = *std::max_element(result.residuals.begin(), result.residuals.end());
+        log << " (residuals <= " << std::setprecision(2) << worst << ")";
+        if (!result.consistent())
+          log << "; WARNING: " << result.negative_eigenvalues
+              << " negative eigenvalues computed against the index " << result.index;
+      }
+    log << ", " << std::setprecision(3) << timer.wall_time() << " s" << std::endl;
+    return result;
+  }
+} // namespace buckle
