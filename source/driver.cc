@@ -58,13 +58,14 @@ namespace buckle
                               "' has no electrode loads to follow");
     if (branch_parameters.enabled)
       {
-        ParameterTools::require(scene->electrode_loads() != nullptr,
+        const bool factor = branch_parameters.parameter == "load factor";
+        ParameterTools::require(factor || scene->electrode_loads() != nullptr,
                                 "Branches",
-                                "Enabled",
+                                "Parameter",
                                 "the scene '" + run_parameters.scene +
-                                  "' has no electrode loads to follow");
+                                  "' has no electrode loads; follow its 'load factor'");
         const double value =
-          LoadParameter(branch_parameters.parameter, *scene, loads).given_value();
+          factor ? 1.0 : LoadParameter(branch_parameters.parameter, *scene, loads).given_value();
         ParameterTools::require(value >= branch_parameters.minimum &&
                                   value <= branch_parameters.maximum,
                                 "Branches",

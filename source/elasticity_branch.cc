@@ -60,8 +60,8 @@ namespace buckle
   double
   ElasticityBranch::inner(const BlockVector &a, const BlockVector &b) const
   {
-    return (a.block(Problem::u_block) * b.block(Problem::u_block)) /
-           level.problem.dofs_per_block[Problem::u_block];
+    return (a.block(buckle::Problem::u_block) * b.block(buckle::Problem::u_block)) /
+           level.problem.dofs_per_block[buckle::Problem::u_block];
   }
 
   Stability::Result
@@ -100,7 +100,7 @@ namespace buckle
     // Scaled so that its largest u_z is ten thicknesses (the ripple counter
     // ignores variations below a hundredth of one).
     BlockVector  scaled = mode;
-    const double peak   = scaled.block(Problem::u_block).linfty_norm();
+    const double peak   = scaled.block(buckle::Problem::u_block).linfty_norm();
     if (!(peak > 0))
       return {0, 0};
     scaled *= 10.0 / peak;

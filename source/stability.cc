@@ -139,8 +139,9 @@ namespace buckle
       if (problem.use_monolithic_matrix)
         {
           for (const auto r : problem.owned_dofs)
-            for (auto it = problem.monolithic_jacobian.begin(r);
-                 it != problem.monolithic_jacobian.end(r);
+            for (auto it  = problem.monolithic_jacobian.begin(r),
+                      end = problem.monolithic_jacobian.end(r);
+                 it != end;
                  ++it)
               f(r, it->column(), it->value());
           return;
@@ -151,7 +152,7 @@ namespace buckle
           for (unsigned int c = 0; c < 2; ++c)
             {
               const auto &block = problem.block_jacobian.block(b, c);
-              for (auto it = block.begin(r); it != block.end(r); ++it)
+              for (auto it = block.begin(r), end = block.end(r); it != end; ++it)
                 f(offset[b] + r, offset[c] + it->column(), it->value());
             }
     }
@@ -216,10 +217,78 @@ namespace buckle
       check(MatFactorInfoInitialize(&info));
       check(MatCholeskyFactorSymbolic(F, A, nullptr, &info));
       check(MatCholeskyFactorNumeric(F, A, &info));
-      PetscInt negative, zero, positive;
-      check(MatGetInertia(F, &negative, &zero, &positive));
+      // The negative pivots only: asking for the zero ones would need MUMPS's
+      // null pivot detection (ICNTL(24)), which changes the factorisation.
+      PetscInt negative = 0;
+      check(MatGetInertia(F, &negative, nullptr, nullptr));
       check(MatDestroy(&F));
-      return {negative, zero};
+      return {negative, 0};
+    }
+    /** Eigenpairs of A v = lambda M v, in SLEPc's order. */
+    struct Eigenpairs
+    {
+      std::vector<double>      values, errors;
+      std::vector<BlockVector> vectors;
+    };
+
+    /**
+     * The @p wanted eigenpairs nearest to @p target (real part): Krylov-Schur
+     * with shift-and-invert, the shifted matrix factorised by MUMPS (LDL^T).
+     */
+    Eigenpairs
+    eigenpairs(const Problem     &problem,
+               const Mat          A,
+               const Mat          M,
+               const double       target,
+               const unsigned int wanted,
+               const double       tolerance)
+    {
+      EPS eps;
+      check(EPSCreate(problem.comm, &eps));
+      check(EPSSetOperators(eps, A, M));
+      check(EPSSetProblemType(eps, EPS_GHEP));
+      check(EPSSetType(eps, EPSKRYLOVSCHUR));
+      check(EPSSetTarget(eps, target));
+      check(EPSSetWhichEigenpairs(eps, EPS_TARGET_REAL));
+      check(EPSSetDimensions(eps, wanted, PETSC_DEFAULT, PETSC_DEFAULT));
+      check(EPSSetTolerances(eps, tolerance, 500));
+      ST st;
+      check(EPSGetST(eps, &st));
+      check(STSetType(st, STSINVERT));
+      KSP ksp;
+      check(STGetKSP(st, &ksp));
+      check(KSPSetType(ksp, KSPPREONLY));
+      PC pc;
+      check(KSPGetPC(ksp, &pc));
+      check(PCSetType(pc, PCCHOLESKY));
+      check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+      check(EPSSolve(eps));
+      PetscInt n_converged;
+      check(EPSGetConverged(eps, &n_converged));
+      Vec v;
+      check(MatCreateVecs(A, &v, nullptr));
+      Eigenpairs pairs;
+      for (PetscInt i = 0; i < std::min<PetscInt>(n_converged, wanted); ++i)
+        {
+          PetscScalar lambda, lambda_i;
+          check(EPSGetEigenpair(eps, i, &lambda, &lambda_i, v, nullptr));
+          PetscReal error;
+          check(EPSComputeError(eps, i, EPS_ERROR_RELATIVE, &error));
+          BlockVector        mode = problem.make_vector();
+          const PetscScalar *values;
+          check(VecGetArrayRead(v, &values));
+          unsigned int k = 0;
+          for (const auto j : problem.owned_dofs)
+            mode(j) = values[k++];
+          check(VecRestoreArrayRead(v, &values));
+          mode.compress(VectorOperation::insert);
+          pairs.values.push_back(lambda);
+          pairs.errors.push_back(error);
+          pairs.vectors.push_back(std::move(mode));
+        }
+      check(VecDestroy(&v));
+      check(EPSDestroy(&eps));
+      return pairs;
     }
   } // namespace
 
@@ -256,68 +325,50 @@ namespace buckle
           const auto &m = mass.gram_matrix().block(0, 0);
           for (const auto r : problem.owned_partitioning[0])
             if (!problem.constraints.is_constrained(r))
-              for (auto it = m.begin(r); it != m.end(r); ++it)
+              for (auto it = m.begin(r), end = m.end(r); it != end; ++it)
                 if (!problem.constraints.is_constrained(it->column()))
                   f(r, it->column(), it->value());
         });
 
-        EPS eps;
-        check(EPSCreate(problem.comm, &eps));
-        check(EPSSetOperators(eps, A, M));
-        check(EPSSetProblemType(eps, EPS_GHEP));
-        check(EPSSetType(eps, EPSKRYLOVSCHUR));
-        check(EPSSetTarget(eps, parameters.shift));
-        check(EPSSetWhichEigenpairs(eps, EPS_TARGET_REAL));
-        check(EPSSetDimensions(eps, wanted, PETSC_DEFAULT, PETSC_DEFAULT));
-        check(EPSSetTolerances(eps, parameters.tolerance, 500));
-        ST st;
-        check(EPSGetST(eps, &st));
-        check(STSetType(st, STSINVERT));
-        KSP ksp;
-        check(STGetKSP(st, &ksp));
-        check(KSPSetType(ksp, KSPPREONLY));
-        PC pc;
-        check(KSPGetPC(ksp, &pc));
-        check(PCSetType(pc, PCCHOLESKY));
-        check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
-        check(EPSSolve(eps));
-        PetscInt n_converged;
-        check(EPSGetConverged(eps, &n_converged));
-        Vec v;
-        check(MatCreateVecs(A, &v, nullptr));
-        std::vector<std::pair<double, BlockVector>> pairs;
-        std::vector<double>                         errors;
-        for (PetscInt i = 0; i < std::min<PetscInt>(n_converged, wanted); ++i)
+        Eigenpairs pairs =
+          eigenpairs(problem, A, M, parameters.shift, wanted, parameters.tolerance);
+        unsigned int negative = 0;
+        double       lowest   = 0;
+        for (const auto &pair : pairs.values)
           {
-            PetscScalar lambda, lambda_i;
-            check(EPSGetEigenpair(eps, i, &lambda, &lambda_i, v, nullptr));
-            PetscReal error;
-            check(EPSComputeError(eps, i, EPS_ERROR_RELATIVE, &error));
-            BlockVector        mode = problem.make_vector();
-            const PetscScalar *values;
-            check(VecGetArrayRead(v, &values));
-            unsigned int k = 0;
-            for (const auto j : problem.owned_dofs)
-              mode(j) = values[k++];
-            check(VecRestoreArrayRead(v, &values));
-            mode.compress(VectorOperation::insert);
-            pairs.emplace_back(lambda, std::move(mode));
-            errors.push_back(error);
+            negative += pair < 0;
+            lowest = std::min(lowest, pair);
           }
-        std::vector<unsigned int> order(pairs.size());
+        if (negative < static_cast<unsigned int>(std::max(0, result.index)))
+          {
+            // Not all unstable directions are among the eigenvalues nearest to
+            // the shift: target below the lowest eigenvalue instead (the
+            // inertia of A - sigma M counts the eigenvalues below sigma).
+            double sigma = 2 * std::min(lowest, -1e-12);
+            for (unsigned int k = 0; k < 30; ++k, sigma *= 2)
+              {
+                Mat shifted;
+                check(MatDuplicate(A, MAT_COPY_VALUES, &shifted));
+                check(MatAXPY(shifted, -sigma, M, SUBSET_NONZERO_PATTERN));
+                const PetscInt below = inertia(shifted).first - result.pressure_unknowns;
+                check(MatDestroy(&shifted));
+                if (below <= 0)
+                  break;
+              }
+            pairs = eigenpairs(problem, A, M, sigma, wanted, parameters.tolerance);
+          }
+        std::vector<unsigned int> order(pairs.values.size());
         std::iota(order.begin(), order.end(), 0);
         std::sort(order.begin(), order.end(), [&](const auto a, const auto b) {
-          return pairs[a].first < pairs[b].first;
+          return pairs.values[a] < pairs.values[b];
         });
         for (const auto i : order)
           {
-            result.eigenvalues.push_back(pairs[i].first);
-            result.residuals.push_back(errors[i]);
-            result.modes.push_back(std::move(pairs[i].second));
-            result.negative_eigenvalues += pairs[i].first < 0;
+            result.eigenvalues.push_back(pairs.values[i]);
+            result.residuals.push_back(pairs.errors[i]);
+            result.modes.push_back(std::move(pairs.vectors[i]));
+            result.negative_eigenvalues += pairs.values[i] < 0;
           }
-        check(VecDestroy(&v));
-        check(EPSDestroy(&eps));
         check(MatDestroy(&M));
       }
     check(MatDestroy(&A));
