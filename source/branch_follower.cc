@@ -266,6 +266,52 @@ namespace buckle
     return p;
   }
 
+  BranchFollower::SpecialPoint
+  BranchFollower::locate_bifurcation(Problem                 &problem,
+                                     const BlockVector       &u0,
+                                     const double             l0,
+                                     const BlockVector       &tu,
+                                     const double             tl,
+                                     const double             ds,
+                                     const Stability::Result &previous,
+                                     const Stability::Result &now) const
+  {
+    // Located where the k-th eigenvalue crosses zero (k: the lower index).
+    const unsigned int k          = std::max(0, std::min(previous.index, now.index));
+    const auto         eigenvalue = [k](const Stability::Result &r) {
+      return k < r.eigenvalues.size() ? r.eigenvalues[k] : r.smallest();
+    };
+    Stability::Result at = now;
+    SpecialPoint      p  = locate(
+      problem,
+      u0,
+      l0,
+      tu,
+      tl,
+      ds,
+      eigenvalue(previous),
+      eigenvalue(now),
+      [&](const BlockVector &x, double, Stability::Result &r) {
+        r = problem.stability(x);
+        return eigenvalue(r);
+      },
+      at);
+    p.type         = "bifurcation";
+    p.index_before = previous.index;
+    p.index_after  = now.index;
+    if (!at.modes.empty())
+      {
+        // The mode whose eigenvalue is nearest zero.
+        unsigned int nearest = 0;
+        for (unsigned int j = 0; j < at.eigenvalues.size(); ++j)
+          if (std::abs(at.eigenvalues[j]) < std::abs(at.eigenvalues[nearest]))
+            nearest = j;
+        p.mode = at.modes[nearest];
+      }
+    std::tie(p.wavenumber, p.wavelength) = problem.wavenumber(p.mode);
+    return p;
+  }
+
   BranchFollower::Result
   BranchFollower::run(Problem                                                       &problem,
                       const BlockVector                                             &x,
@@ -393,41 +439,9 @@ namespace buckle
           }
         else if (now.index != previous.index && !(switched && n == 1))
           {
-            // A bifurcation: located where the k-th eigenvalue crosses zero.
-            type                          = "bifurcation";
-            const unsigned int k          = std::max(0, std::min(previous.index, now.index));
-            const auto         eigenvalue = [k](const Stability::Result &r) {
-              return k < r.eigenvalues.size() ? r.eigenvalues[k] : r.smallest();
-            };
-            Stability::Result at = now;
-            SpecialPoint      p  = locate(
-              problem,
-              u0,
-              l0,
-              tu,
-              tl,
-              ds,
-              eigenvalue(previous),
-              eigenvalue(now),
-              [&](const BlockVector &x, double, Stability::Result &r) {
-                r = problem.stability(x);
-                return eigenvalue(r);
-              },
-              at);
-            p.type         = "bifurcation";
+            type           = "bifurcation";
+            SpecialPoint p = locate_bifurcation(problem, u0, l0, tu, tl, ds, previous, now);
             p.branch       = id;
-            p.index_before = previous.index;
-            p.index_after  = now.index;
-            if (!at.modes.empty())
-              {
-                // The mode whose eigenvalue is nearest zero.
-                unsigned int nearest = 0;
-                for (unsigned int j = 0; j < at.eigenvalues.size(); ++j)
-                  if (std::abs(at.eigenvalues[j]) < std::abs(at.eigenvalues[nearest]))
-                    nearest = j;
-                p.mode = at.modes[nearest];
-              }
-            std::tie(p.wavenumber, p.wavelength) = problem.wavenumber(p.mode);
             result.special_points.push_back(p);
             if (parameters.switch_branches && p.mode.size() > 0)
               for (const int sign : {1, -1})

@@ -20,16 +20,17 @@ main(int argc, char **argv)
   std::ifstream     file(std::string(BUCKLE_SOURCE_DIR) + "/prm/verification/column-buckling.prm");
   std::stringstream text;
   text << file.rdbuf();
-  const std::string prm = text.str() + "set Output directory = out\n"
-                                       "subsection Output\n  set Write VTU = false\nend\n";
-  const auto        onset = buckle_test::run(prm);
+  const std::string prm    = text.str() + "set Output directory = out\n"
+                                          "subsection Output\n  set Write VTU = false\nend\n";
+  const auto        onset  = buckle_test::run(prm);
   const double      theory = M_PI * M_PI * (4.0 / 3.0) / (4 * 20.0 * 20.0) / 0.005;
   out << "first solution: index " << onset.solution.index << std::endl;
   for (const auto &p : onset.branches->special_points)
     out << p.type << " at load factor " << buckle_test::round(p.parameter, 3) << " (index "
         << p.index_before << " -> " << p.index_after << "), plate theory "
-        << buckle_test::round(theory, 4) << ", within 3 %: "
-        << (std::abs(p.parameter / theory - 1) < 0.03 ? "yes" : "NO") << std::endl;
+        << buckle_test::round(theory, 4)
+        << ", within 3 %: " << (std::abs(p.parameter / theory - 1) < 0.03 ? "yes" : "NO")
+        << std::endl;
 
   const auto switched = buckle_test::run(prm + "subsection Branches\n"
                                                "  set Stop at first bifurcation = false\n"
@@ -37,7 +38,7 @@ main(int argc, char **argv)
                                                "  set Maximum branches = 3\n"
                                                "  set Maximum = 2.2\n"
                                                "end\n");
-  double up = 0, down = 0;
+  double     up = 0, down = 0;
   for (const auto &p : switched.branches->points)
     if (p.branch > 0)
       (p.branch == 1 ? up : down) = p.measures.central_deflection;

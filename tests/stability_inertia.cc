@@ -21,8 +21,8 @@ namespace
         worst = std::max(worst, r.eigenvalue_residuals[k]);
       }
     out << name << ": index " << r.index << ", " << r.eigenvalues.size()
-        << " eigenvalues computed, " << negative << " negative; index = negative count: "
-        << (int(negative) == r.index ? "yes" : "NO")
+        << " eigenvalues computed, " << negative
+        << " negative; index = negative count: " << (int(negative) == r.index ? "yes" : "NO")
         << "; residuals below 1e-6: " << (worst < 1e-6 ? "yes" : "NO") << std::endl;
   }
 } // namespace

@@ -213,6 +213,20 @@ namespace buckle
            const std::function<double(const BlockVector &, double, Stability::Result &)> &g,
            Stability::Result                                                             &at) const;
 
+    /**
+     * The bifurcation between the step's ends (@p previous and @p now, their
+     * indices differ), its critical mode and the mode's wavenumber.
+     */
+    SpecialPoint
+    locate_bifurcation(Problem                 &problem,
+                       const BlockVector       &u0,
+                       double                   l0,
+                       const BlockVector       &tu,
+                       double                   tl,
+                       double                   ds,
+                       const Stability::Result &previous,
+                       const Stability::Result &now) const;
+
     /** The parameter component of the unit tangent at @p u, oriented along (@p tu, @p tl). */
     double
     tangent_lambda(Problem &problem, const BlockVector &u, const BlockVector &tu, double tl) const;
