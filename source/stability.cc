@@ -131,6 +131,27 @@ namespace buckle
       BlockVector index;
     };
 
+    /**
+     * Call @p f(column, value) for every entry of row @p r (locally owned) of
+     * @p m. Never steps an iterator past the row's end: deal.II's end(r) and
+     * the step beyond a row visit row r + 1, which another rank may own.
+     */
+    template <typename Matrix, typename Visit>
+    void
+    for_each_in_row(const Matrix &m, const types::global_dof_index r, const Visit &f)
+    {
+      const unsigned int n = m.row_length(r);
+      if (n == 0)
+        return;
+      auto it = m.begin(r);
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          f(it->column(), it->value());
+          if (k + 1 < n)
+            ++it;
+        }
+    }
+
     /** Call @p f(row, column, value) for every entry of the rank's rows of the Jacobian. */
     template <typename Visit>
     void
@@ -139,11 +160,9 @@ namespace buckle
       if (problem.use_monolithic_matrix)
         {
           for (const auto r : problem.owned_dofs)
-            for (auto it  = problem.monolithic_jacobian.begin(r),
-                      end = problem.monolithic_jacobian.end(r);
-                 it != end;
-                 ++it)
-              f(r, it->column(), it->value());
+            for_each_in_row(problem.monolithic_jacobian, r, [&](const auto c, const double v) {
+              f(r, c, v);
+            });
           return;
         }
       const types::global_dof_index offset[2] = {0, problem.dofs_per_block[0]};
@@ -151,9 +170,11 @@ namespace buckle
         for (const auto r : problem.owned_partitioning[b])
           for (unsigned int c = 0; c < 2; ++c)
             {
-              const auto &block = problem.block_jacobian.block(b, c);
-              for (auto it = block.begin(r), end = block.end(r); it != end; ++it)
-                f(offset[b] + r, offset[c] + it->column(), it->value());
+              for_each_in_row(problem.block_jacobian.block(b, c),
+                              r,
+                              [&](const auto column, const double v) {
+                                f(offset[b] + r, offset[c] + column, v);
+                              });
             }
     }
 
@@ -325,9 +346,10 @@ namespace buckle
           const auto &m = mass.gram_matrix().block(0, 0);
           for (const auto r : problem.owned_partitioning[0])
             if (!problem.constraints.is_constrained(r))
-              for (auto it = m.begin(r), end = m.end(r); it != end; ++it)
-                if (!problem.constraints.is_constrained(it->column()))
-                  f(r, it->column(), it->value());
+              for_each_in_row(m, r, [&](const auto c, const double v) {
+                if (!problem.constraints.is_constrained(c))
+                  f(r, c, v);
+              });
         });
 
         Eigenpairs pairs =
