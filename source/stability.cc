@@ -34,7 +34,7 @@ namespace buckle
                       "exact, from the inertia of an LDL^T factorisation of the Jacobian) and "
                       "its softest eigenpairs; both go into solutions.csv and summary.json.");
     prm.declare_entry("Eigenvalues",
-                      "4",
+                      "1",
                       Patterns::Integer(0, 200),
                       "How many eigenvalues of K v = lambda M v on the incompressible space "
                       "(M the displacement mass on the reference domain) to compute beyond "
@@ -234,6 +234,7 @@ namespace buckle
       check(MatGetFactor(A, MATSOLVERMUMPS, MAT_FACTOR_CHOLESKY, &F));
       // The inertia on every rank, without ScaLAPACK on the root node.
       check(MatMumpsSetIcntl(F, 13, 1));
+      check(MatMumpsSetIcntl(F, 7, 5)); // METIS ordering
       MatFactorInfo info;
       check(MatFactorInfoInitialize(&info));
       check(MatCholeskyFactorSymbolic(F, A, nullptr, &info));
@@ -283,6 +284,8 @@ namespace buckle
       check(KSPGetPC(ksp, &pc));
       check(PCSetType(pc, PCCHOLESKY));
       check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+      // METIS ordering for the shifted matrix's factorisation too.
+      check(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_7", "5"));
       check(EPSSolve(eps));
       PetscInt n_converged;
       check(EPSGetConverged(eps, &n_converged));

@@ -31,7 +31,7 @@ namespace buckle
     struct Parameters
     {
       bool         enabled       = true;
-      unsigned int n_eigenvalues = 4;
+      unsigned int n_eigenvalues = 1;
       double       shift         = 0;
       double       tolerance     = 1e-8;
       bool         write_modes   = false;
