@@ -30,8 +30,6 @@ on this machine.
 import argparse
 import math
 import os
-import shutil
-import tempfile
 import time
 
 import buckle_runs
@@ -137,8 +135,7 @@ def main():
     os.makedirs(RESULTS, exist_ok=True)
     if not args.from_logs:
         # A copy, so that rebuilding during a long benchmark does not change it.
-        executable = os.path.join(tempfile.mkdtemp(), "buckle")
-        shutil.copy(args.executable, executable)
+        executable = buckle_runs.private_copy(args.executable)
 
     load_before = os.getloadavg()[0]
     rows = []

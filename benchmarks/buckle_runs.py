@@ -12,6 +12,7 @@ import json
 import os
 import platform
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -183,6 +184,17 @@ def overrides(settings):
     return text
 
 
+def private_copy(executable=EXECUTABLE):
+    """A copy of @p executable and the library beside it in a new folder, so that rebuilding
+    during a long benchmark changes nothing; run() finds the copied library first."""
+    folder = tempfile.mkdtemp()
+    shutil.copy2(executable, folder)
+    library = os.path.join(os.path.dirname(executable), "libbuckle_lib.so")
+    if os.path.exists(library):
+        shutil.copy2(library, folder)
+    return os.path.join(folder, os.path.basename(executable))
+
+
 def run(prm_text, ranks, executable=EXECUTABLE, log_path=None, timeout=None,
         output_directory=None):
     """Run the program on @p prm_text with mpirun; (status, stdout + stderr, elapsed s).
@@ -196,6 +208,10 @@ def run(prm_text, ranks, executable=EXECUTABLE, log_path=None, timeout=None,
         f.write(prm_text)
         name = f.name
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    # The library beside the executable first (a private_copy(); the build's otherwise).
+    env["LD_LIBRARY_PATH"] = os.pathsep.join(
+        [os.path.dirname(os.path.abspath(executable))]
+        + [p for p in [os.environ.get("LD_LIBRARY_PATH")] if p])
     command = ["mpirun", "-np", str(ranks), "--oversubscribe", executable, name]
     start = time.time()
     try:
@@ -219,6 +235,23 @@ def run(prm_text, ranks, executable=EXECUTABLE, log_path=None, timeout=None,
 def machine():
     """One phrase naming this machine."""
     return f"{os.cpu_count()} cores ({platform.processor() or platform.machine()})"
+
+
+def commit():
+    """The repository's commit (short hash, "+ changes" when the work tree differs)."""
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT,
+                              capture_output=True, text=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
+                               cwd=ROOT, capture_output=True, text=True).stdout.strip()
+        return head + (" + changes" if dirty else "")
+    except OSError:
+        return "unknown"
+
+
+def stamp():
+    """Date, commit and machine of a report, as one phrase."""
+    return f"{time.strftime('%Y-%m-%d')}, commit {commit()}, {machine()}"
 
 
 def command_line():

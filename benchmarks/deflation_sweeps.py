@@ -23,8 +23,6 @@ names the variant in the output file names.
 import argparse
 import os
 import re
-import shutil
-import tempfile
 import time
 
 import buckle_runs
@@ -149,8 +147,7 @@ def main():
                 results.append((case, parse(f.read())))
     else:
         # A private copy, so that rebuilding during a long benchmark changes nothing.
-        executable = os.path.join(tempfile.mkdtemp(), "buckle")
-        shutil.copy2(args.executable, executable)
+        executable = buckle_runs.private_copy(args.executable)
         for case in args.cases:
             print(f"running {case} on {args.ranks} rank(s) ...", flush=True)
             results.append((case, run(case, args.ranks, args.refinements, args.time_limit,

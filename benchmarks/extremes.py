@@ -28,10 +28,8 @@ them: they predate summary.json).
 import argparse
 import os
 import re
-import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
 import buckle_runs
@@ -455,9 +453,7 @@ def main():
         sys.exit(f"missing prm/extremes/{missing[0]}.prm: run with --write-prm first")
 
     # A private copy, so that rebuilding during the study changes nothing.
-    executable = os.path.join(tempfile.mkdtemp(), "buckle")
-    if not args.from_logs:
-        shutil.copy2(args.executable, executable)
+    executable = buckle_runs.private_copy(args.executable)
     os.makedirs(LOG_DIR, exist_ok=True)
     load_before = os.getloadavg()
 

@@ -276,29 +276,65 @@ namespace buckle
                                      const Stability::Result &previous,
                                      const Stability::Result &now) const
   {
-    // Located where the k-th eigenvalue crosses zero (k: the lower index).
+    // The bracket [s0, s1] along the step keeps the index of the step's start
+    // at s0 and another index at s1: the inertia, exact, decides the side, so
+    // the bracket closes on the first point where the index changes even when
+    // several eigenvalues cross within the step or the crossing mode is not
+    // the softest at the start. The k-th eigenvalue (k: the lower index), the
+    // one that crosses, gives a secant guess on alternate iterations, the
+    // others bisect: the bracket at least halves every two iterations.
+    const int          index0     = previous.index;
     const unsigned int k          = std::max(0, std::min(previous.index, now.index));
     const auto         eigenvalue = [k](const Stability::Result &r) {
       return k < r.eigenvalues.size() ? r.eigenvalues[k] : r.smallest();
     };
-    Stability::Result at = now;
-    SpecialPoint      p  = locate(
-      problem,
-      u0,
-      l0,
-      tu,
-      tl,
-      ds,
-      eigenvalue(previous),
-      eigenvalue(now),
-      [&](const BlockVector &x, double, Stability::Result &r) {
-        r = problem.stability(x);
-        return eigenvalue(r);
-      },
-      at);
-    p.type         = "bifurcation";
-    p.index_before = previous.index;
-    p.index_after  = now.index;
+    double            s0 = 0, s1 = ds, lambda0 = l0, lambda1 = l0 + ds * tl;
+    Stability::Result r0 = previous, r1 = now;
+    BlockVector       u(u0), x0(u0), x1(u0);
+    x1.add(ds, tu);
+    bool have_x1 = false;
+    for (unsigned int iteration = 0; iteration < 40; ++iteration)
+      {
+        if (std::abs(lambda1 - lambda0) <=
+            parameters.locate_tolerance * std::max(std::abs(lambda1), std::abs(lambda0)))
+          break;
+        const double g0 = eigenvalue(r0), g1 = eigenvalue(r1);
+        double       s = 0.5 * (s0 + s1);
+        if (iteration % 2 == 1 && std::isfinite(g0) && std::isfinite(g1) && g0 * g1 < 0)
+          {
+            const double secant = s0 - g0 * (s1 - s0) / (g1 - g0);
+            // Kept inside the bracket, away from its ends.
+            s = std::clamp(secant, s0 + 0.05 * (s1 - s0), s1 - 0.05 * (s1 - s0));
+          }
+        u = u0;
+        u.add(s, tu);
+        double       lambda = l0 + s * tl;
+        unsigned int its;
+        if (!correct(problem, u0, l0, tu, tl, s, u, lambda, its))
+          break;
+        const Stability::Result r = problem.stability(u);
+        log << "      locating: " << parameters.parameter << " = " << std::setprecision(8) << lambda
+            << ", index " << r.index << ", eigenvalue " << std::setprecision(4) << eigenvalue(r)
+            << std::endl;
+        if (r.index == index0)
+          s0 = s, lambda0 = lambda, r0 = r, x0 = u;
+        else
+          s1 = s, lambda1 = lambda, r1 = r, x1 = u, have_x1 = true;
+      }
+    // The end of the bracket whose crossing eigenvalue is nearer zero, at
+    // the parameter where the secant through both ends puts the crossing.
+    const bool        at_end1 = std::abs(eigenvalue(r1)) < std::abs(eigenvalue(r0)) && have_x1;
+    Stability::Result at      = at_end1 ? r1 : r0;
+    SpecialPoint      p;
+    p.state         = at_end1 ? x1 : x0;
+    const double g0 = eigenvalue(r0), g1 = eigenvalue(r1);
+    p.parameter         = (std::isfinite(g0) && std::isfinite(g1) && g0 * g1 < 0) ?
+                            lambda0 - g0 * (lambda1 - lambda0) / (g1 - g0) :
+                            0.5 * (lambda0 + lambda1);
+    p.parameter_bracket = {lambda0, lambda1};
+    p.type              = "bifurcation";
+    p.index_before      = previous.index;
+    p.index_after       = now.index;
     if (!at.modes.empty())
       {
         // The mode whose eigenvalue is nearest zero.
@@ -339,6 +375,9 @@ namespace buckle
         log << "  " << p.type << " on branch " << p.branch << " at " << parameters.parameter
             << " = " << std::setprecision(6) << p.parameter << " (index " << p.index_before
             << " -> " << p.index_after << ")";
+        if (p.type == "bifurcation")
+          log << ", between " << std::setprecision(6) << p.parameter_bracket.first << " and "
+              << p.parameter_bracket.second;
         if (p.wavenumber > 0)
           log << ", critical wavenumber " << p.wavenumber << ", wavelength " << std::setprecision(4)
               << p.wavelength;
@@ -431,10 +470,11 @@ namespace buckle
                 return tangent_lambda(problem, x, tu, tl);
               },
               at);
-            p.type         = "fold";
-            p.branch       = id;
-            p.index_before = previous.index;
-            p.index_after  = now.index;
+            p.type              = "fold";
+            p.parameter_bracket = {p.parameter, p.parameter};
+            p.branch            = id;
+            p.index_before      = previous.index;
+            p.index_after       = now.index;
             result.special_points.push_back(p);
           }
         else if (now.index != previous.index && !(switched && n == 1))

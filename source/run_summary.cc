@@ -254,6 +254,9 @@ namespace buckle
             .entry("type", p.type)
             .entry("branch", p.branch)
             .entry("parameter", p.parameter)
+            .entry("parameter_low", std::min(p.parameter_bracket.first, p.parameter_bracket.second))
+            .entry("parameter_high",
+                   std::max(p.parameter_bracket.first, p.parameter_bracket.second))
             .entry("index_before", p.index_before)
             .entry("index_after", p.index_after)
             .entry("wavenumber", p.wavenumber)

@@ -11,6 +11,7 @@
 #include <deque>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace buckle
@@ -132,7 +133,10 @@ namespace buckle
       double       parameter;
       int          index_before, index_after;
       double       wavenumber = 0, wavelength = 0; // of the critical mode
-      BlockVector  state, mode;
+      // A bifurcation lies between these parameters (the index changes
+      // between them); a fold's are both its parameter.
+      std::pair<double, double> parameter_bracket = {0, 0};
+      BlockVector               state, mode;
     };
 
     struct Result

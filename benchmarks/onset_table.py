@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+"""The onset of ripples on the paper's annuli (SPEC 4b): the onset table.
+
+For each electrode width l0 (the prm files prm/paper/annulus-l0-L0.prm), each
+gravity (3.6e-4 and 0) and two meshes, follows the axisymmetric state in tau_n
+(kappa 0.6, so tau_t follows) from --start up by pseudo-arclength continuation
+until the index first changes, and reads from the run summary
+(output/benchmark-onset-.../summary.json) the located tau_n_c (and the bracket
+the index changes in), the critical mode's full-circle wavenumber and
+wavelength (circumference at r0 + l0/2 over the wavenumber). The meshes: the
+prm file's element sizes ("coarse") and all in-plane sizes times 2/3 with three
+elements across the fringe band ("fine"), both with no global refinement.
+Writes a Markdown table to benchmarks/results/onset_table.md (and stdout),
+with the relative difference in tau_n_c between the meshes; each run's log is
+kept as benchmarks/results/onset-L0-gG-MESH.log.
+
+    python3 benchmarks/onset_table.py [--widths 20 40 53 80 120] [--gravities 3.6e-4 0]
+        [--meshes coarse fine] [--ranks 2] [--start 0.25]
+"""
+import argparse
+import os
+import re
+
+import buckle_runs
+
+ROOT = buckle_runs.ROOT
+SIZES = ("Element size in active region", "Element size inside", "Element size at clamp")
+
+
+def mesh_settings(prm_text, mesh):
+    """The Annulus entries of @p mesh for the prm file @p prm_text."""
+    if mesh == "coarse":
+        return []
+    settings = []
+    for entry in SIZES:
+        value = float(re.search(rf"set {entry}\s*=\s*([0-9.eE+-]+)", prm_text).group(1))
+        settings.append(f"Annulus/{entry}={value * 2 / 3:.10g}")
+    return settings + ["Annulus/Elements across fringe band=3"]
+
+
+def run(width, gravity, mesh, start, ranks, executable):
+    case = f"annulus-l0-{width}"
+    prm = os.path.join(ROOT, "prm", "paper", case + ".prm")
+    with open(prm) as f:
+        prm_text = f.read()
+    name = f"onset-{width}-g{gravity:g}-{mesh}"
+    output = f"output/benchmark-{name}"
+    settings = [f"Loads/Gravity={gravity}", f"Loads/Normal traction={start}",
+                "Discretisation/Global refinements=0", "Deflation/Enabled=false",
+                "Stability/Eigenvalues=3", "Branches/Enabled=true", "Branches/Parameter=tau_n",
+                "Branches/Step=2", "Branches/Maximum step=4", "Branches/Maximum=1.5",
+                "Branches/Maximum points=80", "Branches/Stop at first bifurcation=true",
+                "Branches/Switch branches=false"] + mesh_settings(prm_text, mesh)
+    text = (f"include {prm}\nset Output directory = {output}\n"
+            + buckle_runs.overrides(settings))
+    log_path = os.path.join(buckle_runs.RESULTS, name + ".log")
+    status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path,
+                                         output_directory=output)
+    s = buckle_runs.read_summary(output)
+    result = {"elapsed": elapsed}
+    if status != 0 or not buckle_runs.completed(s):
+        result["failed"] = status if status != 0 else (s or {}).get("exit_reason", "no summary")
+        return result
+    result["dofs"] = s.get("dofs")
+    result["start_index"] = buckle_runs.first_solution(s).get("index")
+    points = [p for p in (s.get("branches") or {}).get("special_points", [])
+              if p["type"] == "bifurcation"]
+    if points:
+        result.update(points[0])
+    return result
+
+
+def row(width, gravity, mesh, r, reference):
+    head = f"| {width} | {gravity:g} | {mesh} |"
+    if "failed" in r:
+        return head + f" failed ({r['failed']}) after {r['elapsed']:.0f} s | | | | | |"
+    if "parameter" not in r:
+        why = (f"unstable at the start (index {r['start_index']})" if r.get("start_index")
+               else "no bifurcation up to tau_n 1.5")
+        return head + f" {r['dofs']} | {why} | | | | {r['elapsed']:.0f} |"
+    change = ""
+    if reference is not r and reference and "parameter" in reference:
+        change = f" ({100 * (r['parameter'] / reference['parameter'] - 1):+.2f} %)"
+    return (head + f" {r['dofs']} | {r['parameter']:.4f}{change} | "
+            f"[{r['parameter_low']:.4f}, {r['parameter_high']:.4f}] | {r['wavenumber']:g} | "
+            f"{r['wavelength']:.1f} | {r['elapsed']:.0f} |")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--widths", nargs="+", default=["20", "40", "53", "80", "120"])
+    parser.add_argument("--gravities", nargs="+", type=float, default=[3.6e-4, 0.0])
+    parser.add_argument("--meshes", nargs="+", default=["coarse", "fine"])
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--start", type=float, default=0.25,
+                        help="tau_n of the axisymmetric state the branch starts from")
+    parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
+    parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS, "onset_table.md"))
+    args = parser.parse_args()
+
+    # A private copy, so that rebuilding during a long benchmark changes nothing.
+    executable = buckle_runs.private_copy(args.executable)
+    lines = [
+        f"Onset of the annuli ({buckle_runs.stamp()}), {args.ranks} MPI rank(s), kappa 0.6, "
+        f"the axisymmetric branch followed in tau_n from {args.start:g}; command "
+        f"`{buckle_runs.command_line()}`. tau_n_c: the crossing of the eigenvalue that changes "
+        "sign, interpolated in the bracket where the index changes; the percentage is against "
+        "the coarse mesh.",
+        "",
+        "| l0 | rho_g | mesh | DoFs | tau_n_c | bracket | wavenumber | wavelength | wall [s] |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    # All coarse meshes first (the cheaper half of the table comes in first).
+    results = {}
+    for mesh in args.meshes:
+        for width in args.widths:
+            for gravity in args.gravities:
+                print(f"running l0 {width}, rho_g {gravity:g}, {mesh} mesh ...", flush=True)
+                results[width, gravity, mesh] = run(width, gravity, mesh, args.start, args.ranks,
+                                                    executable)
+                rows = [row(w, g, m, results[w, g, m], results.get((w, g, "coarse")))
+                        for w in args.widths for g in args.gravities for m in args.meshes
+                        if (w, g, m) in results]
+                buckle_runs.write_report(args.output, "\n".join(lines + rows) + "\n")
+
+if __name__ == "__main__":
+    main()
