@@ -10,13 +10,16 @@ until the index first changes, and reads from the run summary
 the index changes in), the critical mode's full-circle wavenumber and
 wavelength (circumference at r0 + l0/2 over the wavenumber). The meshes: the
 prm file's element sizes ("coarse") and all in-plane sizes times 2/3 with three
-elements across the fringe band ("fine"), both with no global refinement.
+elements across the fringe band ("fine"), both with no global refinement. The
+fine mesh's branch starts at 0.95 times the coarse mesh's onset (its bracket's
+lower end), the coarse one at --start, or at half of it (repeatedly) where the
+state there is already unstable.
 Writes a Markdown table to benchmarks/results/onset_table.md (and stdout),
 with the relative difference in tau_n_c between the meshes; each run's log is
 kept as benchmarks/results/onset-L0-gG-MESH.log.
 
     python3 benchmarks/onset_table.py [--widths 20 40 53 80 120] [--gravities 3.6e-4 0]
-        [--meshes coarse fine] [--ranks 2] [--start 0.25]
+        [--meshes coarse fine] [--ranks 2] [--start 0.25] [--maximum 1.5] [--maximum-step 10]
 """
 import argparse
 import os
@@ -25,6 +28,7 @@ import re
 import buckle_runs
 
 ROOT = buckle_runs.ROOT
+START = 0.4  # the default tau_n the branches start from
 SIZES = ("Element size in active region", "Element size inside", "Element size at clamp")
 
 
@@ -39,7 +43,7 @@ def mesh_settings(prm_text, mesh):
     return settings + ["Annulus/Elements across fringe band=3"]
 
 
-def run(width, gravity, mesh, start, ranks, executable):
+def run(width, gravity, mesh, start, maximum, maximum_step, ranks, executable):
     case = f"annulus-l0-{width}"
     prm = os.path.join(ROOT, "prm", "paper", case + ".prm")
     with open(prm) as f:
@@ -48,8 +52,9 @@ def run(width, gravity, mesh, start, ranks, executable):
     output = f"output/benchmark-{name}"
     settings = [f"Loads/Gravity={gravity}", f"Loads/Normal traction={start}",
                 "Discretisation/Global refinements=0", "Deflation/Enabled=false",
-                "Stability/Eigenvalues=3", "Branches/Enabled=true", "Branches/Parameter=tau_n",
-                "Branches/Step=2", "Branches/Maximum step=4", "Branches/Maximum=1.5",
+                "Stability/Eigenvalues=1", "Branches/Enabled=true", "Branches/Parameter=tau_n",
+                "Branches/Step=2", f"Branches/Maximum step={maximum_step}",
+                f"Branches/Maximum={maximum}",
                 "Branches/Maximum points=80", "Branches/Stop at first bifurcation=true",
                 "Branches/Switch branches=false"] + mesh_settings(prm_text, mesh)
     text = (f"include {prm}\nset Output directory = {output}\n"
@@ -58,7 +63,7 @@ def run(width, gravity, mesh, start, ranks, executable):
     status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path,
                                          output_directory=output)
     s = buckle_runs.read_summary(output)
-    result = {"elapsed": elapsed}
+    result = {"elapsed": elapsed, "maximum": maximum}
     if status != 0 or not buckle_runs.completed(s):
         result["failed"] = status if status != 0 else (s or {}).get("exit_reason", "no summary")
         return result
@@ -77,11 +82,13 @@ def row(width, gravity, mesh, r, reference):
         return head + f" failed ({r['failed']}) after {r['elapsed']:.0f} s | | | | | |"
     if "parameter" not in r:
         why = (f"unstable at the start (index {r['start_index']})" if r.get("start_index")
-               else "no bifurcation up to tau_n 1.5")
+               else f"stable up to tau_n {r['maximum']:g}")
         return head + f" {r['dofs']} | {why} | | | | {r['elapsed']:.0f} |"
     change = ""
     if reference is not r and reference and "parameter" in reference:
         change = f" ({100 * (r['parameter'] / reference['parameter'] - 1):+.2f} %)"
+    if r["start"] != r["requested_start"]:
+        change += f" (from {r['start']:g})"
     return (head + f" {r['dofs']} | {r['parameter']:.4f}{change} | "
             f"[{r['parameter_low']:.4f}, {r['parameter_high']:.4f}] | {r['wavenumber']:g} | "
             f"{r['wavelength']:.1f} | {r['elapsed']:.0f} |")
@@ -94,8 +101,14 @@ def main():
     parser.add_argument("--gravities", nargs="+", type=float, default=[3.6e-4, 0.0])
     parser.add_argument("--meshes", nargs="+", default=["coarse", "fine"])
     parser.add_argument("--ranks", type=int, default=2)
-    parser.add_argument("--start", type=float, default=0.25,
+    parser.add_argument("--start", type=float, default=START,
                         help="tau_n of the axisymmetric state the branch starts from")
+    parser.add_argument("--maximum", type=float, default=1.5,
+                        help="the largest tau_n followed to (a width stable up to it is "
+                             "reported so)")
+    parser.add_argument("--maximum-step", type=float, default=10,
+                        help="the largest arclength step (Branches/Maximum step; 10 is a "
+                             "change of up to 0.1 in tau_n)")
     parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
     parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS, "onset_table.md"))
     args = parser.parse_args()
@@ -107,7 +120,8 @@ def main():
         f"the axisymmetric branch followed in tau_n from {args.start:g}; command "
         f"`{buckle_runs.command_line()}`. tau_n_c: the crossing of the eigenvalue that changes "
         "sign, interpolated in the bracket where the index changes; the percentage is against "
-        "the coarse mesh.",
+        "the coarse mesh; 'from' names a lower start where the state at --start was already "
+        "unstable. The fine mesh starts at 0.95 times the coarse onset.",
         "",
         "| l0 | rho_g | mesh | DoFs | tau_n_c | bracket | wavenumber | wavelength | wall [s] |",
         "|---|---|---|---|---|---|---|---|---|",
@@ -118,8 +132,24 @@ def main():
         for width in args.widths:
             for gravity in args.gravities:
                 print(f"running l0 {width}, rho_g {gravity:g}, {mesh} mesh ...", flush=True)
-                results[width, gravity, mesh] = run(width, gravity, mesh, args.start, args.ranks,
-                                                    executable)
+                start = args.start
+                coarse = results.get((width, gravity, "coarse"), {})
+                if mesh != "coarse" and "parameter_low" in coarse:
+                    # Near the coarse mesh's onset: the path there is the same.
+                    start = round(0.95 * coarse["parameter_low"], 4)
+                while True:
+                    r = run(width, gravity, mesh, start, args.maximum, args.maximum_step,
+                            args.ranks, executable)
+                    # Unstable already at the start: from half the load, down to 1/32 of it.
+                    if not r.get("start_index") or start < args.start / 20:
+                        break
+                    start /= 2
+                    print(f"  unstable at the start (index {r['start_index']}): again from "
+                          f"tau_n {start:g}", flush=True)
+                r["start"], r["requested_start"] = start, args.start
+                if mesh != "coarse":
+                    r["requested_start"] = start  # noted in the header
+                results[width, gravity, mesh] = r
                 rows = [row(w, g, m, results[w, g, m], results.get((w, g, "coarse")))
                         for w in args.widths for g in args.gravities for m in args.meshes
                         if (w, g, m) in results]

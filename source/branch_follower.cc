@@ -177,6 +177,18 @@ namespace buckle
     return false;
   }
 
+  bool
+  BranchFollower::solve_at(Problem &problem, BlockVector &x, const double lambda) const
+  {
+    // With the tangent (0, 1) and no step, the arclength constraint holds
+    // the parameter at lambda and the corrector is Newton's method.
+    BlockVector  zero(x);
+    double       l = lambda;
+    unsigned int iterations;
+    zero = 0;
+    return correct(problem, x, lambda, zero, 1.0, 0.0, x, l, iterations);
+  }
+
   void
   BranchFollower::initial_tangent(Problem           &problem,
                                   const BlockVector &x,
@@ -283,10 +295,12 @@ namespace buckle
     // the softest at the start. The k-th eigenvalue (k: the lower index), the
     // one that crosses, gives a secant guess on alternate iterations, the
     // others bisect: the bracket at least halves every two iterations.
-    const int          index0     = previous.index;
-    const unsigned int k          = std::max(0, std::min(previous.index, now.index));
-    const auto         eigenvalue = [k](const Stability::Result &r) {
-      return k < r.eigenvalues.size() ? r.eigenvalues[k] : r.smallest();
+    const int          index0 = previous.index;
+    const unsigned int k      = std::max(0, std::min(previous.index, now.index));
+    // NaN where not all unstable pairs were computed: then bisection only.
+    const auto eigenvalue = [k](const Stability::Result &r) {
+      return r.consistent() && k < r.eigenvalues.size() ? r.eigenvalues[k] :
+                                                          std::numeric_limits<double>::quiet_NaN();
     };
     double            s0 = 0, s1 = ds, lambda0 = l0, lambda1 = l0 + ds * tl;
     Stability::Result r0 = previous, r1 = now;
@@ -323,8 +337,9 @@ namespace buckle
       }
     // The end of the bracket whose crossing eigenvalue is nearer zero, at
     // the parameter where the secant through both ends puts the crossing.
-    const bool        at_end1 = std::abs(eigenvalue(r1)) < std::abs(eigenvalue(r0)) && have_x1;
-    Stability::Result at      = at_end1 ? r1 : r0;
+    const bool at_end1 =
+      have_x1 && !(std::abs(eigenvalue(r1)) >= std::abs(eigenvalue(r0))); // NaN: the far end
+    Stability::Result at = at_end1 ? r1 : r0;
     SpecialPoint      p;
     p.state         = at_end1 ? x1 : x0;
     const double g0 = eigenvalue(r0), g1 = eigenvalue(r1);
@@ -364,12 +379,15 @@ namespace buckle
       {
         const Start start = queue.front();
         queue.pop_front();
-        follow(problem, start, result.n_branches++, queue, result, on_point);
+        follow(problem, start, lambda, result.n_branches++, queue, result, on_point);
         if (parameters.stop_at_first_bifurcation && !result.special_points.empty() &&
             result.special_points.back().type == "bifurcation")
           break;
       }
-    log << "Branches: " << result.n_branches << " followed, special points:" << std::endl;
+    problem.set_parameter(lambda);
+    log << "Branches: " << result.n_branches << " followed, " << result.crossings.size()
+        << " switched branch state(s) at " << parameters.parameter << " = " << lambda
+        << ", special points:" << std::endl;
     for (const auto &p : result.special_points)
       {
         log << "  " << p.type << " on branch " << p.branch << " at " << parameters.parameter
@@ -390,6 +408,7 @@ namespace buckle
   BranchFollower::follow(
     Problem                                                       &problem,
     const Start                                                   &start,
+    const double                                                   target,
     const unsigned int                                             id,
     std::deque<Start>                                             &queue,
     Result                                                        &result,
@@ -407,7 +426,9 @@ namespace buckle
                    const Stability::Result &s,
                    const std::string       &type,
                    const unsigned int       number) {
-      const Point p{id, number, l, problem.measure(x), s.index, s.smallest(), type};
+      const double smallest =
+        s.consistent() ? s.smallest() : std::numeric_limits<double>::quiet_NaN();
+      const Point p{id, number, l, problem.measure(x), s.index, smallest, type};
       result.points.push_back(p);
       if (on_point)
         on_point(p, x);
@@ -497,6 +518,24 @@ namespace buckle
               }
           }
         add(u, l, now, type, n);
+        if (switched && (l0 - target) * (l - target) <= 0 && l != l0)
+          {
+            // The branch passes the target: its state there, from the secant.
+            BlockVector x(u0);
+            x.add((target - l0) / (l - l0), u);
+            x.add(-(target - l0) / (l - l0), u0);
+            if (solve_at(problem, x, target))
+              {
+                result.crossings.push_back({id, x});
+                log << "    branch " << id << " passes " << parameters.parameter << " = " << target
+                    << ": state kept (Pi = " << std::setprecision(8) << problem.measure(x).energy
+                    << ")" << std::endl;
+              }
+            else
+              log << "    branch " << id << " passes " << parameters.parameter << " = " << target
+                  << ": Newton failed there" << std::endl;
+            problem.set_parameter(l);
+          }
         u0       = u;
         l0       = l;
         tu       = secant;

@@ -379,13 +379,36 @@ namespace buckle
     return result.converged;
   }
 
+  bool
+  DeflationSweep::solve_deflated(NonlinearSystem                &system,
+                                 const Problem                  &problem,
+                                 const std::vector<BlockVector> &known,
+                                 const double                    alpha,
+                                 BlockVector                    &x,
+                                 Found                          &found) const
+  {
+    const DeflationNorm    norm(parameters.norm, problem);
+    Deflation<BlockVector> deflation(
+      parameters.power,
+      alpha,
+      [&norm](const BlockVector &a, const BlockVector &b) { return norm.inner(a, b); },
+      [&norm](const BlockVector &a, BlockVector &b) { norm.riesz(a, b); });
+    for (const auto &y : known)
+      deflation.add_known_solution(y);
+    comm        = problem.comm;
+    found.shift = alpha;
+    bool capped = false;
+    return solve(system, deflation, x, found, capped);
+  }
+
   DeflationSweep::Statistics
   DeflationSweep::run(NonlinearSystem                &system,
                       const Problem                  &problem,
                       const BlockVector              &first,
                       const std::vector<BlockVector> &also_deflate,
                       const Classifier               &classify,
-                      SweepCheckpoint                *checkpoint) const
+                      SweepCheckpoint                *checkpoint,
+                      const std::vector<BlockVector> &starts) const
   {
     const DeflationNorm    norm(parameters.norm, problem);
     Deflation<BlockVector> deflation(
@@ -398,8 +421,12 @@ namespace buckle
     for (const auto &x : also_deflate)
       deflation.add_known_solution(x);
 
-    unsigned int seed = 1, n_new = 0, base_id = 0, shift_index = 0;
-    BlockVector  base = first;
+    // One round of the alpha schedule from each of the starts, then from
+    // the first solution; the starts have the ids 1, 2, ... of the bases,
+    // the solutions found the ids after them.
+    unsigned int seed = 1, n_new = 0, shift_index = 0;
+    BlockVector  base;
+    unsigned int base_id = 0;
     SoftModes    soft;
     Timer        timer;
     comm = problem.comm;
@@ -409,99 +436,112 @@ namespace buckle
       checkpoint ? checkpoint->journal() : std::vector<SweepCheckpoint::Entry>();
     unsigned int replayed = 0;
     Statistics   statistics;
-    for (double alpha = parameters.initial_shift; alpha >= parameters.minimum_shift;
-         alpha *= parameters.shift_ratio, ++shift_index)
-      {
-        deflation.set_shift(alpha);
-        while (true)
-          {
-            if (out_of_time())
-              {
-                log << "  deflation: time limit of " << parameters.time_limit
-                    << " s reached, sweep stopped at alpha " << alpha << std::endl;
-                statistics.time_limited = true;
-                return statistics;
-              }
-            timer.restart();
-            BlockVector x;
-            Found       found{alpha, 0, 0};
-            bool        capped = false, converged = false;
-            const bool  from_journal = replayed < journal.size();
-            if (from_journal)
-              {
-                // A solve the stopped run finished: take its outcome.
-                const SweepCheckpoint::Entry &e = journal[replayed];
-                AssertThrow(e.shift_index == shift_index && e.seed == seed,
-                            ExcMessage("the checkpoint journal does not follow this sweep "
-                                       "(solve " +
-                                       std::to_string(replayed) + ")"));
-                ++seed;
-                found.iterations = e.iterations;
-                found.residual   = e.residual;
-                converged        = e.outcome == SweepCheckpoint::Outcome::converged;
-                capped           = e.outcome == SweepCheckpoint::Outcome::capped;
-                if (converged)
-                  x = checkpoint->state(replayed, problem);
-                ++replayed;
-              }
-            else
-              {
-                x         = perturbed(system, problem, deflation, base, base_id, seed++, soft);
-                converged = solve(system, deflation, x, found, capped);
-                if (!converged && out_of_time())
-                  continue; // cut short: not journaled, a resumed run solves it again
-                if (checkpoint)
-                  checkpoint->record({shift_index,
-                                      seed - 1,
-                                      converged ? SweepCheckpoint::Outcome::converged :
-                                      capped    ? SweepCheckpoint::Outcome::capped :
-                                                  SweepCheckpoint::Outcome::failed,
-                                      found.iterations,
-                                      found.residual},
-                                     x,
-                                     problem);
-              }
-            log << "  deflation: alpha " << std::setprecision(4) << alpha << ", "
-                << found.iterations << " iterations, |F| " << std::scientific
-                << std::setprecision(3) << found.residual << std::defaultfloat << ", "
-                << std::setprecision(3) << timer.wall_time() << " s: "
-                << (converged ? "converged" :
-                    capped    ? "residual cap, reset" :
-                                "failed")
-                << (from_journal ? " [replayed from the checkpoint]" : "") << " (" << n_new + 1
-                << " solution(s) kept before this solve)" << std::endl;
-            statistics.solves.push_back({alpha,
-                                         found.iterations,
-                                         found.residual,
-                                         converged ? "converged" :
-                                         capped    ? "residual cap" :
-                                                     "failed",
-                                         timer.wall_time(),
-                                         from_journal});
-            if (!converged)
-              {
-                if (capped && base_id != 0)
-                  {
-                    base    = first;
-                    base_id = 0;
-                  }
-                break;
-              }
-            deflation.add_known_solution(x);
-            std::vector<BlockVector> images;
-            const Verdict            verdict = classify(x, found, images);
-            for (const auto &y : images)
-              deflation.add_known_solution(y);
-            if (verdict == Verdict::new_solution)
-              {
-                ++n_new;
-                base    = x;
-                base_id = n_new;
-                if (n_new + 1 >= parameters.max_solutions)
+    for (unsigned int round = 0; round <= starts.size(); ++round)
+      for (double alpha = parameters.initial_shift; alpha >= parameters.minimum_shift;
+           alpha *= parameters.shift_ratio, ++shift_index)
+        {
+          const unsigned int home_id = round < starts.size() ? round + 1 : 0;
+          const BlockVector &home    = round < starts.size() ? starts[round] : first;
+          if (alpha == parameters.initial_shift)
+            {
+              base    = home;
+              base_id = home_id;
+              if (!starts.empty())
+                log << "  deflation: from "
+                    << (home_id > 0 ? "start " + std::to_string(home_id) :
+                                      std::string("the first solution"))
+                    << std::endl;
+            }
+          deflation.set_shift(alpha);
+          while (true)
+            {
+              if (out_of_time())
+                {
+                  log << "  deflation: time limit of " << parameters.time_limit
+                      << " s reached, sweep stopped at alpha " << alpha << std::endl;
+                  statistics.time_limited = true;
                   return statistics;
-              }
-          }
-      }
+                }
+              timer.restart();
+              BlockVector x;
+              Found       found{alpha, 0, 0};
+              bool        capped = false, converged = false;
+              const bool  from_journal = replayed < journal.size();
+              if (from_journal)
+                {
+                  // A solve the stopped run finished: take its outcome.
+                  const SweepCheckpoint::Entry &e = journal[replayed];
+                  AssertThrow(e.shift_index == shift_index && e.seed == seed,
+                              ExcMessage("the checkpoint journal does not follow this sweep "
+                                         "(solve " +
+                                         std::to_string(replayed) + ")"));
+                  ++seed;
+                  found.iterations = e.iterations;
+                  found.residual   = e.residual;
+                  converged        = e.outcome == SweepCheckpoint::Outcome::converged;
+                  capped           = e.outcome == SweepCheckpoint::Outcome::capped;
+                  if (converged)
+                    x = checkpoint->state(replayed, problem);
+                  ++replayed;
+                }
+              else
+                {
+                  x         = perturbed(system, problem, deflation, base, base_id, seed++, soft);
+                  converged = solve(system, deflation, x, found, capped);
+                  if (!converged && out_of_time())
+                    continue; // cut short: not journaled, a resumed run solves it again
+                  if (checkpoint)
+                    checkpoint->record({shift_index,
+                                        seed - 1,
+                                        converged ? SweepCheckpoint::Outcome::converged :
+                                        capped    ? SweepCheckpoint::Outcome::capped :
+                                                    SweepCheckpoint::Outcome::failed,
+                                        found.iterations,
+                                        found.residual},
+                                       x,
+                                       problem);
+                }
+              log << "  deflation: alpha " << std::setprecision(4) << alpha << ", "
+                  << found.iterations << " iterations, |F| " << std::scientific
+                  << std::setprecision(3) << found.residual << std::defaultfloat << ", "
+                  << std::setprecision(3) << timer.wall_time() << " s: "
+                  << (converged ? "converged" :
+                      capped    ? "residual cap, reset" :
+                                  "failed")
+                  << (from_journal ? " [replayed from the checkpoint]" : "") << " (" << n_new + 1
+                  << " solution(s) kept before this solve)" << std::endl;
+              statistics.solves.push_back({alpha,
+                                           found.iterations,
+                                           found.residual,
+                                           converged ? "converged" :
+                                           capped    ? "residual cap" :
+                                                       "failed",
+                                           timer.wall_time(),
+                                           from_journal});
+              if (!converged)
+                {
+                  if (capped && base_id != home_id)
+                    {
+                      base    = home;
+                      base_id = home_id;
+                    }
+                  break;
+                }
+              deflation.add_known_solution(x);
+              std::vector<BlockVector> images;
+              const Verdict            verdict = classify(x, found, images);
+              for (const auto &y : images)
+                deflation.add_known_solution(y);
+              if (verdict == Verdict::new_solution)
+                {
+                  ++n_new;
+                  base    = x;
+                  base_id = starts.size() + n_new;
+                  if (n_new + 1 + starts.size() >= parameters.max_solutions)
+                    return statistics;
+                }
+            }
+        }
     return statistics;
   }
 } // namespace buckle

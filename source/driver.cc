@@ -80,6 +80,10 @@ namespace buckle
                                 "kappa can only be followed with a normal traction and a "
                                 "fringe width (Loads: tau_n > 0, s0 > 0)");
       }
+    ParameterTools::require(!search_parameters.start_from_branches || branch_parameters.enabled,
+                            "Deflation",
+                            "Start from branches",
+                            "needs subsection 'Branches' enabled (its parameter and range)");
     scene->check_resolution(discretisation.global_refinements);
     discretisation.check_size(scene->n_coarse_cells(), scene->subsection(), comm);
   }
@@ -113,8 +117,8 @@ namespace buckle
         SolutionRecorder recorder(*scene, writer, stability, timer, pcout);
         record_first_solution(level, state, residual, recorder, summary);
         if (search_parameters.enabled())
-          search(level, material, state, first_on_path_mesh, recorder, timer, summary);
-        if (branch_parameters.enabled)
+          search(level, material, state, first_on_path_mesh, recorder, writer, timer, summary);
+        if (branch_parameters.enabled && !summary.branches)
           follow_branches(level, state, writer, summary);
         summary.solutions = recorder.records();
         summary.solution  = summary.solutions.front();
@@ -264,30 +268,36 @@ namespace buckle
                  const BlockVector  &first,
                  const BlockVector  &first_on_path_mesh,
                  SolutionRecorder   &recorder,
+                 OutputWriter       &writer,
                  TimerOutput        &timer,
                  RunSummary         &summary)
   {
     const LinearSolver::Parameters solver = path_solver();
-    const SolutionSearch::Context  context{comm,
-                                          prm,
-                                          *scene,
-                                          loads,
-                                          material,
-                                          discretisation.degree,
-                                          path_level(),
-                                          discretisation.global_refinements,
-                                          solver,
-                                          solver_parameters,
-                                          newton_parameters,
-                                          newton,
-                                          run_parameters.output_directory + "/checkpoint",
-                                          timer,
-                                          pcout};
-    SolutionSearch                 search(search_parameters, context, level, recorder);
+    SolutionSearch::Context        context{comm,
+                                    prm,
+                                    *scene,
+                                    loads,
+                                    material,
+                                    discretisation.degree,
+                                    path_level(),
+                                    discretisation.global_refinements,
+                                    solver,
+                                    solver_parameters,
+                                    newton_parameters,
+                                    newton,
+                                    run_parameters.output_directory + "/checkpoint",
+                                    timer,
+                                    pcout};
+    context.stability = &stability_parameters;
+    if (branch_parameters.enabled)
+      context.branch_states = [&](Level &on, const BlockVector &x) {
+        return follow_branches(on, x, writer, summary);
+      };
+    SolutionSearch search(search_parameters, context, level, recorder);
     summary.search = search.run(first, first_on_path_mesh);
   }
 
-  void
+  std::vector<BlockVector>
   Driver::follow_branches(Level             &level,
                           const BlockVector &first,
                           OutputWriter      &writer,
@@ -331,7 +341,11 @@ namespace buckle
         }
     if (parameter)
       parameter->set(start, level.system);
+    std::vector<BlockVector> states;
+    for (const auto &c : result.crossings)
+      states.push_back(c.state);
     summary.branches = std::move(result);
+    return states;
   }
 
   void

@@ -57,6 +57,36 @@ namespace buckle
                       "at the given kappa: the paper's ripples of the annulus flatten as "
                       "kappa grows, and at kappa = 0 the axisymmetric state is unstable. "
                       "Needs a normal traction and a fringe width.");
+    prm.declare_entry("Start from branches",
+                      "false",
+                      Patterns::Bool(),
+                      "Before the sweep, follow the branches of the first solution on the "
+                      "search mesh (subsection 'Branches', which must be enabled: its "
+                      "parameter, range and switching), keep every state where a switched "
+                      "branch passes the given loads as a solution (found by 'branch "
+                      "switching'), and run the alpha schedule from each new one in turn "
+                      "before the first solution's, deflating all known ones: the sweep "
+                      "spends its iterations near the branches that bifurcate from the "
+                      "first solution's unstable directions. The branches followed are "
+                      "those the run reports (branches.csv).");
+    prm.declare_entry("Start from unstable modes",
+                      "0",
+                      Patterns::Integer(0),
+                      "Before the sweep (and after 'Start from branches'), this many of the "
+                      "first solution's softest unstable modes (subsection 'Stability', on "
+                      "the search mesh): deflated Newton (at the initial shift, deflating all "
+                      "known solutions) from the first solution plus and minus 'Unstable mode "
+                      "amplitude' times each; every new state is kept as a solution (found by "
+                      "'unstable mode') and the alpha schedule runs from it in turn. These "
+                      "are the branches that leave the first solution along its unstable "
+                      "directions, taken at the given loads. 0: none. Not counted in 'Time "
+                      "limit'.");
+    prm.declare_entry("Unstable mode amplitude",
+                      "1",
+                      Patterns::Double(0.0),
+                      "Size, in the deflation norm (with 'Normalise norm': a root-mean-square "
+                      "displacement in D0), of the step along an unstable mode for 'Start "
+                      "from unstable modes'.");
     prm.declare_entry("Deflate images",
                       "true",
                       Patterns::Bool(),
@@ -71,10 +101,13 @@ namespace buckle
   {
     prm.enter_subsection("Deflation");
     sweep.parse_parameters(prm);
-    distinct_tolerance    = prm.get_double("Distinct tolerance");
-    deflate_images        = prm.get_bool("Deflate images");
-    search_on_coarse_mesh = prm.get_bool("Search on coarse mesh");
-    resume                = prm.get_bool("Resume");
+    distinct_tolerance      = prm.get_double("Distinct tolerance");
+    deflate_images          = prm.get_bool("Deflate images");
+    search_on_coarse_mesh   = prm.get_bool("Search on coarse mesh");
+    resume                  = prm.get_bool("Resume");
+    start_from_branches     = prm.get_bool("Start from branches");
+    unstable_mode_starts    = prm.get_integer("Start from unstable modes");
+    unstable_mode_amplitude = prm.get_double("Unstable mode amplitude");
     if (ParameterTools::is_given(prm, "Search at fringing strength"))
       {
         search_kappa =
@@ -89,6 +122,11 @@ namespace buckle
                                 "kappa can only be changed with a normal traction and a "
                                 "fringe width (Loads: tau_n > 0, s0 > 0)");
       }
+    ParameterTools::require(!start_from_branches || search_kappa < 0,
+                            "Deflation",
+                            "Start from branches",
+                            "the branches reach the given loads: not with 'Search at "
+                            "fringing strength'");
     prm.leave_subsection();
     continuation.parse_parameters(prm);
     if (continuation.enabled)
@@ -159,8 +197,13 @@ namespace buckle
     search_norm = std::make_unique<DeflationNorm>(parameters.sweep.norm, search->problem);
     quiet       = std::make_unique<NewtonSolver>(context.newton_parameters, silent);
     kappa       = std::make_unique<LoadParameter>("kappa", context.scene, context.given_loads);
+    std::vector<BlockVector> known = first_images, starts;
+    if (parameters.start_from_branches && context.branch_states)
+      starts = branch_starts(search_first, known);
+    if (parameters.unstable_mode_starts > 0 && context.stability)
+      mode_starts(search_first, known, starts);
     if (parameters.sweep.enabled)
-      sweep(search_first, first_images);
+      sweep(search_first, known, starts);
     if (parameters.continuation.enabled)
       continuation();
     return statistics;
@@ -269,8 +312,104 @@ namespace buckle
     return images;
   }
 
+  bool
+  SolutionSearch::accept_start(const BlockVector        &x,
+                               SolutionRecord            r,
+                               std::vector<BlockVector> &known)
+  {
+    const std::size_t  before          = recorder.records().size();
+    const unsigned int searched_before = n_searched;
+    const auto         images          = accept(x, r);
+    if (n_searched > searched_before) // new on the search mesh
+      {
+        known.push_back(x);
+        known.insert(known.end(), images.begin(), images.end());
+      }
+    return recorder.records().size() > before;
+  }
+
+  std::vector<BlockVector>
+  SolutionSearch::branch_starts(const BlockVector &first, std::vector<BlockVector> &known)
+  {
+    context.log << "Following the branches of the first solution on mesh level "
+                << (on_coarse_mesh ? context.path_level : context.final_level)
+                << " for the sweep's starts:" << std::endl;
+    const std::vector<BlockVector> states = context.branch_states(*search, first);
+    std::vector<BlockVector>       starts;
+    unsigned int                   n = 0;
+    for (const auto &x : states)
+      {
+        context.log << "  the state of branch crossing " << n++ << ":" << std::endl;
+        SolutionRecord r;
+        r.found_by = "branch switching";
+        if (accept_start(x, r, known))
+          starts.push_back(x);
+      }
+    context.log << "  " << starts.size() << " new solution(s) from " << states.size()
+                << " branch state(s)" << std::endl;
+    return starts;
+  }
+
   void
-  SolutionSearch::sweep(const BlockVector &first, const std::vector<BlockVector> &first_images)
+  SolutionSearch::mode_starts(const BlockVector        &first,
+                              std::vector<BlockVector> &known,
+                              std::vector<BlockVector> &starts)
+  {
+    const ConditionalOStream &log = context.log;
+    log << "Starting from the unstable modes of the first solution on mesh level "
+        << (on_coarse_mesh ? context.path_level : context.final_level) << ":" << std::endl;
+    // All unstable pairs up to the cap, else the nearest zero, enough of
+    // them to hold the wanted number of unstable ones.
+    Stability::Parameters analysis_parameters = *context.stability;
+    analysis_parameters.enabled               = true;
+    analysis_parameters.n_eigenvalues =
+      std::max(analysis_parameters.n_eigenvalues, 2 * parameters.unstable_mode_starts);
+    const Stability::Result analysis = Stability(analysis_parameters, log).analyse(*search, first);
+    const unsigned int      n =
+      std::min<unsigned int>(parameters.unstable_mode_starts, analysis.negative_eigenvalues);
+    if (n == 0)
+      {
+        log << "  no unstable mode computed (index " << analysis.index << ")" << std::endl;
+        return;
+      }
+    const DeflationSweep deflated(parameters.sweep,
+                                  context.newton_parameters.absolute_tolerance,
+                                  context.newton_parameters.relative_tolerance,
+                                  log);
+    const std::size_t    before = starts.size();
+    for (unsigned int j = 0; j < n; ++j)
+      for (const int sign : {1, -1})
+        {
+          BlockVector  x    = first;
+          const double size = std::sqrt(search_norm->inner(analysis.modes[j], analysis.modes[j]));
+          x.add(sign * parameters.unstable_mode_amplitude / size, analysis.modes[j]);
+          std::vector<BlockVector> deflate = known;
+          deflate.push_back(first);
+          DeflationSweep::Found found{parameters.sweep.initial_shift, 0, 0};
+          const bool            converged = deflated.solve_deflated(
+            search->system, search->problem, deflate, parameters.sweep.initial_shift, x, found);
+          log << "  mode " << j << " (eigenvalue " << std::setprecision(4)
+              << analysis.eigenvalues[j] << "), " << (sign > 0 ? "+" : "-") << ": "
+              << found.iterations << " iterations, " << (converged ? "converged" : "not converged")
+              << std::endl;
+          if (!converged)
+            continue;
+          SolutionRecord r;
+          r.newton_iterations = found.iterations;
+          r.residual          = found.residual;
+          r.found_by          = "unstable mode";
+          r.shift             = found.shift;
+          if (accept_start(x, r, known))
+            starts.push_back(x);
+        }
+    log << "  " << starts.size() - before << " new solution(s) from " << 2 * n
+        << " unstable-mode starts" << std::endl;
+  }
+
+  void
+  SolutionSearch::sweep(const BlockVector              &first,
+                        const std::vector<BlockVector> &known,
+                        const std::vector<BlockVector> &starts)
   {
     const ConditionalOStream &log    = context.log;
     const double              kappa0 = context.given_loads.kappa;
@@ -279,7 +418,7 @@ namespace buckle
     kappa_parameters           = parameters.continuation;
     kappa_parameters.parameter = "kappa";
     BlockVector              sweep_first  = first;
-    std::vector<BlockVector> sweep_images = first_images;
+    std::vector<BlockVector> sweep_images = known;
     if (elsewhere)
       {
         log << "Following solution 0 from kappa " << kappa0 << " to kappa "
@@ -340,7 +479,8 @@ namespace buckle
         return recorder.records().size() > before ? DeflationSweep::Verdict::new_solution :
                                                     DeflationSweep::Verdict::known;
       },
-      &checkpoint);
+      &checkpoint,
+      starts);
     if (elsewhere)
       kappa->set(kappa0, search->system);
   }

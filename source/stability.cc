@@ -40,6 +40,15 @@ namespace buckle
                       "(M the displacement mass on the reference domain) to compute beyond "
                       "the index: the index's negative ones and this many more nearest to "
                       "'Shift'. 0: the index only.");
+    prm.declare_entry("Unstable eigenpairs",
+                      "16",
+                      Patterns::Integer(0),
+                      "All the unstable eigenpairs (the index's) are computed while the index "
+                      "is at most this; above it only the 'Eigenvalues' nearest 'Shift' (the "
+                      "index stays exact; solutions.csv's smallest_eigenvalue is then the "
+                      "lowest of those, and branches.csv's is nan). Deeply unstable states, "
+                      "such as a flat sheet far beyond its buckling load, have dozens of "
+                      "unstable pairs, each costly to converge.");
     prm.declare_entry("Shift",
                       "0",
                       Patterns::Double(),
@@ -61,11 +70,12 @@ namespace buckle
   Stability::Parameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Stability");
-    enabled       = prm.get_bool("Enabled");
-    n_eigenvalues = prm.get_integer("Eigenvalues");
-    shift         = prm.get_double("Shift");
-    tolerance     = prm.get_double("Tolerance");
-    write_modes   = prm.get_bool("Write modes");
+    enabled            = prm.get_bool("Enabled");
+    n_eigenvalues      = prm.get_integer("Eigenvalues");
+    shift              = prm.get_double("Shift");
+    tolerance          = prm.get_double("Tolerance");
+    write_modes        = prm.get_bool("Write modes");
+    max_unstable_pairs = prm.get_integer("Unstable eigenpairs");
     prm.leave_subsection();
   }
 
@@ -336,7 +346,9 @@ namespace buckle
     result.pressure_unknowns    = problem.dofs_per_block[Problem::p_block];
     result.index                = static_cast<int>(negative) - int(result.pressure_unknowns);
 
-    const unsigned int wanted = std::max(0, result.index) + parameters.n_eigenvalues;
+    const unsigned int unstable  = std::max(0, result.index);
+    const bool         all_pairs = unstable <= parameters.max_unstable_pairs;
+    const unsigned int wanted    = (all_pairs ? unstable : 0) + parameters.n_eigenvalues;
     if (wanted > 0)
       {
         // The displacement mass, zero on the constrained DoFs (their
@@ -364,7 +376,7 @@ namespace buckle
             negative += pair < 0;
             lowest = std::min(lowest, pair);
           }
-        if (negative < static_cast<unsigned int>(std::max(0, result.index)))
+        if (all_pairs && negative < unstable)
           {
             // Not all unstable directions are among the eigenvalues nearest to
             // the shift: target below the lowest eigenvalue instead (the
@@ -410,7 +422,9 @@ namespace buckle
           log << ' ' << std::setprecision(4) << lambda;
         const double worst = *std::max_element(result.residuals.begin(), result.residuals.end());
         log << " (residuals <= " << std::setprecision(2) << worst << ")";
-        if (!result.consistent())
+        if (!all_pairs)
+          log << " (the " << parameters.n_eigenvalues << " nearest " << parameters.shift << ")";
+        else if (!result.consistent())
           log << "; WARNING: " << result.negative_eigenvalues
               << " negative eigenvalues computed against the index " << result.index;
       }

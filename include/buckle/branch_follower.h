@@ -139,10 +139,18 @@ namespace buckle
       BlockVector               state, mode;
     };
 
+    /** A state of a switched branch at the target parameter (see run()). */
+    struct Crossing
+    {
+      unsigned int branch;
+      BlockVector  state;
+    };
+
     struct Result
     {
       std::vector<Point>        points;
       std::vector<SpecialPoint> special_points;
+      std::vector<Crossing>     crossings;
       unsigned int              n_branches = 0;
     };
 
@@ -151,7 +159,10 @@ namespace buckle
     /**
      * Follow the branch through the equilibrium @p x at parameter @p lambda
      * (in 'Direction'), then every branch switched onto; @p on_point is called
-     * with every new point (for tables written as the run goes).
+     * with every new point (for tables written as the run goes). Where a
+     * switched branch passes the parameter @p lambda (the start's), its state
+     * there is solved for and kept in Result::crossings: the equilibria of
+     * the given loads that the branches reach.
      */
     Result
     run(Problem                                                       &problem,
@@ -188,10 +199,18 @@ namespace buckle
     void
     follow(Problem                                                       &problem,
            const Start                                                   &start,
+           double                                                         target,
            unsigned int                                                   id,
            std::deque<Start>                                             &queue,
            Result                                                        &result,
            const std::function<void(const Point &, const BlockVector &)> &on_point) const;
+
+    /**
+     * Newton at the fixed parameter @p lambda from @p x (the corrector with
+     * the parameter as its constraint); false if it does not converge.
+     */
+    bool
+    solve_at(Problem &problem, BlockVector &x, double lambda) const;
 
     /** The unit tangent (du/dlambda, 1) at @p x, oriented by @p sign in lambda. */
     void

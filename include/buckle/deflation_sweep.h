@@ -108,7 +108,9 @@ namespace buckle
      * every converged state. With a @p checkpoint, first replays its journal
      * (the outcomes and states of a stopped run's solves, without solving),
      * then journals every solve that ends (not one cut short by the time
-     * limit).
+     * limit). With @p starts (known solutions, e.g. the states the branches
+     * reach, deflated through @p also_deflate), the alpha schedule runs once
+     * from each of them in turn, then from @p first.
      */
     Statistics
     run(NonlinearSystem                &system,
@@ -116,7 +118,21 @@ namespace buckle
         const BlockVector              &first,
         const std::vector<BlockVector> &also_deflate,
         const Classifier               &classify,
-        SweepCheckpoint                *checkpoint = nullptr) const;
+        SweepCheckpoint                *checkpoint = nullptr,
+        const std::vector<BlockVector> &starts     = {}) const;
+
+    /**
+     * One deflated Newton solve outside the sweep: from @p x at shift
+     * @p alpha, deflating @p known (the sweep's norm and power); true if
+     * |F| converged. Not journaled.
+     */
+    bool
+    solve_deflated(NonlinearSystem                &system,
+                   const Problem                  &problem,
+                   const std::vector<BlockVector> &known,
+                   double                          alpha,
+                   BlockVector                    &x,
+                   Found                          &found) const;
 
   private:
     /** Deflated Newton from @p x; returns true if |F| converged. */

@@ -83,14 +83,16 @@ namespace buckle
            const BlockVector   &first,
            const BlockVector   &first_on_path_mesh,
            SolutionRecorder    &recorder,
+           OutputWriter        &writer,
            dealii::TimerOutput &timer,
            RunSummary          &summary);
 
     /**
      * Follow the first solution's branch in a load parameter, switching onto
      * the branches that leave it; branches.csv and the critical modes.
+     * Returns the states where switched branches pass the given loads.
      */
-    void
+    std::vector<BlockVector>
     follow_branches(Level             &level,
                     const BlockVector &first,
                     OutputWriter      &writer,

@@ -9,11 +9,13 @@
 #include <buckle/parameter_continuation.h>
 #include <buckle/solution_recorder.h>
 #include <buckle/solution_set.h>
+#include <buckle/stability.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,11 +42,14 @@ namespace buckle
     {
       DeflationSweep::Parameters        sweep;
       ParameterContinuation::Parameters continuation;
-      double                            distinct_tolerance    = 1e-3;
-      bool                              deflate_images        = true;
-      bool                              search_on_coarse_mesh = true;
-      bool                              resume                = false;
-      double                            search_kappa          = -1; // negative: the given kappa
+      double                            distinct_tolerance      = 1e-3;
+      bool                              deflate_images          = true;
+      bool                              search_on_coarse_mesh   = true;
+      bool                              resume                  = false;
+      double                            search_kappa            = -1; // negative: the given kappa
+      bool                              start_from_branches     = false;
+      unsigned int                      unstable_mode_starts    = 0;
+      double                            unstable_mode_amplitude = 1;
 
       /** True if any strategy is on. */
       bool
@@ -78,6 +83,14 @@ namespace buckle
       std::string                       checkpoint_directory;
       dealii::TimerOutput              &timer;
       const dealii::ConditionalOStream &log;
+      /**
+       * The equilibria at the given loads that the branches out of a
+       * solution reach (its branches followed on a level, switching at each
+       * bifurcation); for 'Start from branches'. May be empty.
+       */
+      std::function<std::vector<BlockVector>(Level &, const BlockVector &)> branch_states = {};
+      /** The analysis (subsection 'Stability') 'Start from unstable modes' uses. */
+      const Stability::Parameters *stability = nullptr;
     };
 
     /** What the search did, for the run summary. */
@@ -117,7 +130,30 @@ namespace buckle
 
     /** The deflation sweep, at the given kappa or at 'Search at fringing strength'. */
     void
-    sweep(const BlockVector &first, const std::vector<BlockVector> &first_images);
+    sweep(const BlockVector              &first,
+          const std::vector<BlockVector> &known,
+          const std::vector<BlockVector> &starts);
+
+    /**
+     * The states the branches out of @p first reach, accepted as solutions;
+     * the new ones are returned, and they and their images added to @p known.
+     */
+    std::vector<BlockVector>
+    branch_starts(const BlockVector &first, std::vector<BlockVector> &known);
+
+    /**
+     * The states deflated Newton reaches from @p first plus and minus each of
+     * its softest unstable modes, accepted as solutions; the new ones are
+     * appended to @p starts, and they and their images to @p known.
+     */
+    void
+    mode_starts(const BlockVector        &first,
+                std::vector<BlockVector> &known,
+                std::vector<BlockVector> &starts);
+
+    /** Accept @p x (found by @p how); if new, add it and its images to @p known. */
+    bool
+    accept_start(const BlockVector &x, SolutionRecord r, std::vector<BlockVector> &known);
 
     /**
      * The sweep's verdict on a state converged at kappa_s (the detour): new

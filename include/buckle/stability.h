@@ -30,11 +30,12 @@ namespace buckle
   public:
     struct Parameters
     {
-      bool         enabled       = true;
-      unsigned int n_eigenvalues = 1;
-      double       shift         = 0;
-      double       tolerance     = 1e-8;
-      bool         write_modes   = false;
+      bool         enabled            = true;
+      unsigned int n_eigenvalues      = 1;
+      double       shift              = 0;
+      double       tolerance          = 1e-8;
+      bool         write_modes        = false;
+      unsigned int max_unstable_pairs = 16;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

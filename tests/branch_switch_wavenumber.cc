@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Branch switching onto a rippled branch: the flat small annulus without
+// gravity (three unstable directions at tau_n = 0.03) followed up in tau_n
+// to its next bifurcation, where a mode with full-circle wavenumber 4 (one
+// ripple on the quarter disc's ripple path) turns unstable; the state the
+// switch lands on must ripple with the critical mode's wavenumber, with an
+// amplitude far above the flat branch's round-off.
+#include "test_tools.h"
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ostream                            &out = buckle_test::output();
+  const auto run = buckle_test::run(buckle_test::buckling_annulus(R"(
+subsection Loads
+  set Normal traction = 0.03
+end
+subsection Deflation
+  set Enabled = false
+end
+subsection Stability
+  set Eigenvalues = 1
+end
+subsection Branches
+  set Enabled          = true
+  set Parameter        = tau_n
+  set Maximum          = 0.04
+  set Step             = 0.2
+  set Maximum step     = 0.5
+  set Maximum branches = 2
+  set Maximum points   = 4
+  set Switch amplitude = 0.2
+end
+)"));
+  out << "start: index " << run.solution.index << std::endl;
+  double wavenumber = 0;
+  for (const auto &p : run.branches->special_points)
+    if (p.type == "bifurcation" && p.wavenumber > 0 && wavenumber == 0)
+      {
+        wavenumber = p.wavenumber;
+        out << "bifurcation at tau_n " << buckle_test::round(p.parameter, 3) << " (index "
+            << p.index_before << " -> " << p.index_after << "), critical wavenumber "
+            << p.wavenumber << std::endl;
+      }
+  // The quarter disc's ripple path spans a quarter of the circle.
+  bool switched = false;
+  for (const auto &p : run.branches->points)
+    if (p.branch == 1 && p.number > 0)
+      {
+        switched = true;
+        out << "switched branch point " << p.number << ": " << 4 * p.measures.ripples
+            << " ripples on the full circle, amplitude above 0.1: "
+            << (p.measures.ripple_amplitude > 0.1 ? "yes" : "NO")
+            << "; the critical wavenumber: "
+            << (wavenumber > 0 && std::abs(4 * p.measures.ripples - wavenumber) < 0.5 ? "yes" :
+                                                                                          "NO")
+            << std::endl;
+      }
+  out << "switched onto a new branch: " << (switched ? "yes" : "NO") << std::endl;
+}
