@@ -16,12 +16,16 @@ lower end), the coarse one at --start, or at half of it (repeatedly) where the
 state there is already unstable.
 Writes a Markdown table to benchmarks/results/onset_table.md (and stdout),
 with the relative difference in tau_n_c between the meshes; each run's log is
-kept as benchmarks/results/onset-L0-gG-MESH.log.
+kept as benchmarks/results/onset-L0-gG-MESH.log, its result in
+benchmarks/results/onset_runs.json (--reuse takes those instead of running
+again).
 
     python3 benchmarks/onset_table.py [--widths 20 40 53 80 120] [--gravities 3.6e-4 0]
-        [--meshes coarse fine] [--ranks 2] [--start 0.25] [--maximum 1.5] [--maximum-step 10]
+        [--meshes coarse fine] [--ranks 2] [--start 0.4] [--maximum 1.5] [--maximum-step 10]
+        [--reuse]
 """
 import argparse
+import json
 import os
 import re
 
@@ -29,6 +33,7 @@ import buckle_runs
 
 ROOT = buckle_runs.ROOT
 START = 0.4  # the default tau_n the branches start from
+RUNS = os.path.join(buckle_runs.RESULTS, "onset_runs.json")
 SIZES = ("Element size in active region", "Element size inside", "Element size at clamp")
 
 
@@ -62,8 +67,13 @@ def run(width, gravity, mesh, start, maximum, maximum_step, ranks, executable):
     log_path = os.path.join(buckle_runs.RESULTS, name + ".log")
     status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path,
                                          output_directory=output)
+    return result_of(output, status, elapsed, maximum)
+
+
+def result_of(output, status, elapsed, maximum):
+    """The onset a run found, from its summary.json in @p output."""
     s = buckle_runs.read_summary(output)
-    result = {"elapsed": elapsed, "maximum": maximum}
+    result = {"elapsed": elapsed, "maximum": maximum, "measured": buckle_runs.stamp()}
     if status != 0 or not buckle_runs.completed(s):
         result["failed"] = status if status != 0 else (s or {}).get("exit_reason", "no summary")
         return result
@@ -109,6 +119,8 @@ def main():
     parser.add_argument("--maximum-step", type=float, default=10,
                         help="the largest arclength step (Branches/Maximum step; 10 is a "
                              "change of up to 0.1 in tau_n)")
+    parser.add_argument("--reuse", action="store_true",
+                        help="take the runs kept in benchmarks/results/onset_runs.json")
     parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
     parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS, "onset_table.md"))
     args = parser.parse_args()
@@ -121,16 +133,27 @@ def main():
         f"`{buckle_runs.command_line()}`. tau_n_c: the crossing of the eigenvalue that changes "
         "sign, interpolated in the bracket where the index changes; the percentage is against "
         "the coarse mesh; 'from' names a lower start where the state at --start was already "
-        "unstable. The fine mesh starts at 0.95 times the coarse onset.",
+        "unstable. The fine mesh starts at 0.95 times the coarse onset. Each run's date, commit "
+        "and machine: benchmarks/results/onset_runs.json.",
         "",
         "| l0 | rho_g | mesh | DoFs | tau_n_c | bracket | wavenumber | wavelength | wall [s] |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
-    # All coarse meshes first (the cheaper half of the table comes in first).
+    # Each run's result is kept in RUNS (JSON) as it ends; --reuse takes the kept ones instead
+    # of running them again (a table built over several sittings).
+    kept = {}
+    if args.reuse and os.path.exists(RUNS):
+        with open(RUNS) as f:
+            kept = {tuple(json.loads(k)): v for k, v in json.load(f).items()}
     results = {}
-    for mesh in args.meshes:
-        for width in args.widths:
-            for gravity in args.gravities:
+    # Gravity by gravity, the coarse meshes first (the cheaper half of each comes in first).
+    for gravity in args.gravities:
+        for mesh in args.meshes:
+            for width in args.widths:
+                key = (width, gravity, mesh)
+                if key in kept and "failed" not in kept[key]:
+                    results[key] = kept[key]
+                    continue
                 print(f"running l0 {width}, rho_g {gravity:g}, {mesh} mesh ...", flush=True)
                 start = args.start
                 coarse = results.get((width, gravity, "coarse"), {})
@@ -149,9 +172,11 @@ def main():
                 r["start"], r["requested_start"] = start, args.start
                 if mesh != "coarse":
                     r["requested_start"] = start  # noted in the header
-                results[width, gravity, mesh] = r
+                results[key] = kept[key] = r
+                with open(RUNS, "w") as f:
+                    json.dump({json.dumps(list(k)): v for k, v in kept.items()}, f, indent=1)
                 rows = [row(w, g, m, results[w, g, m], results.get((w, g, "coarse")))
-                        for w in args.widths for g in args.gravities for m in args.meshes
+                        for g in args.gravities for w in args.widths for m in args.meshes
                         if (w, g, m) in results]
                 buckle_runs.write_report(args.output, "\n".join(lines + rows) + "\n")
 

@@ -73,8 +73,9 @@ namespace buckle
                       "0",
                       Patterns::Integer(0),
                       "Before the sweep (and after 'Start from branches'), this many of the "
-                      "first solution's softest unstable modes (subsection 'Stability', on "
-                      "the search mesh): deflated Newton (at the initial shift, deflating all "
+                      "first solution's most unstable modes (its lowest eigenpairs, "
+                      "subsection 'Stability', on the search mesh): deflated Newton (at the "
+                      "initial shift, deflating all "
                       "known solutions) from the first solution plus and minus 'Unstable mode "
                       "amplitude' times each; every new state is kept as a solution (found by "
                       "'unstable mode') and the alpha schedule runs from it in turn. These "
@@ -358,12 +359,11 @@ namespace buckle
     const ConditionalOStream &log = context.log;
     log << "Starting from the unstable modes of the first solution on mesh level "
         << (on_coarse_mesh ? context.path_level : context.final_level) << ":" << std::endl;
-    // All unstable pairs up to the cap, else the nearest zero, enough of
-    // them to hold the wanted number of unstable ones.
+    // The most unstable modes: the lowest eigenpairs.
     Stability::Parameters analysis_parameters = *context.stability;
     analysis_parameters.enabled               = true;
-    analysis_parameters.n_eigenvalues =
-      std::max(analysis_parameters.n_eigenvalues, 2 * parameters.unstable_mode_starts);
+    analysis_parameters.lowest                = true;
+    analysis_parameters.n_eigenvalues         = parameters.unstable_mode_starts;
     const Stability::Result analysis = Stability(analysis_parameters, log).analyse(*search, first);
     const unsigned int      n =
       std::min<unsigned int>(parameters.unstable_mode_starts, analysis.negative_eigenvalues);
@@ -372,7 +372,9 @@ namespace buckle
         log << "  no unstable mode computed (index " << analysis.index << ")" << std::endl;
         return;
       }
-    const DeflationSweep deflated(parameters.sweep,
+    DeflationSweep::Parameters unlimited = parameters.sweep;
+    unlimited.time_limit                 = 0; // not part of the sweep's time
+    const DeflationSweep deflated(unlimited,
                                   context.newton_parameters.absolute_tolerance,
                                   context.newton_parameters.relative_tolerance,
                                   log);

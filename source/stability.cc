@@ -347,7 +347,7 @@ namespace buckle
     result.index                = static_cast<int>(negative) - int(result.pressure_unknowns);
 
     const unsigned int unstable  = std::max(0, result.index);
-    const bool         all_pairs = unstable <= parameters.max_unstable_pairs;
+    const bool         all_pairs = !parameters.lowest && unstable <= parameters.max_unstable_pairs;
     const unsigned int wanted    = (all_pairs ? unstable : 0) + parameters.n_eigenvalues;
     if (wanted > 0)
       {
@@ -368,7 +368,9 @@ namespace buckle
         });
 
         Eigenpairs pairs =
-          eigenpairs(problem, A, M, parameters.shift, wanted, parameters.tolerance);
+          parameters.lowest && unstable > 0 ?
+            Eigenpairs() :
+            eigenpairs(problem, A, M, parameters.shift, wanted, parameters.tolerance);
         unsigned int negative = 0;
         double       lowest   = 0;
         for (const auto &pair : pairs.values)
@@ -376,12 +378,12 @@ namespace buckle
             negative += pair < 0;
             lowest = std::min(lowest, pair);
           }
-        if (all_pairs && negative < unstable)
+        if ((all_pairs || parameters.lowest) && negative < unstable)
           {
             // Not all unstable directions are among the eigenvalues nearest to
             // the shift: target below the lowest eigenvalue instead (the
             // inertia of A - sigma M counts the eigenvalues below sigma).
-            double sigma = 2 * std::min(lowest, -1e-12);
+            double sigma = 2 * std::min(lowest, parameters.lowest ? -1e-4 : -1e-12);
             for (unsigned int k = 0; k < 30; ++k, sigma *= 2)
               {
                 Mat shifted;
@@ -422,7 +424,9 @@ namespace buckle
           log << ' ' << std::setprecision(4) << lambda;
         const double worst = *std::max_element(result.residuals.begin(), result.residuals.end());
         log << " (residuals <= " << std::setprecision(2) << worst << ")";
-        if (!all_pairs)
+        if (parameters.lowest)
+          log << " (the " << parameters.n_eigenvalues << " lowest)";
+        else if (!all_pairs)
           log << " (the " << parameters.n_eigenvalues << " nearest " << parameters.shift << ")";
         else if (!result.consistent())
           log << "; WARNING: " << result.negative_eigenvalues

@@ -51,10 +51,9 @@ end
         switched = true;
         out << "switched branch point " << p.number << ": " << 4 * p.measures.ripples
             << " ripples on the full circle, amplitude above 0.1: "
-            << (p.measures.ripple_amplitude > 0.1 ? "yes" : "NO")
-            << "; the critical wavenumber: "
+            << (p.measures.ripple_amplitude > 0.1 ? "yes" : "NO") << "; the critical wavenumber: "
             << (wavenumber > 0 && std::abs(4 * p.measures.ripples - wavenumber) < 0.5 ? "yes" :
-                                                                                          "NO")
+                                                                                        "NO")
             << std::endl;
       }
   out << "switched onto a new branch: " << (switched ? "yes" : "NO") << std::endl;

@@ -36,6 +36,9 @@ namespace buckle
       double       tolerance          = 1e-8;
       bool         write_modes        = false;
       unsigned int max_unstable_pairs = 16;
+      // The 'Eigenvalues' lowest instead (the most unstable first), found
+      // with the target below the spectrum. Not an entry: its users set it.
+      bool lowest = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
