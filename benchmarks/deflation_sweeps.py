@@ -92,23 +92,33 @@ def from_summary(s):
     }
 
 
+def found_by(rows):
+    """How the solutions were found, counted ("deflation 5, unstable mode 3")."""
+    counts = {}
+    for x in rows:
+        how = x["found_by"].split(" + ")[0]  # without "+ nested iteration"
+        counts[how] = counts.get(how, 0) + 1
+    return ", ".join(f"{how} {n}" for how, n in counts.items())
+
+
 def output_directory(case, tag):
     return f"output/benchmark-sweep-{case}{tag}"
 
 
 def log_path(case, tag, refinements):
-    return os.path.join(buckle_runs.RESULTS,
-                        f"deflation_sweep-{case}{tag}-refinements{refinements}.log")
+    level = "-as-shipped" if refinements is None else f"-refinements{refinements}"
+    return os.path.join(buckle_runs.RESULTS, f"deflation_sweep-{case}{tag}{level}.log")
 
 
 def run(case, ranks, refinements, time_limit, executable, settings=(), tag=""):
     prm = os.path.join(ROOT, "prm", "paper", case + ".prm")
     output = output_directory(case, tag)
-    text = (f"include {prm}\n"
-            f"set Output directory = {output}\n"
-            f"subsection Discretisation\n  set Global refinements = {refinements}\nend\n"
-            f"subsection Deflation\n  set Enabled = true\n"
-            f"  set Time limit = {time_limit}\nend\n" + buckle_runs.overrides(settings))
+    text = f"include {prm}\nset Output directory = {output}\n"
+    if refinements is not None:  # else the prm file as shipped
+        text += (f"subsection Discretisation\n  set Global refinements = {refinements}\nend\n"
+                 f"subsection Deflation\n  set Enabled = true\n"
+                 f"  set Time limit = {time_limit}\nend\n")
+    text += buckle_runs.overrides(settings)
     status, _, elapsed = buckle_runs.run(text, ranks, executable,
                                          log_path(case, tag, refinements),
                                          output_directory=output)
@@ -136,6 +146,9 @@ def main():
     parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
     parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS,
                                                          "deflation_sweeps.md"))
+    parser.add_argument("--as-shipped", action="store_true",
+                        help="run each prm file as it is (its refinements, time limit and "
+                             "search), not with --refinements and --time-limit")
     parser.add_argument("--from-logs", action="store_true",
                         help="rebuild the table from the kept logs of these cases")
     args = parser.parse_args()
@@ -150,26 +163,30 @@ def main():
         executable = buckle_runs.private_copy(args.executable)
         for case in args.cases:
             print(f"running {case} on {args.ranks} rank(s) ...", flush=True)
-            results.append((case, run(case, args.ranks, args.refinements, args.time_limit,
+            results.append((case, run(case, args.ranks,
+                                      None if args.as_shipped else args.refinements,
+                                      args.time_limit,
                                       executable, args.settings, args.tag)))
 
     lines = [
         f"Deflation sweeps on {buckle_runs.machine()}, "
         + ("table rebuilt from the kept logs, " if args.from_logs else
            f"{time.strftime('%Y-%m-%d')}, ")
-        + f"{args.ranks} MPI rank(s), {args.refinements} global refinement(s), sweep time "
-        f"limit {args.time_limit:g} s"
+        + f"{args.ranks} MPI rank(s), "
+        + ("the prm files as shipped (their refinements, time limits and search)"
+           if args.as_shipped else
+           f"{args.refinements} global refinement(s), sweep time limit {args.time_limit:g} s")
         + (f", overrides {' '.join(args.settings)}" if args.settings else "")
         + f"; command `{buckle_runs.command_line()}`.",
         "",
         "| case | DoFs | wall [s] | deflated solves / iterations | solutions | images / repeats "
-        "rejected | first: Pi, ripples | minimum: id, Pi, ripples, wavelength |",
-        "|---|---|---|---|---|---|---|---|",
+        "rejected | first: Pi, ripples | minimum: id, Pi, ripples, wavelength | found by |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for case, r in results:
         if "failed" in r:
             lines.append(f"| {case} | failed (status {r['failed']}) after {r['elapsed']:.0f} s "
-                         "| | | | | | |")
+                         "| | | | | | | |")
             continue
         rows = r["rows"]
         first = next((x for x in rows if x["id"] == 0), None)
@@ -180,7 +197,7 @@ def main():
         limited = " (time limit)" if r["time_limited"] else ""
         lines.append(f"| {case} | {r['dofs']} | {r['wall']:.0f}{limited} | {r['solves']} / "
                      f"{r['deflated_iterations']} | {len(rows)} | {r['equivalent']} / "
-                     f"{r['same']} | {first_text} | {best_text} |")
+                     f"{r['same']} | {first_text} | {best_text} | {found_by(rows)} |")
     buckle_runs.write_report(args.output, "\n".join(lines) + "\n")
 
 

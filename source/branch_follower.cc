@@ -428,6 +428,8 @@ namespace buckle
                    const unsigned int       number) {
       const double smallest =
         s.consistent() ? s.smallest() : std::numeric_limits<double>::quiet_NaN();
+      problem.set_parameter(l); // locating a special point moved it
+
       const Point p{id, number, l, problem.measure(x), s.index, smallest, type};
       result.points.push_back(p);
       if (on_point)
