@@ -4,7 +4,8 @@
 set -euo pipefail
 # libopenblas0-serial: an optimised BLAS (Debian's own) for the direct solver, ~3x faster
 # factorisations than the reference BLAS libdeal.ii-dev pulls in.
-packages=(libdeal.ii-dev numdiff cmake g++ make libopenblas0-serial)
+# python3-matplotlib: the picture scripts in postprocess/ (and their test).
+packages=(libdeal.ii-dev numdiff cmake g++ make libopenblas0-serial python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" > /dev/null 2>&1 || missing+=("$p")

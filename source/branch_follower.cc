@@ -522,10 +522,24 @@ namespace buckle
         add(u, l, now, type, n);
         if (switched && (l0 - target) * (l - target) <= 0 && l != l0)
           {
-            // The branch passes the target: its state there, from the secant.
-            BlockVector x(u0);
-            x.add((target - l0) / (l - l0), u);
-            x.add(-(target - l0) / (l - l0), u0);
+            // The branch passes the target: located on the branch along the
+            // step (the corrector keeps it there; a secant between the points
+            // can fall nearer another branch), then Newton at the target.
+            Stability::Result unused;
+            BlockVector       x = locate(
+                              problem,
+                              u0,
+                              l0,
+                              tu,
+                              tl,
+                              ds,
+                              l0 - target,
+                              l - target,
+                              [&](const BlockVector &, const double lambda, Stability::Result &) {
+                                return lambda - target;
+                              },
+                              unused)
+                              .state;
             if (solve_at(problem, x, target))
               {
                 result.crossings.push_back({id, x});

@@ -68,7 +68,8 @@ namespace buckle
                       "before the first solution's, deflating all known ones: the sweep "
                       "spends its iterations near the branches that bifurcate from the "
                       "first solution's unstable directions. The branches followed are "
-                      "those the run reports (branches.csv).");
+                      "those the run reports (branches.csv). Also with the sweep off "
+                      "('Enabled' false): the branches' states are then all that is kept.");
     prm.declare_entry("Start from unstable modes",
                       "0",
                       Patterns::Integer(0),
@@ -81,7 +82,7 @@ namespace buckle
                       "'unstable mode') and the alpha schedule runs from it in turn. These "
                       "are the branches that leave the first solution along its unstable "
                       "directions, taken at the given loads. 0: none. Not counted in 'Time "
-                      "limit'.");
+                      "limit'. Also with the sweep off ('Enabled' false).");
     prm.declare_entry("Unstable mode amplitude",
                       "1",
                       Patterns::Double(0.0),

@@ -11,4 +11,12 @@ if(BUCKLE_LINEAR_ALGEBRA STREQUAL "PETSc")
   add_subdirectory(petsc)
 else()
   deal_ii_pickup_tests()
+  # The picture scripts (postprocess/) on a real run, with Debian's Python
+  # and matplotlib (scripts/install-dependencies.sh installs them).
+  find_program(BUCKLE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(BUCKLE_PYTHON3)
+    add_test(NAME postprocess_pictures
+      COMMAND ${BUCKLE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/postprocess_pictures.py
+        $<TARGET_FILE:buckle> ${CMAKE_CURRENT_BINARY_DIR}/postprocess_pictures)
+  endif()
 endif()

@@ -4,7 +4,11 @@
 // to its next bifurcation, where a mode with full-circle wavenumber 4 (one
 // ripple on the quarter disc's ripple path) turns unstable; the state the
 // switch lands on must ripple with the critical mode's wavenumber, with an
-// amplitude far above the flat branch's round-off.
+// amplitude far above the flat branch's round-off. Then 'Start from
+// branches' from tau_n = 0.036, above that bifurcation: the branch followed
+// down meets it, the switched branch passes 0.036 again, and its state there
+// must become a new solution, found by branch switching, with the same
+// wavenumber.
 #include "test_tools.h"
 
 int
@@ -57,4 +61,43 @@ end
             << std::endl;
       }
   out << "switched onto a new branch: " << (switched ? "yes" : "NO") << std::endl;
+
+  const auto   seeded        = buckle_test::run(buckle_test::buckling_annulus(R"(
+subsection Loads
+  set Normal traction = 0.036
+end
+subsection Deflation
+  set Enabled             = false
+  set Start from branches = true
+end
+subsection Continuation
+  set Enabled = false
+end
+subsection Stability
+  set Eigenvalues = 1
+end
+subsection Branches
+  set Enabled          = true
+  set Parameter        = tau_n
+  set Direction        = down
+  set Minimum          = 0.031
+  set Maximum          = 0.04
+  set Step             = 0.2
+  set Maximum step     = 0.5
+  set Maximum branches = 2
+  set Maximum points   = 4
+  set Switch amplitude = 0.2
+end
+)"));
+  unsigned int from_branches = 0;
+  for (const auto &r : seeded.solutions)
+    if (r.found_by.rfind("branch switching", 0) == 0)
+      {
+        ++from_branches;
+        out << "solution " << r.id << " (" << r.found_by << "): " << 4 * r.ripples
+            << " ripples on the full circle, the critical wavenumber: "
+            << (std::abs(4 * r.ripples - wavenumber) < 0.5 ? "yes" : "NO") << std::endl;
+      }
+  out << "solutions from the branches: at least one: " << (from_branches > 0 ? "yes" : "NO")
+      << std::endl;
 }

@@ -31,7 +31,9 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const std::string stability = "subsection Stability\n  set Eigenvalues = 3\nend\n";
+  // All unstable pairs computed (the default caps them at 16).
+  const std::string stability =
+    "subsection Stability\n  set Eigenvalues = 3\n  set Unstable eigenpairs = 64\nend\n";
   // The flat first solution of the small annulus (no gravity, so the load
   // path stays flat), without the sweep.
   const auto annulus = buckle_test::run(buckle_test::buckling_annulus(

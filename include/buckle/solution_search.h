@@ -51,11 +51,12 @@ namespace buckle
       unsigned int                      unstable_mode_starts    = 0;
       double                            unstable_mode_amplitude = 1;
 
-      /** True if any strategy is on. */
+      /** True if any strategy is on (the starts find solutions without the sweep too). */
       bool
       enabled() const
       {
-        return sweep.enabled || continuation.enabled;
+        return sweep.enabled || continuation.enabled || start_from_branches ||
+               unstable_mode_starts > 0;
       }
 
       static void

@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+"""The picture scripts on a real run: the cantilever of
+prm/verification/column-buckling.prm followed through its bifurcation with
+both switched halves. Checks that postprocess/vtu.py reads the solution's VTU
+pieces (the largest |u_z| over the points equals solutions.csv's maximum
+deflection to single precision), that bifurcation_diagram.py and gallery.py
+write their PNG files, and that the diagram's branches are the three the run
+followed.
+
+    python3 tests/postprocess_pictures.py BUCKLE_EXECUTABLE WORK_DIRECTORY
+"""
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "postprocess"))
+import vtu  # noqa: E402
+
+
+def main():
+    executable, work = sys.argv[1], sys.argv[2]
+    os.makedirs(work, exist_ok=True)
+    output = os.path.join(work, "out")
+    prm = os.path.join(work, "column.prm")
+    with open(prm, "w") as f:
+        f.write(f"include {ROOT}/prm/verification/column-buckling.prm\n"
+                f"set Output directory = {output}\n"
+                "subsection Branches\n  set Stop at first bifurcation = false\n"
+                "  set Switch branches = true\n  set Maximum branches = 3\n"
+                "  set Maximum = 2.2\nend\n")
+    subprocess.run([executable, prm], check=True, cwd=work, stdout=subprocess.DEVNULL)
+
+    failures = []
+    rows = vtu.read_csv(os.path.join(output, "solutions.csv"))
+    files = vtu.solution_files(output)
+    points, data = vtu.read_pvtu(files[0])
+    largest = abs(data["displacement"][:, 2]).max()
+    expected = abs(rows[0]["max_deflection"])
+    print(f"VTU points {len(points)}, largest |u_z| {largest:.6g}, solutions.csv {expected:.6g}")
+    if not abs(largest - expected) <= 1e-5 * max(expected, 1e-12) + 1e-7:
+        failures.append("the VTU's u_z differs from solutions.csv")
+
+    python = sys.executable
+    for script, name in (("bifurcation_diagram.py", "bifurcation_diagram.png"),
+                         ("gallery.py", "gallery.png")):
+        out = subprocess.run([python, os.path.join(ROOT, "postprocess", script), output],
+                             check=True, capture_output=True, text=True).stdout
+        print(out.strip().replace(output + "/", ""))
+        path = os.path.join(output, name)
+        if not os.path.exists(path) or os.path.getsize(path) < 1000:
+            failures.append(f"{name} missing or empty")
+        if script == "bifurcation_diagram.py" and "3 branch(es)" not in out:
+            failures.append("the diagram does not show the three branches")
+    for f in failures:
+        print("FAILED:", f)
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
