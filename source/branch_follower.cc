@@ -405,6 +405,49 @@ namespace buckle
   }
 
   void
+  BranchFollower::keep_crossing(Problem           &problem,
+                                const BlockVector &u0,
+                                const double       l0,
+                                const BlockVector &tu,
+                                const double       tl,
+                                const double       ds,
+                                const double       l,
+                                const double       target,
+                                const unsigned int id,
+                                Result            &result) const
+  {
+    // Located on the branch along the step (the corrector keeps it there; a
+    // secant between the points can fall nearer another branch), then
+    // Newton at the target.
+    Stability::Result unused;
+    BlockVector       x = locate(
+                      problem,
+                      u0,
+                      l0,
+                      tu,
+                      tl,
+                      ds,
+                      l0 - target,
+                      l - target,
+                      [&](const BlockVector &, const double lambda, Stability::Result &) {
+                        return lambda - target;
+                      },
+                      unused)
+                      .state;
+    if (solve_at(problem, x, target))
+      {
+        result.crossings.push_back({id, x});
+        log << "    branch " << id << " passes " << parameters.parameter << " = " << target
+            << ": state kept (Pi = " << std::setprecision(8) << problem.measure(x).energy << ")"
+            << std::endl;
+      }
+    else
+      log << "    branch " << id << " passes " << parameters.parameter << " = " << target
+          << ": Newton failed there" << std::endl;
+    problem.set_parameter(l);
+  }
+
+  void
   BranchFollower::follow(
     Problem                                                       &problem,
     const Start                                                   &start,
@@ -521,37 +564,7 @@ namespace buckle
           }
         add(u, l, now, type, n);
         if (switched && (l0 - target) * (l - target) <= 0 && l != l0)
-          {
-            // The branch passes the target: located on the branch along the
-            // step (the corrector keeps it there; a secant between the points
-            // can fall nearer another branch), then Newton at the target.
-            Stability::Result unused;
-            BlockVector       x = locate(
-                              problem,
-                              u0,
-                              l0,
-                              tu,
-                              tl,
-                              ds,
-                              l0 - target,
-                              l - target,
-                              [&](const BlockVector &, const double lambda, Stability::Result &) {
-                                return lambda - target;
-                              },
-                              unused)
-                              .state;
-            if (solve_at(problem, x, target))
-              {
-                result.crossings.push_back({id, x});
-                log << "    branch " << id << " passes " << parameters.parameter << " = " << target
-                    << ": state kept (Pi = " << std::setprecision(8) << problem.measure(x).energy
-                    << ")" << std::endl;
-              }
-            else
-              log << "    branch " << id << " passes " << parameters.parameter << " = " << target
-                  << ": Newton failed there" << std::endl;
-            problem.set_parameter(l);
-          }
+          keep_crossing(problem, u0, l0, tu, tl, ds, l, target, id, result);
         u0       = u;
         l0       = l;
         tu       = secant;

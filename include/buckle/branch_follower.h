@@ -212,6 +212,23 @@ namespace buckle
     bool
     solve_at(Problem &problem, BlockVector &x, double lambda) const;
 
+    /**
+     * The step from (@p u0, @p l0) along (@p tu, @p tl) by @p ds, which
+     * ended at parameter @p l, passes @p target: keep the branch's state
+     * there in Result::crossings (branch @p id).
+     */
+    void
+    keep_crossing(Problem           &problem,
+                  const BlockVector &u0,
+                  double             l0,
+                  const BlockVector &tu,
+                  double             tl,
+                  double             ds,
+                  double             l,
+                  double             target,
+                  unsigned int       id,
+                  Result            &result) const;
+
     /** The unit tangent (du/dlambda, 1) at @p x, oriented by @p sign in lambda. */
     void
     initial_tangent(Problem &problem, const BlockVector &x, int sign, BlockVector &tu, double &tl)
