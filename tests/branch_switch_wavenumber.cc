@@ -11,24 +11,28 @@
 // wavenumber.
 #include "test_tools.h"
 
-int
-main(int argc, char **argv)
+namespace
 {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream                            &out = buckle_test::output();
-  const auto run = buckle_test::run(buckle_test::buckling_annulus(R"(
-subsection Loads
-  set Normal traction = 0.03
-end
-subsection Deflation
-  set Enabled = false
-end
+  /**
+   * The small flat annulus at tau_n @p tau_n (Deflation entries @p deflation),
+   * its branches followed @p direction within [@p low, 0.04].
+   */
+  std::string
+  branches_from(const std::string &tau_n,
+                const std::string &direction,
+                const std::string &low,
+                const std::string &deflation)
+  {
+    return buckle_test::buckling_annulus("subsection Loads\n  set Normal traction = " + tau_n +
+                                         "\nend\nsubsection Deflation\n" + deflation + "end\n" + R"(
 subsection Stability
   set Eigenvalues = 1
 end
 subsection Branches
   set Enabled          = true
   set Parameter        = tau_n
+  set Direction        = )" + direction + R"(
+  set Minimum          = )" + low + R"(
   set Maximum          = 0.04
   set Step             = 0.2
   set Maximum step     = 0.5
@@ -36,7 +40,16 @@ subsection Branches
   set Maximum points   = 4
   set Switch amplitude = 0.2
 end
-)"));
+)");
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ostream                            &out = buckle_test::output();
+  const auto run = buckle_test::run(branches_from("0.03", "up", "0", "  set Enabled = false\n"));
   out << "start: index " << run.solution.index << std::endl;
   double wavenumber = 0;
   for (const auto &p : run.branches->special_points)
@@ -62,33 +75,8 @@ end
       }
   out << "switched onto a new branch: " << (switched ? "yes" : "NO") << std::endl;
 
-  const auto   seeded        = buckle_test::run(buckle_test::buckling_annulus(R"(
-subsection Loads
-  set Normal traction = 0.036
-end
-subsection Deflation
-  set Enabled             = false
-  set Start from branches = true
-end
-subsection Continuation
-  set Enabled = false
-end
-subsection Stability
-  set Eigenvalues = 1
-end
-subsection Branches
-  set Enabled          = true
-  set Parameter        = tau_n
-  set Direction        = down
-  set Minimum          = 0.031
-  set Maximum          = 0.04
-  set Step             = 0.2
-  set Maximum step     = 0.5
-  set Maximum branches = 2
-  set Maximum points   = 4
-  set Switch amplitude = 0.2
-end
-)"));
+  const auto   seeded        = buckle_test::run(branches_from(
+    "0.036", "down", "0.031", "  set Enabled = false\n  set Start from branches = true\n"));
   unsigned int from_branches = 0;
   for (const auto &r : seeded.solutions)
     if (r.found_by.rfind("branch switching", 0) == 0)
