@@ -33,6 +33,7 @@ import buckle_runs
 
 ROOT = buckle_runs.ROOT
 START = 0.4  # the default tau_n the branches start from
+START_GRAVITY0 = 0.1  # the same for rho_g = 0
 RUNS = os.path.join(buckle_runs.RESULTS, "onset_runs.json")
 SIZES = ("Element size in active region", "Element size inside", "Element size at clamp")
 
@@ -48,12 +49,13 @@ def mesh_settings(prm_text, mesh):
     return settings + ["Annulus/Elements across fringe band=3"]
 
 
-def run(width, gravity, mesh, start, maximum, maximum_step, ranks, executable):
+def run(width, gravity, mesh, start, maximum, maximum_step, ranks, executable, probe=False):
+    """The onset from tau_n = @p start; with @p probe only the state there and its index."""
     case = f"annulus-l0-{width}"
     prm = os.path.join(ROOT, "prm", "paper", case + ".prm")
     with open(prm) as f:
         prm_text = f.read()
-    name = f"onset-{width}-g{gravity:g}-{mesh}"
+    name = f"onset-{width}-g{gravity:g}-{mesh}" + ("-probe" if probe else "")
     output = f"output/benchmark-{name}"
     settings = [f"Loads/Gravity={gravity}", f"Loads/Normal traction={start}",
                 "Discretisation/Global refinements=0", "Deflation/Enabled=false",
@@ -62,12 +64,16 @@ def run(width, gravity, mesh, start, maximum, maximum_step, ranks, executable):
                 f"Branches/Maximum={maximum}",
                 "Branches/Maximum points=80", "Branches/Stop at first bifurcation=true",
                 "Branches/Switch branches=false"] + mesh_settings(prm_text, mesh)
+    if probe:
+        settings += ["Branches/Enabled=false", "Stability/Enabled=true"]
     text = (f"include {prm}\nset Output directory = {output}\n"
             + buckle_runs.overrides(settings))
     log_path = os.path.join(buckle_runs.RESULTS, name + ".log")
     status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path,
                                          output_directory=output)
-    return result_of(output, status, elapsed, maximum)
+    r = result_of(output, status, elapsed, maximum)
+    r["ranks"] = ranks
+    return r
 
 
 def result_of(output, status, elapsed, maximum):
@@ -93,7 +99,7 @@ def row(width, gravity, mesh, r, reference):
     if "parameter" not in r:
         why = (f"unstable at the start (index {r['start_index']})" if r.get("start_index")
                else f"stable up to tau_n {r['maximum']:g}")
-        return head + f" {r['dofs']} | {why} | | | | {r['elapsed']:.0f} |"
+        return head + f" {r['dofs']} | {why} | | | | {r['elapsed']:.0f} ({r.get('ranks', 2)}) |"
     change = ""
     if reference is not r and reference and "parameter" in reference:
         change = f" ({100 * (r['parameter'] / reference['parameter'] - 1):+.2f} %)"
@@ -101,7 +107,20 @@ def row(width, gravity, mesh, r, reference):
         change += f" (from {r['start']:g})"
     return (head + f" {r['dofs']} | {r['parameter']:.4f}{change} | "
             f"[{r['parameter_low']:.4f}, {r['parameter_high']:.4f}] | {r['wavenumber']:g} | "
-            f"{r['wavelength']:.1f} | {r['elapsed']:.0f} |")
+            f"{r['wavelength']:.1f} | {r['elapsed']:.0f} ({r.get('ranks', 2)}) |")
+
+
+def keep(key, r):
+    """Add run @p r under @p key to RUNS, merged with what is there now (several instances of
+    this script, each on its own rows, may run at once)."""
+    kept = {}
+    if os.path.exists(RUNS):
+        with open(RUNS) as f:
+            kept = json.load(f)
+    kept[json.dumps(list(key))] = r
+    with open(RUNS + ".part", "w") as f:
+        json.dump(kept, f, indent=1)
+    os.replace(RUNS + ".part", RUNS)
 
 
 def main():
@@ -113,6 +132,8 @@ def main():
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--start", type=float, default=START,
                         help="tau_n of the axisymmetric state the branch starts from")
+    parser.add_argument("--start-gravity0", type=float, default=START_GRAVITY0,
+                        help="the same without gravity (the flat state buckles at lower loads)")
     parser.add_argument("--maximum", type=float, default=1.5,
                         help="the largest tau_n followed to (a width stable up to it is "
                              "reported so)")
@@ -128,15 +149,17 @@ def main():
     # A private copy, so that rebuilding during a long benchmark changes nothing.
     executable = buckle_runs.private_copy(args.executable)
     lines = [
-        f"Onset of the annuli ({buckle_runs.stamp()}), {args.ranks} MPI rank(s), kappa 0.6, "
-        f"the axisymmetric branch followed in tau_n from {args.start:g}; command "
+        f"Onset of the annuli ({buckle_runs.stamp()}), kappa 0.6, "
+        f"the axisymmetric branch followed in tau_n from {args.start:g} (with rho_g 0 from "
+        f"{args.start_gravity0:g}); command "
         f"`{buckle_runs.command_line()}`. tau_n_c: the crossing of the eigenvalue that changes "
         "sign, interpolated in the bracket where the index changes; the percentage is against "
         "the coarse mesh; 'from' names a lower start where the state at --start was already "
         "unstable. The fine mesh starts at 0.95 times the coarse onset. Each run's date, commit "
-        "and machine: benchmarks/results/onset_runs.json.",
+        "and machine: benchmarks/results/onset_runs.json; the wall time is followed by the MPI "
+        "ranks of the run.",
         "",
-        "| l0 | rho_g | mesh | DoFs | tau_n_c | bracket | wavenumber | wavelength | wall [s] |",
+        "| l0 | rho_g | mesh | DoFs | tau_n_c | bracket | wavenumber | wavelength | wall [s] (ranks) |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     # Each run's result is kept in RUNS (JSON) as it ends; --reuse takes the kept ones instead
@@ -155,26 +178,29 @@ def main():
                     results[key] = kept[key]
                     continue
                 print(f"running l0 {width}, rho_g {gravity:g}, {mesh} mesh ...", flush=True)
-                start = args.start
+                requested = args.start if gravity != 0 else args.start_gravity0
+                start = requested
                 coarse = results.get((width, gravity, "coarse"), {})
                 if mesh != "coarse" and "parameter_low" in coarse:
                     # Near the coarse mesh's onset: the path there is the same.
                     start = round(0.95 * coarse["parameter_low"], 4)
-                while True:
-                    r = run(width, gravity, mesh, start, args.maximum, args.maximum_step,
-                            args.ranks, executable)
-                    # Unstable already at the start: from half the load, down to 1/32 of it.
-                    if not r.get("start_index") or start < args.start / 20:
+                while mesh == "coarse":
+                    # Unstable already at the start: from half the load, down to 1/32 of it
+                    # (a probe, the state and its index only, decides).
+                    p = run(width, gravity, mesh, start, args.maximum, args.maximum_step,
+                            args.ranks, executable, probe=True)
+                    if not p.get("start_index") or start < requested / 20:
                         break
                     start /= 2
-                    print(f"  unstable at the start (index {r['start_index']}): again from "
+                    print(f"  unstable at the start (index {p['start_index']}): again from "
                           f"tau_n {start:g}", flush=True)
-                r["start"], r["requested_start"] = start, args.start
+                r = run(width, gravity, mesh, start, args.maximum, args.maximum_step,
+                        args.ranks, executable)
+                r["start"], r["requested_start"] = start, requested
                 if mesh != "coarse":
                     r["requested_start"] = start  # noted in the header
-                results[key] = kept[key] = r
-                with open(RUNS, "w") as f:
-                    json.dump({json.dumps(list(k)): v for k, v in kept.items()}, f, indent=1)
+                results[key] = r
+                keep(key, r)
                 rows = [row(w, g, m, results[w, g, m], results.get((w, g, "coarse")))
                         for g in args.gravities for w in args.widths for m in args.meshes
                         if (w, g, m) in results]

@@ -6,7 +6,8 @@ Reads OUTPUT_DIRECTORY/branches.csv (one row a continuation point) and the
 located special points of OUTPUT_DIRECTORY/summary.json, and draws each
 branch against the followed parameter: stable stretches (index 0) solid,
 unstable ones dashed, folds as triangles and bifurcations as circles (at their
-located parameter). The quantity drawn (--y):
+located parameter); index changes the run did not locate (no branch switched
+onto there) as grey ticks. The quantity drawn (--y):
   relative-energy  Pi minus Pi of branch 0 (the first branch, e.g. the
                    axisymmetric one) at the same parameter (the default when
                    there are several branches);
@@ -98,6 +99,11 @@ def main():
         # On the branch: the value at the nearest stretch that contains the parameter.
         order = numpy.argsort(d[:, 0])
         y = numpy.interp(x, d[order, 0], d[order, 1]) - shift(numpy.array([x]))[0]
+        if not p.get("located", True):
+            # An index change not located (no branch switched onto there): a tick at the
+            # middle of the step it is in.
+            ax.plot([x], [y], "|", color="grey", markersize=8)
+            continue
         marker = "^" if p["type"] == "fold" else "o"
         ax.plot([x], [y], marker, color="black", markerfacecolor="none", markersize=8)
         label = f"{p['type']} {x:.4g}"

@@ -67,9 +67,8 @@ namespace buckle
     prm.declare_entry("Locate tolerance",
                       "1e-3",
                       Patterns::Double(0.0, 1.0),
-                      "A bifurcation is located when the parameter changes by less than "
-                      "this, relative, between two regula falsi iterates on the eigenvalue "
-                      "that crosses zero.");
+                      "A bifurcation is located when the bracket in which the index "
+                      "changes is narrower than this, relative, in the parameter.");
     prm.declare_entry("Stop at first bifurcation",
                       "false",
                       Patterns::Bool(),
@@ -78,9 +77,23 @@ namespace buckle
     prm.declare_entry("Switch branches",
                       "true",
                       Patterns::Bool(),
-                      "At every located bifurcation, start Newton from the critical state "
-                      "plus and minus 'Switch amplitude' times the critical mode and follow "
-                      "both new half-branches.");
+                      "At every bifurcation (while 'Maximum branches' leaves room for the "
+                      "new branches), locate it, start Newton from the critical state plus "
+                      "and minus 'Switch amplitude' times the critical mode and follow both "
+                      "new half-branches (see 'Switched halves'). Where several eigenvalues "
+                      "cross within one step, each bifurcation is located in turn. Index "
+                      "changes with no room left are listed where they are, not located "
+                      "(a location costs about ten stability analyses). False: the first "
+                      "bifurcation of each step is located, and none is switched onto.");
+    prm.declare_entry("Switched halves",
+                      "both",
+                      Patterns::Selection("both|one"),
+                      "Which halves of a new branch are followed from a bifurcation: 'both' "
+                      "(along plus and minus the critical mode) or 'one' (along plus). 'one' "
+                      "where the two halves are images of each other under a symmetry of "
+                      "the problem, as at the rippling of an axisymmetric state (the minus "
+                      "half is the plus half turned by half a wavelength): the other half "
+                      "repeats it.");
     prm.declare_entry("Maximum branches",
                       "5",
                       Patterns::Integer(1),
@@ -111,6 +124,7 @@ namespace buckle
     locate_tolerance          = prm.get_double("Locate tolerance");
     stop_at_first_bifurcation = prm.get_bool("Stop at first bifurcation");
     switch_branches           = prm.get_bool("Switch branches");
+    both_halves               = prm.get("Switched halves") == "both";
     max_branches              = prm.get_integer("Maximum branches");
     switch_amplitude          = prm.get_double("Switch amplitude");
     prm.leave_subsection();
@@ -285,7 +299,7 @@ namespace buckle
                                      const BlockVector       &tu,
                                      const double             tl,
                                      const double             ds,
-                                     const Stability::Result &previous,
+                                     BracketEnd              &begin,
                                      const Stability::Result &now) const
   {
     // The bracket [s0, s1] along the step keeps the index of the step's start
@@ -295,16 +309,17 @@ namespace buckle
     // the softest at the start. The k-th eigenvalue (k: the lower index), the
     // one that crosses, gives a secant guess on alternate iterations, the
     // others bisect: the bracket at least halves every two iterations.
-    const int          index0 = previous.index;
-    const unsigned int k      = std::max(0, std::min(previous.index, now.index));
+    const Stability::Result previous = begin.stability;
+    const int               index0   = previous.index;
+    const unsigned int      k        = std::max(0, std::min(previous.index, now.index));
     // NaN where not all unstable pairs were computed: then bisection only.
     const auto eigenvalue = [k](const Stability::Result &r) {
       return r.consistent() && k < r.eigenvalues.size() ? r.eigenvalues[k] :
                                                           std::numeric_limits<double>::quiet_NaN();
     };
-    double            s0 = 0, s1 = ds, lambda0 = l0, lambda1 = l0 + ds * tl;
+    double            s0 = begin.s, s1 = ds, lambda0 = l0 + begin.s * tl, lambda1 = l0 + ds * tl;
     Stability::Result r0 = previous, r1 = now;
-    BlockVector       u(u0), x0(u0), x1(u0);
+    BlockVector       u(u0), x0(begin.state), x1(u0);
     x1.add(ds, tu);
     bool have_x1 = false;
     for (unsigned int iteration = 0; iteration < 40; ++iteration)
@@ -348,8 +363,9 @@ namespace buckle
                             0.5 * (lambda0 + lambda1);
     p.parameter_bracket = {lambda0, lambda1};
     p.type              = "bifurcation";
-    p.index_before      = previous.index;
-    p.index_after       = now.index;
+    p.index_before      = index0;
+    p.index_after       = r1.index;
+    begin               = {s1, r1, x1};
     if (!at.modes.empty())
       {
         // The mode whose eigenvalue is nearest zero.
@@ -393,6 +409,8 @@ namespace buckle
         log << "  " << p.type << " on branch " << p.branch << " at " << parameters.parameter
             << " = " << std::setprecision(6) << p.parameter << " (index " << p.index_before
             << " -> " << p.index_after << ")";
+        if (!p.located)
+          log << ", not located (no branch switched onto there)";
         if (p.type == "bifurcation")
           log << ", between " << std::setprecision(6) << p.parameter_bracket.first << " and "
               << p.parameter_bracket.second;
@@ -402,6 +420,62 @@ namespace buckle
         log << std::endl;
       }
     return result;
+  }
+
+  void
+  BranchFollower::bifurcations_in_step(Problem                 &problem,
+                                       const BlockVector       &u0,
+                                       const double             l0,
+                                       const BlockVector       &tu,
+                                       const double             tl,
+                                       const double             ds,
+                                       const double             l,
+                                       const Stability::Result &previous,
+                                       const Stability::Result &now,
+                                       const unsigned int       id,
+                                       std::deque<Start>       &queue,
+                                       Result                  &result) const
+  {
+    const unsigned int halves = parameters.both_halves ? 2 : 1;
+    // Branches that can still be followed after those started and queued.
+    const auto room = [&]() {
+      const unsigned int planned = result.n_branches + queue.size();
+      return parameters.max_branches > planned ? parameters.max_branches - planned : 0u;
+    };
+    BracketEnd   begin{0, previous, u0};
+    unsigned int located = 0;
+    while (begin.stability.index != now.index &&
+           (parameters.switch_branches ? room() > 0 : located == 0))
+      {
+        SpecialPoint p = locate_bifurcation(problem, u0, l0, tu, tl, ds, begin, now);
+        p.branch       = id;
+        ++located;
+        if (parameters.switch_branches && p.mode.size() > 0)
+          for (const int sign : {1, -1})
+            if (sign == 1 || halves == 2)
+              {
+                Start s{p.state, p.mode, p.parameter, 0, id};
+                s.tangent *= sign / norm(problem, p.mode, 0);
+                queue.push_back(s);
+              }
+        result.special_points.push_back(std::move(p));
+        if (parameters.stop_at_first_bifurcation)
+          return;
+      }
+    if (begin.stability.index != now.index && parameters.switch_branches)
+      {
+        // No branch would be switched onto here ('Maximum branches'): the
+        // index change is listed where it is, between the step's points.
+        SpecialPoint p;
+        p.type              = "bifurcation";
+        p.located           = false;
+        p.branch            = id;
+        p.parameter_bracket = {l0 + begin.s * tl, l};
+        p.parameter         = 0.5 * (p.parameter_bracket.first + l);
+        p.index_before      = begin.stability.index;
+        p.index_after       = now.index;
+        result.special_points.push_back(std::move(p));
+      }
   }
 
   void
@@ -436,10 +510,10 @@ namespace buckle
                       .state;
     if (solve_at(problem, x, target))
       {
-        result.crossings.push_back({id, x});
+        const double energy = problem.measure(x).energy;
+        result.crossings.push_back({id, x, energy});
         log << "    branch " << id << " passes " << parameters.parameter << " = " << target
-            << ": state kept (Pi = " << std::setprecision(8) << problem.measure(x).energy << ")"
-            << std::endl;
+            << ": state kept (Pi = " << std::setprecision(8) << energy << ")" << std::endl;
       }
     else
       log << "    branch " << id << " passes " << parameters.parameter << " = " << target
@@ -545,17 +619,8 @@ namespace buckle
           }
         else if (now.index != previous.index && !(switched && n == 1))
           {
-            type           = "bifurcation";
-            SpecialPoint p = locate_bifurcation(problem, u0, l0, tu, tl, ds, previous, now);
-            p.branch       = id;
-            result.special_points.push_back(p);
-            if (parameters.switch_branches && p.mode.size() > 0)
-              for (const int sign : {1, -1})
-                {
-                  Start s{p.state, p.mode, p.parameter, 0, id};
-                  s.tangent *= sign / norm(problem, p.mode, 0);
-                  queue.push_back(s);
-                }
+            type = "bifurcation";
+            bifurcations_in_step(problem, u0, l0, tu, tl, ds, l, previous, now, id, queue, result);
             if (parameters.stop_at_first_bifurcation)
               {
                 add(u, l, now, type, n);

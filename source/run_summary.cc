@@ -261,7 +261,11 @@ namespace buckle
             .entry("index_after", p.index_after)
             .entry("wavenumber", p.wavenumber)
             .entry("wavelength", p.wavelength)
+            .entry("located", p.located)
             .close('}');
+        json.close(']').key("crossings").open('[');
+        for (const auto &c : branches->crossings)
+          json.open('{').entry("branch", c.branch).entry("energy", c.energy).close('}');
         json.close(']').close('}');
       }
     json.key("timings").open('{');

@@ -47,6 +47,7 @@ namespace buckle
       double       locate_tolerance          = 1e-3;
       bool         stop_at_first_bifurcation = false;
       bool         switch_branches           = true;
+      bool         both_halves               = true;
       unsigned int max_branches              = 5;
       double       switch_amplitude          = 1.0;
 
@@ -136,7 +137,10 @@ namespace buckle
       // A bifurcation lies between these parameters (the index changes
       // between them); a fold's are both its parameter.
       std::pair<double, double> parameter_bracket = {0, 0};
-      BlockVector               state, mode;
+      // False for an index change that was not located (no branch would be
+      // switched onto there): its parameter is the middle of its bracket.
+      bool        located = true;
+      BlockVector state, mode;
     };
 
     /** A state of a switched branch at the target parameter (see run()). */
@@ -144,6 +148,7 @@ namespace buckle
     {
       unsigned int branch;
       BlockVector  state;
+      double       energy;
     };
 
     struct Result
@@ -253,9 +258,21 @@ namespace buckle
            const std::function<double(const BlockVector &, double, Stability::Result &)> &g,
            Stability::Result                                                             &at) const;
 
+    /** A point of a step (arclength @p s along it) where the stability is known. */
+    struct BracketEnd
+    {
+      double            s;
+      Stability::Result stability;
+      BlockVector       state;
+    };
+
     /**
-     * The bifurcation between the step's ends (@p previous and @p now, their
-     * indices differ), its critical mode and the mode's wavenumber.
+     * The first bifurcation of the step from (@p u0, @p l0) along (@p tu,
+     * @p tl) between @p begin and the step's end (arclength @p ds, stability
+     * @p now; their indices differ), its critical mode and the mode's
+     * wavenumber. On return @p begin is the bracket's far end, the first
+     * point found past the index change: where the next bifurcation of the
+     * same step is looked for.
      */
     SpecialPoint
     locate_bifurcation(Problem                 &problem,
@@ -264,8 +281,29 @@ namespace buckle
                        const BlockVector       &tu,
                        double                   tl,
                        double                   ds,
-                       const Stability::Result &previous,
+                       BracketEnd              &begin,
                        const Stability::Result &now) const;
+
+    /**
+     * The index changes along the step from (@p u0, @p l0) (stability
+     * @p previous) by arclength @p ds to (@p l, stability @p now): locate
+     * its bifurcations, each while 'Maximum branches' leaves room for the
+     * branches switched onto there (one, the first, when not switching), and
+     * queue those branches; an index change left over is listed unlocated.
+     */
+    void
+    bifurcations_in_step(Problem                 &problem,
+                         const BlockVector       &u0,
+                         double                   l0,
+                         const BlockVector       &tu,
+                         double                   tl,
+                         double                   ds,
+                         double                   l,
+                         const Stability::Result &previous,
+                         const Stability::Result &now,
+                         unsigned int             id,
+                         std::deque<Start>       &queue,
+                         Result                  &result) const;
 
     /** The parameter component of the unit tangent at @p u, oriented along (@p tu, @p tl). */
     double

@@ -1,0 +1,212 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Several bifurcations within one continuation step: the diagonal system
+// F_i = (a_i - lambda) u_i + u_i^3 (six unknowns) has the trivial branch
+// u = 0, whose eigenvalues a_i - lambda cross zero at lambda = a_i, where
+// the pitchforks u_i^2 = lambda - a_i (i alone nonzero) leave it. With
+// a = 1, 1.02, 1.04, ... and a first step from 0.9 to 1.1, three
+// eigenvalues cross in one step. The follower must locate each bifurcation
+// in turn while 'Maximum branches' leaves room for its new branches, switch
+// onto each along the right mode (branch k + 1 moves u_k only), and list
+// the index change it has no room for, unlocated, in the step's bracket.
+#include "test_tools.h"
+
+#include <buckle/branch_follower.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace
+{
+  using buckle::BlockVector;
+
+  constexpr unsigned int N    = 6;
+  const double           a[N] = {1.0, 1.02, 1.04, 3.0, 4.0, 5.0};
+
+  /** The diagonal equations, solved exactly; eigenpairs are the unit vectors. */
+  class Pitchforks : public buckle::NonlinearSystem, public buckle::BranchFollower::Problem
+  {
+  public:
+    BlockVector
+    make_vector() const
+    {
+      BlockVector v;
+      v.reinit(std::vector<dealii::IndexSet>{dealii::complete_index_set(N)}, MPI_COMM_WORLD);
+      return v;
+    }
+
+    // NonlinearSystem
+    Evaluation
+    evaluate(const BlockVector &x, double, bool) override
+    {
+      double norm = 0;
+      for (unsigned int i = 0; i < N; ++i)
+        {
+          residual[i] = (a[i] - lambda) * x(i) + std::pow(x(i), 3);
+          diagonal[i] = a[i] - lambda + 3 * x(i) * x(i);
+          norm += residual[i] * residual[i];
+        }
+      Evaluation e;
+      e.residual_norm = std::sqrt(norm);
+      return e;
+    }
+    unsigned int
+    solve_for_update(BlockVector &dx) override
+    {
+      for (unsigned int i = 0; i < N; ++i)
+        dx(i) = -residual[i] / diagonal[i];
+      dx.compress(dealii::VectorOperation::insert);
+      return 1;
+    }
+    unsigned int
+    solve_linear(const BlockVector &b, BlockVector &x) override
+    {
+      for (unsigned int i = 0; i < N; ++i)
+        x(i) = b(i) / diagonal[i];
+      x.compress(dealii::VectorOperation::insert);
+      return 1;
+    }
+    double
+    load_scale(double) const override
+    {
+      return 1;
+    }
+
+    // BranchFollower::Problem
+    buckle::NonlinearSystem &
+    system() override
+    {
+      return *this;
+    }
+    void
+    set_parameter(const double l) override
+    {
+      lambda = l;
+    }
+    void
+    parameter_derivative(const BlockVector &x, BlockVector &dF) override
+    {
+      for (unsigned int i = 0; i < N; ++i)
+        dF(i) = -x(i);
+      dF.compress(dealii::VectorOperation::insert);
+    }
+    double
+    inner(const BlockVector &u, const BlockVector &v) const override
+    {
+      return (u * v) / N;
+    }
+    buckle::Stability::Result
+    stability(const BlockVector &x) override
+    {
+      evaluate(x, 1, true);
+      std::vector<unsigned int> order(N);
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(), [&](auto i, auto j) {
+        return diagonal[i] < diagonal[j];
+      });
+      buckle::Stability::Result r;
+      r.computed = true;
+      r.index    = std::count_if(diagonal, diagonal + N, [](double d) { return d < 0; });
+      for (const unsigned int i : order)
+        {
+          r.eigenvalues.push_back(diagonal[i]);
+          r.residuals.push_back(0);
+          r.modes.push_back(make_vector());
+          r.modes.back()(i) = 1;
+          r.modes.back().compress(dealii::VectorOperation::insert);
+          r.negative_eigenvalues += diagonal[i] < 0;
+        }
+      return r;
+    }
+    buckle::BranchFollower::Measures
+    measure(const BlockVector &x) override
+    {
+      // The component that moved most: which pitchfork a state is on.
+      buckle::BranchFollower::Measures m;
+      m.ripples = 0;
+      for (unsigned int i = 1; i < N; ++i)
+        if (std::abs(x(i)) > std::abs(x(m.ripples)))
+          m.ripples = i;
+      m.ripple_amplitude = x(m.ripples);
+      // The size of all the others (central_deflection: a field this test reuses).
+      for (unsigned int i = 0; i < N; ++i)
+        if (i != m.ripples)
+          m.central_deflection += x(i) * x(i);
+      m.central_deflection = std::sqrt(m.central_deflection);
+      return m;
+    }
+    double
+    tolerance() const override
+    {
+      return 1e-10;
+    }
+
+  private:
+    double lambda = 0;
+    double residual[N], diagonal[N];
+  };
+
+  /** The special points and branches of a run with @p halves and @p branches. */
+  void
+  report(std::ostream &out, const bool both_halves, const unsigned int branches)
+  {
+    buckle::BranchFollower::Parameters parameters;
+    parameters.parameter        = "lambda";
+    parameters.step             = 0.2;
+    parameters.maximum_step     = 0.2;
+    parameters.parameter_weight = 1;
+    parameters.minimum          = 0.5;
+    parameters.maximum          = 1.15;
+    parameters.max_points       = 20;
+    parameters.switch_amplitude = 0.02;
+    parameters.both_halves      = both_halves;
+    parameters.max_branches     = branches;
+    const dealii::ConditionalOStream quiet(std::cout, false);
+    const buckle::BranchFollower     follower(parameters, quiet);
+    Pitchforks                       problem;
+    const auto                       result = follower.run(problem, problem.make_vector(), 0.9);
+
+    out << "Switched halves " << (both_halves ? "both" : "one") << ", Maximum branches " << branches
+        << ": " << result.n_branches << " followed" << std::endl;
+    for (const auto &p : result.special_points)
+      if (p.branch == 0)
+        {
+          out << "  " << (p.located ? "located" : "unlocated") << " bifurcation, index "
+              << p.index_before << " -> " << p.index_after;
+          const auto [low, high] =
+            std::minmax(p.parameter_bracket.first, p.parameter_bracket.second);
+          // The index turns from k to k + 1 at a_k.
+          const double c = a[p.index_before];
+          const bool   near =
+            p.located ? std::abs(p.parameter - c) <= 1e-3 * c : low <= c && c <= high;
+          out << (p.located ? ", at a_" : ", in its bracket a_") << p.index_before << ": "
+              << (near ? "yes" : "NO") << std::endl;
+        }
+    // Each switched branch moves one unknown only: the critical mode's.
+    for (unsigned int b = 1; b < result.n_branches; ++b)
+      {
+        double moved = -1, amplitude = 0;
+        bool   one = true;
+        for (const auto &p : result.points)
+          if (p.branch == b && p.number > 0)
+            {
+              one = one && (moved < 0 || moved == p.measures.ripples) &&
+                    p.measures.central_deflection < 1e-8;
+              moved     = p.measures.ripples;
+              amplitude = p.measures.ripple_amplitude;
+            }
+        out << "  branch " << b << ": u_" << moved << " alone, sign " << (amplitude > 0 ? "+" : "-")
+            << ": " << (one ? "yes" : "NO") << std::endl;
+      }
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ostream                            &out = buckle_test::output();
+  report(out, false, 3);
+  report(out, true, 3);
+  report(out, true, 5);
+}
