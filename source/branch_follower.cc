@@ -571,6 +571,21 @@ namespace buckle
             u.add(ds, tu);
             l         = l0 + ds * tl;
             converged = correct(problem, u0, l0, tu, tl, ds, u, l, its);
+            if (converged && switched && n == 1)
+              {
+                // The first step off a bifurcation constrains the mode's
+                // amplitude only: a corrector that ran far along the
+                // parameter left the new branch.
+                secant = u;
+                secant -= u0;
+                const double distance = norm(problem, secant, l - l0);
+                if (distance > 2 * ds)
+                  {
+                    log << "    branch " << id << ": the first step went " << distance
+                        << " (more than twice its length " << ds << "): halved" << std::endl;
+                    converged = false;
+                  }
+              }
             if (!converged)
               {
                 ds *= 0.5;

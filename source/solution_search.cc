@@ -83,6 +83,15 @@ namespace buckle
                       "are the branches that leave the first solution along its unstable "
                       "directions, taken at the given loads. 0: none. Not counted in 'Time "
                       "limit'. Also with the sweep off ('Enabled' false).");
+    prm.declare_entry("Unstable mode rounds",
+                      "1",
+                      Patterns::Integer(1),
+                      "Rounds of 'Start from unstable modes': 1, from the first solution "
+                      "only; k, also from every unstable solution the round before found "
+                      "(its own most unstable modes, as many as it has up to 'Start from "
+                      "unstable modes'; found by 'unstable mode, round k'): the branches out "
+                      "of the new solutions' unstable directions, where the first solution "
+                      "is deeply unstable.");
     prm.declare_entry("Unstable mode amplitude",
                       "1",
                       Patterns::Double(0.0),
@@ -110,6 +119,7 @@ namespace buckle
     start_from_branches     = prm.get_bool("Start from branches");
     unstable_mode_starts    = prm.get_integer("Start from unstable modes");
     unstable_mode_amplitude = prm.get_double("Unstable mode amplitude");
+    unstable_mode_rounds    = prm.get_integer("Unstable mode rounds");
     if (ParameterTools::is_given(prm, "Search at fringing strength"))
       {
         search_kappa =
@@ -357,15 +367,40 @@ namespace buckle
                               std::vector<BlockVector> &known,
                               std::vector<BlockVector> &starts)
   {
+    // Round k starts from the solutions round k - 1 found (the first: the
+    // first solution); those that are stable have no unstable mode.
+    std::vector<BlockVector> from = {first};
+    for (unsigned int round = 1; round <= parameters.unstable_mode_rounds && !from.empty(); ++round)
+      {
+        const std::size_t before = starts.size();
+        for (unsigned int k = 0; k < from.size(); ++k)
+          {
+            context.log << "Starting from the unstable modes of "
+                        << (round == 1 ? std::string("the first solution") :
+                                         "new solution " + std::to_string(k + 1) + " of round " +
+                                           std::to_string(round - 1))
+                        << " on mesh level "
+                        << (on_coarse_mesh ? context.path_level : context.final_level) << ":"
+                        << std::endl;
+            modes_of(from[k], round, known, starts);
+          }
+        from.assign(starts.begin() + before, starts.end());
+      }
+  }
+
+  void
+  SolutionSearch::modes_of(const BlockVector        &x0,
+                           const unsigned int        round,
+                           std::vector<BlockVector> &known,
+                           std::vector<BlockVector> &starts)
+  {
     const ConditionalOStream &log = context.log;
-    log << "Starting from the unstable modes of the first solution on mesh level "
-        << (on_coarse_mesh ? context.path_level : context.final_level) << ":" << std::endl;
     // The most unstable modes: the lowest eigenpairs.
     Stability::Parameters analysis_parameters = *context.stability;
     analysis_parameters.enabled               = true;
     analysis_parameters.lowest                = true;
     analysis_parameters.n_eigenvalues         = parameters.unstable_mode_starts;
-    const Stability::Result analysis = Stability(analysis_parameters, log).analyse(*search, first);
+    const Stability::Result analysis = Stability(analysis_parameters, log).analyse(*search, x0);
     const unsigned int      n =
       std::min<unsigned int>(parameters.unstable_mode_starts, analysis.negative_eigenvalues);
     if (n == 0)
@@ -383,11 +418,11 @@ namespace buckle
     for (unsigned int j = 0; j < n; ++j)
       for (const int sign : {1, -1})
         {
-          BlockVector  x    = first;
+          BlockVector  x    = x0;
           const double size = std::sqrt(search_norm->inner(analysis.modes[j], analysis.modes[j]));
           x.add(sign * parameters.unstable_mode_amplitude / size, analysis.modes[j]);
           std::vector<BlockVector> deflate = known;
-          deflate.push_back(first);
+          deflate.push_back(x0);
           DeflationSweep::Found found{parameters.sweep.initial_shift, 0, 0};
           const bool            converged = deflated.solve_deflated(
             search->system, search->problem, deflate, parameters.sweep.initial_shift, x, found);
@@ -400,8 +435,8 @@ namespace buckle
           SolutionRecord r;
           r.newton_iterations = found.iterations;
           r.residual          = found.residual;
-          r.found_by          = "unstable mode";
-          r.shift             = found.shift;
+          r.found_by = "unstable mode" + (round > 1 ? ", round " + std::to_string(round) : "");
+          r.shift    = found.shift;
           if (accept_start(x, r, known))
             starts.push_back(x);
         }

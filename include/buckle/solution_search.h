@@ -50,6 +50,7 @@ namespace buckle
       bool                              start_from_branches     = false;
       unsigned int                      unstable_mode_starts    = 0;
       double                            unstable_mode_amplitude = 1;
+      unsigned int                      unstable_mode_rounds    = 1;
 
       /** True if any strategy is on (the starts find solutions without the sweep too). */
       bool
@@ -143,14 +144,25 @@ namespace buckle
     branch_starts(const BlockVector &first, std::vector<BlockVector> &known);
 
     /**
-     * The states deflated Newton reaches from @p first plus and minus each of
-     * its softest unstable modes, accepted as solutions; the new ones are
-     * appended to @p starts, and they and their images to @p known.
+     * 'Start from unstable modes' in its rounds: modes_of() @p first, then of
+     * the new solutions of each round in the next.
      */
     void
     mode_starts(const BlockVector        &first,
                 std::vector<BlockVector> &known,
                 std::vector<BlockVector> &starts);
+
+    /**
+     * The states deflated Newton reaches from @p x0 plus and minus each of
+     * its most unstable modes, accepted as solutions (of round @p round);
+     * the new ones are appended to @p starts, and they and their images to
+     * @p known.
+     */
+    void
+    modes_of(const BlockVector        &x0,
+             unsigned int              round,
+             std::vector<BlockVector> &known,
+             std::vector<BlockVector> &starts);
 
     /** Accept @p x (found by @p how); if new, add it and its images to @p known. */
     bool

@@ -1,0 +1,204 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+"""The paper's annulus study at the common load of SPEC 4b: which ripples each width picks.
+
+For each electrode width l0 (prm/paper/annulus-l0-L0.prm: kappa 0.6, rho_g 3.6e-4, the common
+tau_n = 0.6176), runs the program with the search seeded by the axisymmetric state's unstable
+directions: its --modes lowest eigenpairs, deflated Newton from the state plus and minus each
+('Deflation/Start from unstable modes'), then the alpha schedule from every state found until
+--time-limit, all on the prm file's coarse mesh (Global refinements --refinements). Reads from
+the run summary (output/benchmark-study-L0/summary.json) every solution's energy, ripple count
+(full circle), wavelength and index, and writes
+
+  benchmarks/results/annulus_study.md   one row a width: the axisymmetric state's index, the
+                                        distinct rippled equilibria found, the minimum-energy
+                                        one (Pi, ripples, wavelength, index), the wall time;
+                                        then every solution of every width;
+  benchmarks/results/annulus_study.png  the minimum-energy wavelength against l0, with the
+                                        critical wavelength at onset (onset_runs.json) where
+                                        it is known.
+
+Each run's log is kept as benchmarks/results/annulus_study-L0.log, its rows in
+annulus_study_runs.json (--reuse takes those instead of running again).
+
+    python3 benchmarks/annulus_study.py [--widths 20 40 53 80 120] [--ranks 2] [--modes 3]
+        [--time-limit 240] [--maximum-iterations 80] [--refinements 0] [--reuse]
+"""
+import argparse
+import json
+import math
+import os
+
+import buckle_runs
+
+ROOT = buckle_runs.ROOT
+RUNS = os.path.join(buckle_runs.RESULTS, "annulus_study_runs.json")
+ONSETS = os.path.join(buckle_runs.RESULTS, "onset_runs.json")
+# The full circle over the domain a width is solved on (its prm file's 'Domain').
+SECTORS = {"quarter": 4, "half": 2, "full": 1}
+L0 = {"20": 20.0, "40": 40.0, "53": 160 / 3, "80": 80.0, "120": 120.0}
+
+
+def run(width, args, executable):
+    prm = os.path.join(ROOT, "prm", "paper", f"annulus-l0-{width}.prm")
+    output = f"output/benchmark-study-{width}"
+    settings = [f"Discretisation/Global refinements={args.refinements}",
+                "Deflation/Enabled=true",
+                f"Deflation/Start from unstable modes={args.modes}",
+                f"Deflation/Time limit={args.time_limit}",
+                f"Deflation/Maximum iterations={args.maximum_iterations}"]
+    text = (f"include {prm}\nset Output directory = {output}\n"
+            + buckle_runs.overrides(settings))
+    log = os.path.join(buckle_runs.RESULTS, f"annulus_study-{width}.log")
+    status, _, elapsed = buckle_runs.run(text, args.ranks, executable, log,
+                                         output_directory=output)
+    s = buckle_runs.read_summary(output)
+    result = {"elapsed": elapsed, "ranks": args.ranks, "measured": buckle_runs.stamp(),
+              "settings": settings}
+    if status != 0 or not buckle_runs.completed(s):
+        result["failed"] = status if status != 0 else (s or {}).get("exit_reason", "no summary")
+        return result
+    with open(prm) as f:
+        domain = next((line.split("=")[1].strip() for line in f
+                       if line.strip().startswith("set Domain")), "quarter")
+    result["dofs"] = s.get("dofs")
+    result["sector"] = SECTORS[domain]
+    result["solutions"] = [
+        {"id": x["id"], "energy": x.get("energy"), "ripples": x.get("ripples"),
+         "wavelength": x.get("wavelength"), "index": x.get("index"),
+         "found_by": x.get("found_by", ""), "minimum": bool(x.get("minimum_energy"))}
+        for x in buckle_runs.solutions_by_energy(s)]
+    return result
+
+
+def rippled(x):
+    return x.get("ripples") is not None and x["ripples"] > 0.25
+
+
+def onset_wavelength(width):
+    """The critical wavelength at onset on the coarse mesh with gravity, if it was measured."""
+    if not os.path.exists(ONSETS):
+        return None
+    with open(ONSETS) as f:
+        runs = json.load(f)
+    r = runs.get(json.dumps([width, 0.00036, "coarse"]))
+    return r.get("wavelength") if r else None
+
+
+def fmt(x, digits=1):
+    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{digits}f}"
+
+
+def table(results, args):
+    lines = [
+        f"The annulus study at the common tau_n = 0.6176 ({buckle_runs.stamp()}; command "
+        f"`{buckle_runs.command_line()}`): kappa 0.6, rho_g 3.6e-4, Global refinements "
+        f"{args.refinements}; the search starts from the axisymmetric state's {args.modes} "
+        f"lowest eigenpairs (plus and minus each), then the alpha schedule until "
+        f"{args.time_limit:g} s, at most {args.maximum_iterations} iterations per deflated "
+        "solve. Ripples: full-circle wavenumber (the count on the solved sector times the "
+        "sectors); wavelength: circumference at r0 + l0/2 over it (D0); index: unstable "
+        "directions (0: stable). Each run's date, commit and machine: "
+        "benchmarks/results/annulus_study_runs.json.",
+        "",
+        "| l0 | DoFs | axisymmetric index | rippled equilibria | minimum: Pi | ripples | "
+        "wavelength | index | found by | wall [s] (ranks) |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    details = ["", "Every solution, by energy:", "",
+               "| l0 | id | Pi | ripples | wavelength | index | found by |",
+               "|---|---|---|---|---|---|---|"]
+    for width, r in results.items():
+        if "failed" in r:
+            lines.append(f"| {width} | failed ({r['failed']}) after {r['elapsed']:.0f} s "
+                         "| | | | | | | | |")
+            continue
+        sols = r["solutions"]
+        first = next((x for x in sols if x["id"] == 0), {})
+        best = next((x for x in sols if x["minimum"]), sols[0])
+        n_rippled = sum(rippled(x) for x in sols)
+        full = lambda x: None if x.get("ripples") is None else x["ripples"] * r["sector"]
+        lines.append(
+            f"| {width} | {r['dofs']} | {first.get('index', '-')} | {n_rippled} | "
+            f"{fmt(best['energy'], 4)} | {fmt(full(best))} | {fmt(best.get('wavelength'))} | "
+            f"{best.get('index', '-')} | {best['found_by']} | {r['elapsed']:.0f} "
+            f"({r['ranks']}) |")
+        for x in sols:
+            details.append(f"| {width} | {x['id']} | {fmt(x['energy'], 4)} | {fmt(full(x))} | "
+                           f"{fmt(x.get('wavelength'))} | {x.get('index', '-')} | "
+                           f"{x['found_by']} |")
+    return "\n".join(lines + details) + "\n"
+
+
+def plot(results, path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("no matplotlib: the plot is not drawn")
+        return
+    figure, ax = plt.subplots(figsize=(5.5, 4))
+    xs, ys, ox, oy = [], [], [], []
+    for width, r in results.items():
+        if "failed" in r:
+            continue
+        best = next((x for x in r["solutions"] if x["minimum"]), None)
+        if best and rippled(best) and best.get("wavelength"):
+            xs.append(L0[width])
+            ys.append(best["wavelength"])
+        w = onset_wavelength(width)
+        if w:
+            ox.append(L0[width])
+            oy.append(w)
+    ax.plot(xs, ys, "o-", label="minimum-energy equilibrium at tau_n 0.6176")
+    ax.plot(ox, oy, "s--", markerfacecolor="none", label="critical mode at onset")
+    ax.set_xlabel("electrode width l0 (D0)")
+    ax.set_ylabel("ripple wavelength (D0)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    print(f"wrote {path}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--widths", nargs="+", default=["20", "40", "53", "80", "120"])
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--modes", type=int, default=3,
+                        help="Deflation/Start from unstable modes")
+    parser.add_argument("--time-limit", type=float, default=240,
+                        help="Deflation/Time limit (s) of the alpha schedule after the starts")
+    parser.add_argument("--maximum-iterations", type=int, default=80,
+                        help="Deflation/Maximum iterations of one deflated solve")
+    parser.add_argument("--refinements", type=int, default=0)
+    parser.add_argument("--reuse", action="store_true",
+                        help="take the runs kept in benchmarks/results/annulus_study_runs.json")
+    parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
+    args = parser.parse_args()
+
+    executable = buckle_runs.private_copy(args.executable)
+    kept = {}
+    if os.path.exists(RUNS):
+        with open(RUNS) as f:
+            kept = json.load(f)
+    results = {}
+    for width in args.widths:
+        if args.reuse and width in kept and "failed" not in kept[width]:
+            results[width] = kept[width]
+            continue
+        print(f"running l0 {width} ...", flush=True)
+        results[width] = kept[width] = run(width, args, executable)
+        with open(RUNS, "w") as f:
+            json.dump(kept, f, indent=1)
+        buckle_runs.write_report(os.path.join(buckle_runs.RESULTS, "annulus_study.md"),
+                                 table(results, args))
+    buckle_runs.write_report(os.path.join(buckle_runs.RESULTS, "annulus_study.md"),
+                             table(results, args))
+    plot(results, os.path.join(buckle_runs.RESULTS, "annulus_study.png"))
+
+
+if __name__ == "__main__":
+    main()
