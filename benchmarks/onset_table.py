@@ -64,6 +64,11 @@ def run(width, gravity, mesh, start, maximum, maximum_step, ranks, executable, p
                 f"Branches/Maximum={maximum}",
                 "Branches/Maximum points=80", "Branches/Stop at first bifurcation=true",
                 "Branches/Switch branches=false"] + mesh_settings(prm_text, mesh)
+    if gravity == 0:
+        # The flat sheet bulges first (axisymmetrically): onto the bulged branch (one half,
+        # the other is its mirror image), and the ripples' onset is its first bifurcation.
+        settings += ["Branches/Switch branches=true", "Branches/Switched halves=one",
+                     "Branches/Maximum branches=2", "Branches/Switch amplitude=1"]
     if probe:
         settings += ["Branches/Enabled=false", "Stability/Enabled=true"]
     text = (f"include {prm}\nset Output directory = {output}\n"
@@ -71,13 +76,14 @@ def run(width, gravity, mesh, start, maximum, maximum_step, ranks, executable, p
     log_path = os.path.join(buckle_runs.RESULTS, name + ".log")
     status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path,
                                          output_directory=output)
-    r = result_of(output, status, elapsed, maximum)
+    r = result_of(output, status, elapsed, maximum, bulged=gravity == 0 and not probe)
     r["ranks"] = ranks
     return r
 
 
-def result_of(output, status, elapsed, maximum):
-    """The onset a run found, from its summary.json in @p output."""
+def result_of(output, status, elapsed, maximum, bulged=False):
+    """The onset a run found, from its summary.json in @p output; with @p bulged that on the
+    branch switched onto at the first bifurcation (the flat sheet's bulge, kept as 'flat')."""
     s = buckle_runs.read_summary(output)
     result = {"elapsed": elapsed, "maximum": maximum, "measured": buckle_runs.stamp()}
     if status != 0 or not buckle_runs.completed(s):
@@ -87,6 +93,11 @@ def result_of(output, status, elapsed, maximum):
     result["start_index"] = buckle_runs.first_solution(s).get("index")
     points = [p for p in (s.get("branches") or {}).get("special_points", [])
               if p["type"] == "bifurcation"]
+    if bulged and points:
+        result["flat"] = points[0]
+        points = [p for p in points if p["branch"] == 1]
+        if not points:
+            result["bulge_without_onset"] = True
     if points:
         result.update(points[0])
     return result
@@ -105,9 +116,14 @@ def row(width, gravity, mesh, r, reference):
         change = f" ({100 * (r['parameter'] / reference['parameter'] - 1):+.2f} %)"
     if r["start"] != r["requested_start"]:
         change += f" (from {r['start']:g})"
-    return (head + f" {r['dofs']} | {r['parameter']:.4f}{change} | "
-            f"[{r['parameter_low']:.4f}, {r['parameter_high']:.4f}] | {r['wavenumber']:g} | "
-            f"{r['wavelength']:.1f} | {r['elapsed']:.0f} ({r.get('ranks', 2)}) |")
+    if "flat" in r:
+        change += f" (on the bulge the flat sheet takes at {r['flat']['parameter']:.4g})"
+    # The wavenumber 0: an axisymmetric mode (the flat sheet's bulge without gravity).
+    wave = (f"{r['wavenumber']:g} | {r['wavelength']:.1f}" if r["wavenumber"] > 0
+            else "0 (axisymmetric) | -")
+    return (head + f" {r['dofs']} | {r['parameter']:.4g}{change} | "
+            f"[{r['parameter_low']:.4g}, {r['parameter_high']:.4g}] | {wave} | "
+            f"{r['elapsed']:.0f} ({r.get('ranks', 2)}) |")
 
 
 def keep(key, r):
@@ -155,7 +171,9 @@ def main():
         f"`{buckle_runs.command_line()}`. tau_n_c: the crossing of the eigenvalue that changes "
         "sign, interpolated in the bracket where the index changes; the percentage is against "
         "the coarse mesh; 'from' names a lower start where the state at --start was already "
-        "unstable. The fine mesh starts at 0.95 times the coarse onset. Each run's date, commit "
+        "unstable. Without gravity the flat sheet first bulges axisymmetrically (its onset "
+        "is named), and the ripples' onset is the first bifurcation on the bulged branch. "
+        "The fine mesh starts at 0.95 times the coarse onset. Each run's date, commit "
         "and machine: benchmarks/results/onset_runs.json; the wall time is followed by the MPI "
         "ranks of the run.",
         "",
@@ -182,8 +200,11 @@ def main():
                 start = requested
                 coarse = results.get((width, gravity, "coarse"), {})
                 if mesh != "coarse" and "parameter_low" in coarse:
-                    # Near the coarse mesh's onset: the path there is the same.
-                    start = round(0.95 * coarse["parameter_low"], 4)
+                    # Near the coarse mesh's onset: the path there is the same (without
+                    # gravity, the flat sheet's bulging: the load path stays flat).
+                    low = coarse["flat"]["parameter_low"] if "flat" in coarse \
+                        else coarse["parameter_low"]
+                    start = float(f"{0.95 * low:.4g}")
                 while mesh == "coarse":
                     # Unstable already at the start: from half the load, down to 1/32 of it
                     # (a probe, the state and its index only, decides).

@@ -73,7 +73,12 @@ namespace buckle
                       "false",
                       Patterns::Bool(),
                       "Stop at the first located bifurcation (the onset): report its "
-                      "parameter, the critical mode's wavenumber and wavelength.");
+                      "parameter, the critical mode's wavenumber and wavelength. With "
+                      "'Switch branches', each branch stops at its first bifurcation and the "
+                      "branches switched onto there are followed to theirs (up to 'Maximum "
+                      "branches'): where the first bifurcation is not the one sought, as "
+                      "for a flat sheet without gravity, which first bulges axisymmetrically "
+                      "and ripples later, on the bulged branch.");
     prm.declare_entry("Switch branches",
                       "true",
                       Patterns::Bool(),
@@ -396,8 +401,8 @@ namespace buckle
         const Start start = queue.front();
         queue.pop_front();
         follow(problem, start, lambda, result.n_branches++, queue, result, on_point);
-        if (parameters.stop_at_first_bifurcation && !result.special_points.empty() &&
-            result.special_points.back().type == "bifurcation")
+        if (parameters.stop_at_first_bifurcation && !parameters.switch_branches &&
+            !result.special_points.empty() && result.special_points.back().type == "bifurcation")
           break;
       }
     problem.set_parameter(lambda);
@@ -442,17 +447,18 @@ namespace buckle
       const unsigned int planned = result.n_branches + queue.size();
       return parameters.max_branches > planned ? parameters.max_branches - planned : 0u;
     };
+    // Every bifurcation with room for its branches, or the first only.
+    const bool   all = parameters.switch_branches && !parameters.stop_at_first_bifurcation;
     BracketEnd   begin{0, previous, u0};
     unsigned int located = 0;
-    while (begin.stability.index != now.index &&
-           (parameters.switch_branches ? room() > 0 : located == 0))
+    while (begin.stability.index != now.index && (all ? room() > 0 : located == 0))
       {
         SpecialPoint p = locate_bifurcation(problem, u0, l0, tu, tl, ds, begin, now);
         p.branch       = id;
         ++located;
         if (parameters.switch_branches && p.mode.size() > 0)
           for (const int sign : {1, -1})
-            if (sign == 1 || halves == 2)
+            if ((sign == 1 || halves == 2) && room() > 0)
               {
                 Start s{p.state, p.mode, p.parameter, 0, id};
                 s.tangent *= sign / norm(problem, p.mode, 0);

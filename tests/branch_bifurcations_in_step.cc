@@ -8,6 +8,7 @@
 // in turn while 'Maximum branches' leaves room for its new branches, switch
 // onto each along the right mode (branch k + 1 moves u_k only), and list
 // the index change it has no room for, unlocated, in the step's bracket.
+// With 'Stop at first bifurcation', each branch stops at its first.
 #include "test_tools.h"
 
 #include <buckle/branch_follower.h>
@@ -148,38 +149,46 @@ namespace
 
   /** The special points and branches of a run with @p halves and @p branches. */
   void
-  report(std::ostream &out, const bool both_halves, const unsigned int branches)
+  report(std::ostream      &out,
+         const bool         both_halves,
+         const unsigned int branches,
+         const bool         stop_at_first = false)
   {
     buckle::BranchFollower::Parameters parameters;
-    parameters.parameter        = "lambda";
-    parameters.step             = 0.2;
-    parameters.maximum_step     = 0.2;
-    parameters.parameter_weight = 1;
-    parameters.minimum          = 0.5;
-    parameters.maximum          = 1.15;
-    parameters.max_points       = 20;
-    parameters.switch_amplitude = 0.02;
-    parameters.both_halves      = both_halves;
-    parameters.max_branches     = branches;
+    parameters.stop_at_first_bifurcation = stop_at_first;
+    parameters.parameter                 = "lambda";
+    parameters.step                      = 0.2;
+    parameters.maximum_step              = 0.2;
+    parameters.parameter_weight          = 1;
+    parameters.minimum                   = 0.5;
+    parameters.maximum                   = 1.15;
+    parameters.max_points                = 20;
+    parameters.switch_amplitude          = 0.02;
+    parameters.both_halves               = both_halves;
+    parameters.max_branches              = branches;
     const dealii::ConditionalOStream quiet(std::cout, false);
     const buckle::BranchFollower     follower(parameters, quiet);
     Pitchforks                       problem;
     const auto                       result = follower.run(problem, problem.make_vector(), 0.9);
 
     out << "Switched halves " << (both_halves ? "both" : "one") << ", Maximum branches " << branches
-        << ": " << result.n_branches << " followed" << std::endl;
+        << (stop_at_first ? ", Stop at first bifurcation" : "") << ": " << result.n_branches
+        << " followed" << std::endl;
     for (const auto &p : result.special_points)
-      if (p.branch == 0)
+      if (p.branch == 0 || stop_at_first)
         {
-          out << "  " << (p.located ? "located" : "unlocated") << " bifurcation, index "
-              << p.index_before << " -> " << p.index_after;
+          out << "  branch " << p.branch << ": ";
+          out << (p.located ? "located" : "unlocated") << " bifurcation, index " << p.index_before
+              << " -> " << p.index_after;
           const auto [low, high] =
             std::minmax(p.parameter_bracket.first, p.parameter_bracket.second);
-          // The index turns from k to k + 1 at a_k.
-          const double c = a[p.index_before];
-          const bool   near =
+          // The index turns from k to k + 1 at a_k on the trivial branch, at
+          // a_(k+1) on the pitchfork of u_0 (whose own direction is stable).
+          const unsigned int i = p.index_before + (p.branch > 0 ? 1 : 0);
+          const double       c = a[i];
+          const bool         near =
             p.located ? std::abs(p.parameter - c) <= 1e-3 * c : low <= c && c <= high;
-          out << (p.located ? ", at a_" : ", in its bracket a_") << p.index_before << ": "
+          out << (p.located ? ", at a_" : ", in its bracket a_") << i << ": "
               << (near ? "yes" : "NO") << std::endl;
         }
     // Each switched branch moves one unknown only: the critical mode's.
@@ -209,4 +218,7 @@ main(int argc, char **argv)
   report(out, false, 3);
   report(out, true, 3);
   report(out, true, 5);
+  // Each branch to its first bifurcation: the trivial one to a_0, the
+  // pitchfork u_0 switched onto there to a_1, where its index changes.
+  report(out, false, 2, true);
 }
