@@ -44,7 +44,25 @@ def reference(branch0, column):
     points ordered by parameter)."""
     order = numpy.argsort(branch0[:, 0])
     x, y = branch0[order, 0], branch0[order, 1]
-    return lambda p: numpy.interp(p, x, y)
+    if len(x) < 3:
+        return lambda p: numpy.interp(p, x, y)
+
+    def quadratic(p):
+        # Through the three points of branch 0 nearest each p: Pi is strongly curved in the
+        # parameter, and a straight line between points would put the branches that leave it
+        # above or below it by more than their real difference.
+        p = numpy.atleast_1d(numpy.asarray(p, dtype=float))
+        out = numpy.empty_like(p)
+        for k, q in enumerate(p):
+            i = int(numpy.clip(numpy.searchsorted(x, q) - 1, 0, len(x) - 3))
+            if i + 3 < len(x) and abs(x[i + 3] - q) < abs(x[i] - q):
+                i += 1
+            xs, ys = x[i:i + 3], y[i:i + 3]
+            out[k] = sum(ys[j] * numpy.prod([(q - xs[m]) / (xs[j] - xs[m])
+                                             for m in range(3) if m != j])
+                         for j in range(3))
+        return out
+    return quadratic
 
 
 def main():
@@ -91,14 +109,14 @@ def main():
     if os.path.exists(summary_path):
         with open(summary_path) as f:
             special = (json.load(f).get("branches") or {}).get("special_points") or []
+    labelled = 0
     for p in special:
         d = data.get(p["branch"])
         if d is None or len(d) == 0:
             continue
         x = p["parameter"]
         # On the branch: the value at the nearest stretch that contains the parameter.
-        order = numpy.argsort(d[:, 0])
-        y = numpy.interp(x, d[order, 0], d[order, 1]) - shift(numpy.array([x]))[0]
+        y = reference(d[:, :2], 1)(numpy.array([x]))[0] - shift(numpy.array([x]))[0]
         if not p.get("located", True):
             # An index change not located (no branch switched onto there): a tick at the
             # middle of the step it is in.
@@ -109,7 +127,10 @@ def main():
         label = f"{p['type']} {x:.4g}"
         if p.get("wavenumber"):
             label += f", n = {p['wavenumber']:g}"
-        ax.annotate(label, (x, y), textcoords="offset points", xytext=(6, 6), fontsize=8)
+        # Labels of nearby points stacked downwards, not overlaid.
+        ax.annotate(label, (x, y), textcoords="offset points", xytext=(6, 6 - 12 * labelled),
+                    fontsize=8)
+        labelled += 1
 
     ax.set_xlabel(parameter)
     ax.set_ylabel(LABEL[quantity])
