@@ -103,6 +103,16 @@ namespace buckle
                       "5",
                       Patterns::Integer(1),
                       "Most branches followed in all, the first included.");
+    prm.declare_entry("Start at",
+                      "",
+                      Patterns::Anything(),
+                      "Empty: the branches start at the first solution. A value: the first "
+                      "solution is first carried along its branch to this value of "
+                      "'Parameter' (Newton in steps), and the branches start there; the "
+                      "states where switched branches pass the given loads are kept all the "
+                      "same (see Deflation/'Start from branches'). For loads far beyond the "
+                      "first bifurcations: start just below them, and the branches that "
+                      "leave there are followed up to the given loads.");
     prm.declare_entry("Switch amplitude",
                       "1",
                       Patterns::Double(0.0),
@@ -132,6 +142,9 @@ namespace buckle
     both_halves               = prm.get("Switched halves") == "both";
     max_branches              = prm.get_integer("Maximum branches");
     switch_amplitude          = prm.get_double("Switch amplitude");
+    start_at                  = ParameterTools::is_given(prm, "Start at") ?
+                                  ParameterTools::get_finite_double(prm, "Start at", "Branches") :
+                                  std::numeric_limits<double>::quiet_NaN();
     prm.leave_subsection();
     ParameterTools::require(minimum < maximum, "Branches", "Maximum", "must exceed 'Minimum'");
     ParameterTools::require(minimum_step > 0 && minimum_step <= step && step <= maximum_step,
@@ -393,8 +406,17 @@ namespace buckle
     Result            result;
     std::deque<Start> queue;
     Start             first{x, x, lambda, 0, 0};
-    problem.set_parameter(lambda);
-    initial_tangent(problem, x, parameters.direction, first.tangent, first.tangent_lambda);
+    if (std::isfinite(parameters.start_at) && parameters.start_at != lambda)
+      {
+        AssertThrow(carry(problem, first.x, lambda, parameters.start_at),
+                    dealii::ExcMessage("Branches: the first solution could not be carried "
+                                       "from " +
+                                       parameters.parameter + " = " + std::to_string(lambda) +
+                                       " to 'Start at' " + std::to_string(parameters.start_at)));
+        first.lambda = parameters.start_at;
+      }
+    problem.set_parameter(first.lambda);
+    initial_tangent(problem, first.x, parameters.direction, first.tangent, first.tangent_lambda);
     queue.push_back(first);
     while (!queue.empty() && result.n_branches < parameters.max_branches)
       {
@@ -425,6 +447,32 @@ namespace buckle
         log << std::endl;
       }
     return result;
+  }
+
+  bool
+  BranchFollower::carry(Problem &problem, BlockVector &x, const double from, const double to) const
+  {
+    // Steps in the parameter up to the largest an arclength step allows.
+    const double largest = parameters.maximum_step / std::sqrt(parameters.parameter_weight);
+    const double least   = parameters.minimum_step / std::sqrt(parameters.parameter_weight);
+    double       l = from, h = std::min(largest, std::abs(to - from));
+    log << "Carrying the first solution from " << parameters.parameter << " = " << from << " to "
+        << to << ":" << std::endl;
+    while (l != to)
+      {
+        const double next = std::abs(to - l) <= h ? to : l + (to > l ? h : -h);
+        BlockVector  y(x);
+        if (solve_at(problem, y, next))
+          {
+            x = y, l = next;
+            h = std::min(1.5 * h, largest);
+            log << "    " << parameters.parameter << " = " << std::setprecision(6) << l
+                << std::endl;
+          }
+        else if ((h *= 0.5) < least)
+          return false;
+      }
+    return true;
   }
 
   void

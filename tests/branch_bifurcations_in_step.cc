@@ -8,7 +8,9 @@
 // in turn while 'Maximum branches' leaves room for its new branches, switch
 // onto each along the right mode (branch k + 1 moves u_k only), and list
 // the index change it has no room for, unlocated, in the step's bracket.
-// With 'Stop at first bifurcation', each branch stops at its first.
+// With 'Stop at first bifurcation', each branch stops at its first. With
+// 'Start at', the branches start elsewhere than the given state, and the
+// switched branch's state at the given parameter is kept.
 #include "test_tools.h"
 
 #include <buckle/branch_follower.h>
@@ -221,4 +223,31 @@ main(int argc, char **argv)
   // Each branch to its first bifurcation: the trivial one to a_0, the
   // pitchfork u_0 switched onto there to a_1, where its index changes.
   report(out, false, 2, true);
+
+  // 'Start at': the trivial state given at lambda = 1.1 (beyond the three
+  // bifurcations) is carried down to 0.9 and followed from there; the
+  // pitchfork of u_0 switched onto at a_0 passes the given 1.1 with
+  // u_0^2 = 1.1 - a_0: that state is kept.
+  buckle::BranchFollower::Parameters parameters;
+  parameters.parameter        = "lambda";
+  parameters.step             = 0.2;
+  parameters.maximum_step     = 0.2;
+  parameters.parameter_weight = 1;
+  parameters.minimum          = 0.5;
+  parameters.maximum          = 1.15;
+  parameters.max_points       = 20;
+  parameters.switch_amplitude = 0.02;
+  parameters.both_halves      = false;
+  parameters.max_branches     = 2;
+  parameters.start_at         = 0.9;
+  const dealii::ConditionalOStream quiet(std::cout, false);
+  const buckle::BranchFollower     follower(parameters, quiet);
+  Pitchforks                       problem;
+  const auto                       result = follower.run(problem, problem.make_vector(), 1.1);
+  out << "Start at 0.9, given 1.1: branch 0 starts at " << result.points.front().parameter << "; "
+      << result.crossings.size() << " state(s) kept at 1.1";
+  for (const auto &c : result.crossings)
+    out << ", branch " << c.branch << " with u_0 = sqrt(1.1 - a_0): "
+        << (std::abs(std::abs(c.state(0)) - std::sqrt(1.1 - a[0])) < 1e-8 ? "yes" : "NO");
+  out << std::endl;
 }

@@ -10,6 +10,7 @@
 
 #include <deque>
 #include <functional>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,6 +51,7 @@ namespace buckle
       bool         both_halves               = true;
       unsigned int max_branches              = 5;
       double       switch_amplitude          = 1.0;
+      double       start_at                  = std::numeric_limits<double>::quiet_NaN();
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -163,11 +165,12 @@ namespace buckle
 
     /**
      * Follow the branch through the equilibrium @p x at parameter @p lambda
-     * (in 'Direction'), then every branch switched onto; @p on_point is called
-     * with every new point (for tables written as the run goes). Where a
-     * switched branch passes the parameter @p lambda (the start's), its state
-     * there is solved for and kept in Result::crossings: the equilibria of
-     * the given loads that the branches reach.
+     * (in 'Direction'; from 'Start at' if given, @p x carried there first),
+     * then every branch switched onto; @p on_point is called with every new
+     * point (for tables written as the run goes). Where a switched branch
+     * passes the parameter @p lambda (the given loads'), its state there is
+     * solved for and kept in Result::crossings: the equilibria of the given
+     * loads that the branches reach.
      */
     Result
     run(Problem                                                       &problem,
@@ -233,6 +236,14 @@ namespace buckle
                   double             target,
                   unsigned int       id,
                   Result            &result) const;
+
+    /**
+     * Carry the equilibrium @p x along its branch from parameter @p from to
+     * @p to by Newton at fixed parameters in steps; false if a step fails
+     * down to the smallest.
+     */
+    bool
+    carry(Problem &problem, BlockVector &x, double from, double to) const;
 
     /** The unit tangent (du/dlambda, 1) at @p x, oriented by @p sign in lambda. */
     void
