@@ -97,7 +97,9 @@ namespace buckle
                       Patterns::Double(0.0),
                       "Size, in the deflation norm (with 'Normalise norm': a root-mean-square "
                       "displacement in D0), of the step along an unstable mode for 'Start "
-                      "from unstable modes'.");
+                      "from unstable modes'. A start from which deflated Newton takes no "
+                      "step (its residual above 'Residual cap', or the sheet inverted "
+                      "somewhere) is tried again at half the size, up to three times.");
     prm.declare_entry("Deflate images",
                       "true",
                       Patterns::Bool(),
@@ -418,18 +420,27 @@ namespace buckle
     for (unsigned int j = 0; j < n; ++j)
       for (const int sign : {1, -1})
         {
-          BlockVector  x    = x0;
           const double size = std::sqrt(search_norm->inner(analysis.modes[j], analysis.modes[j]));
-          x.add(sign * parameters.unstable_mode_amplitude / size, analysis.modes[j]);
           std::vector<BlockVector> deflate = known;
           deflate.push_back(x0);
           DeflationSweep::Found found{parameters.sweep.initial_shift, 0, 0};
-          const bool            converged = deflated.solve_deflated(
-            search->system, search->problem, deflate, parameters.sweep.initial_shift, x, found);
+          BlockVector           x;
+          bool                  converged = false;
+          // A start Newton cannot take a step from (strained past the
+          // residual cap, or inverted) is tried again nearer x0.
+          double amplitude = parameters.unstable_mode_amplitude;
+          for (unsigned int attempt = 0; attempt < 4 && (attempt == 0 || found.iterations == 0);
+               ++attempt, amplitude *= 0.5)
+            {
+              x = x0;
+              x.add(sign * amplitude / size, analysis.modes[j]);
+              converged = deflated.solve_deflated(
+                search->system, search->problem, deflate, parameters.sweep.initial_shift, x, found);
+            }
           log << "  mode " << j << " (eigenvalue " << std::setprecision(4)
-              << analysis.eigenvalues[j] << "), " << (sign > 0 ? "+" : "-") << ": "
-              << found.iterations << " iterations, " << (converged ? "converged" : "not converged")
-              << std::endl;
+              << analysis.eigenvalues[j] << "), " << (sign > 0 ? "+" : "-") << ", amplitude "
+              << 2 * amplitude << ": " << found.iterations << " iterations, "
+              << (converged ? "converged" : "not converged") << std::endl;
           if (!converged)
             continue;
           SolutionRecord r;
