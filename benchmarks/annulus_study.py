@@ -3,10 +3,14 @@
 """The paper's annulus study at the common load of SPEC 4b: which ripples each width picks.
 
 For each electrode width l0 (prm/paper/annulus-l0-L0.prm: kappa 0.6, rho_g 3.6e-4, the common
-tau_n = 0.6176), runs the program with the search seeded by the axisymmetric state's unstable
-directions: its --modes lowest eigenpairs, deflated Newton from the state plus and minus each
-('Deflation/Start from unstable modes'), then the alpha schedule from every state found until
---time-limit, all on the prm file's coarse mesh (Global refinements --refinements). Reads from
+tau_n = 0.6176), runs the program with the search seeded by the branches and the unstable
+directions of the axisymmetric state: the rippled branches of its first --branches bifurcations,
+followed (one half each) from 0.95 times the width's onset (benchmarks/onset_table.py) up to
+the common load, where their states are kept ('Deflation/Start from branches', 'Branches/Start
+at'); its --modes lowest eigenpairs, deflated Newton from the state plus and minus each
+('Deflation/Start from unstable modes'); then the alpha schedule from every state found until
+--time-limit, all on the prm file's coarse mesh (Global refinements --refinements). A width
+stable at the common load has no branch below it: only the modes and the schedule. Reads from
 the run summary (output/benchmark-study-L0/summary.json) every solution's energy, ripple count
 (full circle), wavelength and index, and writes
 
@@ -22,7 +26,7 @@ Each run's log is kept as benchmarks/results/annulus_study-L0.log, its rows in
 annulus_study_runs.json (--reuse takes those instead of running again).
 
     python3 benchmarks/annulus_study.py [--widths 20 40 53 80 120] [--ranks 2] [--modes 3]
-        [--time-limit 240] [--maximum-iterations 80] [--refinements 0] [--reuse]
+        [--branches 2] [--time-limit 240] [--maximum-iterations 80] [--refinements 0] [--reuse]
 """
 import argparse
 import json
@@ -34,6 +38,7 @@ import buckle_runs
 ROOT = buckle_runs.ROOT
 RUNS = os.path.join(buckle_runs.RESULTS, "annulus_study_runs.json")
 ONSETS = os.path.join(buckle_runs.RESULTS, "onset_runs.json")
+COMMON = 0.6176  # the common tau_n of SPEC 4b (the prm files carry it)
 # The full circle over the domain a width is solved on (its prm file's 'Domain').
 SECTORS = {"quarter": 4, "half": 2, "full": 1}
 L0 = {"20": 20.0, "40": 40.0, "53": 160 / 3, "80": 80.0, "120": 120.0}
@@ -47,6 +52,17 @@ def run(width, args, executable):
                 f"Deflation/Start from unstable modes={args.modes}",
                 f"Deflation/Time limit={args.time_limit}",
                 f"Deflation/Maximum iterations={args.maximum_iterations}"]
+    onset = onset_of(width)
+    if args.branches and onset and onset < COMMON:
+        # The branches that leave the axisymmetric state at its first bifurcations, from just
+        # below them up to the common load, where their states are kept and swept from.
+        settings += ["Deflation/Start from branches=true", "Branches/Enabled=true",
+                     "Branches/Parameter=tau_n", f"Branches/Start at={0.95 * onset:.4f}",
+                     "Branches/Minimum=0.2", "Branches/Maximum=0.65", "Branches/Step=2",
+                     "Branches/Maximum step=4", "Branches/Switched halves=one",
+                     f"Branches/Maximum branches={1 + args.branches}",
+                     "Branches/Switch amplitude=0.2", "Stability/Eigenvalues=2",
+                     "Stability/Unstable eigenpairs=4"]
     text = (f"include {prm}\nset Output directory = {output}\n"
             + buckle_runs.overrides(settings))
     log = os.path.join(buckle_runs.RESULTS, f"annulus_study-{width}.log")
@@ -75,14 +91,20 @@ def rippled(x):
     return x.get("ripples") is not None and x["ripples"] > 0.25
 
 
-def onset_wavelength(width):
-    """The critical wavelength at onset on the coarse mesh with gravity, if it was measured."""
+def onset_run(width):
+    """The onset run of @p width on the coarse mesh with gravity (onset_table.py), or {}."""
     if not os.path.exists(ONSETS):
-        return None
+        return {}
     with open(ONSETS) as f:
-        runs = json.load(f)
-    r = runs.get(json.dumps([width, 0.00036, "coarse"]))
-    return r.get("wavelength") if r else None
+        return json.load(f).get(json.dumps([width, 0.00036, "coarse"])) or {}
+
+
+def onset_of(width):
+    return onset_run(width).get("parameter_low")
+
+
+def onset_wavelength(width):
+    return onset_run(width).get("wavelength")
 
 
 def fmt(x, digits=1):
@@ -93,7 +115,10 @@ def table(results, args):
     lines = [
         f"The annulus study at the common tau_n = 0.6176 ({buckle_runs.stamp()}; command "
         f"`{buckle_runs.command_line()}`): kappa 0.6, rho_g 3.6e-4, Global refinements "
-        f"{args.refinements}; the search starts from the axisymmetric state's {args.modes} "
+        f"{args.refinements}; the search starts from the states where the rippled branches "
+        f"of the axisymmetric state's first {args.branches} bifurcations (one half each, "
+        "followed from 0.95 times the width's onset) pass the common load, and from the "
+        f"axisymmetric state's {args.modes} "
         f"lowest eigenpairs (plus and minus each), then the alpha schedule until "
         f"{args.time_limit:g} s, at most {args.maximum_iterations} iterations per deflated "
         "solve. Ripples: full-circle wavenumber (the count on the solved sector times the "
@@ -173,6 +198,10 @@ def main():
                         help="Deflation/Time limit (s) of the alpha schedule after the starts")
     parser.add_argument("--maximum-iterations", type=int, default=80,
                         help="Deflation/Maximum iterations of one deflated solve")
+    parser.add_argument("--branches", type=int, default=2,
+                        help="the rippled branches of the first bifurcations, followed from "
+                             "0.95 times the onset (onset_runs.json) up to the common load, "
+                             "where their states seed the search (0: none)")
     parser.add_argument("--refinements", type=int, default=0)
     parser.add_argument("--reuse", action="store_true",
                         help="take the runs kept in benchmarks/results/annulus_study_runs.json")
