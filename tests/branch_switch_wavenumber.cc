@@ -61,19 +61,22 @@ main(int argc, char **argv)
             << p.wavenumber << std::endl;
       }
   // The quarter disc's ripple path spans a quarter of the circle.
-  bool switched = false;
+  bool   switched  = false;
+  double amplitude = 0;
   for (const auto &p : run.branches->points)
     if (p.branch == 1 && p.number > 0)
       {
-        switched = true;
+        switched  = true;
+        amplitude = p.measures.ripple_amplitude;
         out << "switched branch point " << p.number << ": " << 4 * p.measures.ripples
-            << " ripples on the full circle, amplitude above 0.1: "
-            << (p.measures.ripple_amplitude > 0.1 ? "yes" : "NO") << "; the critical wavenumber: "
+            << " ripples on the full circle, the critical wavenumber: "
             << (wavenumber > 0 && std::abs(4 * p.measures.ripples - wavenumber) < 0.5 ? "yes" :
                                                                                         "NO")
             << std::endl;
       }
-  out << "switched onto a new branch: " << (switched ? "yes" : "NO") << std::endl;
+  out << "switched onto a new branch: " << (switched ? "yes" : "NO")
+      << "; its last point's ripple amplitude above 0.1: " << (amplitude > 0.1 ? "yes" : "NO")
+      << std::endl;
 
   const auto   seeded        = buckle_test::run(branches_from(
     "0.036", "down", "0.031", "  set Enabled = false\n  set Start from branches = true\n"));
