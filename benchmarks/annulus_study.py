@@ -26,7 +26,8 @@ Each run's log is kept as benchmarks/results/annulus_study-L0.log, its rows in
 annulus_study_runs.json (--reuse takes those instead of running again).
 
     python3 benchmarks/annulus_study.py [--widths 20 40 53 80 120] [--ranks 2] [--modes 3]
-        [--branches 2] [--time-limit 240] [--maximum-iterations 80] [--refinements 0] [--reuse]
+        [--branches 3] [--time-limit 120] [--maximum-iterations 80] [--locate-tolerance 1e-2]
+        [--refinements 0] [--reuse]
 """
 import argparse
 import json
@@ -58,7 +59,8 @@ def run(width, args, executable):
         # below them up to the common load, where their states are kept and swept from.
         settings += ["Deflation/Start from branches=true", "Branches/Enabled=true",
                      "Branches/Parameter=tau_n", f"Branches/Start at={0.95 * onset:.4f}",
-                     "Branches/Minimum=0.2", "Branches/Maximum=0.65", "Branches/Step=2",
+                     "Branches/Minimum=0.2", f"Branches/Maximum={COMMON + 0.01}",
+                     f"Branches/Locate tolerance={args.locate_tolerance}", "Branches/Step=2",
                      "Branches/Maximum step=4", "Branches/Switched halves=one",
                      f"Branches/Maximum branches={1 + args.branches}",
                      "Branches/Switch amplitude=0.2", "Stability/Eigenvalues=2",
@@ -117,7 +119,8 @@ def table(results, args):
         f"`{buckle_runs.command_line()}`): kappa 0.6, rho_g 3.6e-4, Global refinements "
         f"{args.refinements}; the search starts from the states where the rippled branches "
         f"of the axisymmetric state's first {args.branches} bifurcations (one half each, "
-        "followed from 0.95 times the width's onset) pass the common load, and from the "
+        f"followed from 0.95 times the width's onset, located to {args.locate_tolerance:g}) "
+        "pass the common load, and from the "
         f"axisymmetric state's {args.modes} "
         f"lowest eigenpairs (plus and minus each), then the alpha schedule until "
         f"{args.time_limit:g} s, at most {args.maximum_iterations} iterations per deflated "
@@ -194,14 +197,18 @@ def main():
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--modes", type=int, default=3,
                         help="Deflation/Start from unstable modes")
-    parser.add_argument("--time-limit", type=float, default=240,
+    parser.add_argument("--time-limit", type=float, default=120,
                         help="Deflation/Time limit (s) of the alpha schedule after the starts")
     parser.add_argument("--maximum-iterations", type=int, default=80,
                         help="Deflation/Maximum iterations of one deflated solve")
-    parser.add_argument("--branches", type=int, default=2,
+    parser.add_argument("--branches", type=int, default=3,
                         help="the rippled branches of the first bifurcations, followed from "
                              "0.95 times the onset (onset_runs.json) up to the common load, "
                              "where their states seed the search (0: none)")
+    parser.add_argument("--locate-tolerance", type=float, default=1e-2,
+                        help="Branches/Locate tolerance: the bifurcations only start the "
+                             "branches here (the onsets are located to 1e-3 by "
+                             "onset_table.py)")
     parser.add_argument("--refinements", type=int, default=0)
     parser.add_argument("--reuse", action="store_true",
                         help="take the runs kept in benchmarks/results/annulus_study_runs.json")

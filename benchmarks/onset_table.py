@@ -25,6 +25,7 @@ again).
         [--reuse]
 """
 import argparse
+import fcntl
 import json
 import os
 import re
@@ -93,7 +94,8 @@ def result_of(output, status, elapsed, maximum, bulged=False):
     result["start_index"] = buckle_runs.first_solution(s).get("index")
     points = [p for p in (s.get("branches") or {}).get("special_points", [])
               if p["type"] == "bifurcation"]
-    if bulged and points:
+    if bulged and points and points[0].get("wavenumber", 0) == 0:
+        # The flat sheet's axisymmetric bulge; the ripples' onset is on the bulged branch.
         result["flat"] = points[0]
         points = [p for p in points if p["branch"] == 1]
         if not points:
@@ -109,6 +111,8 @@ def row(width, gravity, mesh, r, reference):
         return head + f" failed ({r['failed']}) after {r['elapsed']:.0f} s | | | | | |"
     if "parameter" not in r:
         why = (f"unstable at the start (index {r['start_index']})" if r.get("start_index")
+               else f"bulges at {r['flat']['parameter']:.4g}; the bulge stable up to tau_n "
+                    f"{r['maximum']:g}" if r.get("bulge_without_onset")
                else f"stable up to tau_n {r['maximum']:g}")
         return head + f" {r['dofs']} | {why} | | | | {r['elapsed']:.0f} ({r.get('ranks', 2)}) |"
     change = ""
@@ -129,14 +133,16 @@ def row(width, gravity, mesh, r, reference):
 def keep(key, r):
     """Add run @p r under @p key to RUNS, merged with what is there now (several instances of
     this script, each on its own rows, may run at once)."""
-    kept = {}
-    if os.path.exists(RUNS):
-        with open(RUNS) as f:
-            kept = json.load(f)
-    kept[json.dumps(list(key))] = r
-    with open(RUNS + ".part", "w") as f:
-        json.dump(kept, f, indent=1)
-    os.replace(RUNS + ".part", RUNS)
+    with open(RUNS + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        kept = {}
+        if os.path.exists(RUNS):
+            with open(RUNS) as f:
+                kept = json.load(f)
+        kept[json.dumps(list(key))] = r
+        with open(RUNS + ".part", "w") as f:
+            json.dump(kept, f, indent=1)
+        os.replace(RUNS + ".part", RUNS)
 
 
 def main():

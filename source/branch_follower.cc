@@ -311,35 +311,34 @@ namespace buckle
   }
 
   BranchFollower::SpecialPoint
-  BranchFollower::locate_bifurcation(Problem                 &problem,
-                                     const BlockVector       &u0,
-                                     const double             l0,
-                                     const BlockVector       &tu,
-                                     const double             tl,
-                                     const double             ds,
-                                     BracketEnd              &begin,
-                                     const Stability::Result &now) const
+  BranchFollower::locate_bifurcation(Problem           &problem,
+                                     const BlockVector &u0,
+                                     const double       l0,
+                                     const BlockVector &tu,
+                                     const double       tl,
+                                     BracketEnd        &begin,
+                                     const BracketEnd  &end) const
   {
     // The bracket [s0, s1] along the step keeps the index of the step's start
     // at s0 and another index at s1: the inertia, exact, decides the side, so
     // the bracket closes on the first point where the index changes even when
     // several eigenvalues cross within the step or the crossing mode is not
-    // the softest at the start. The k-th eigenvalue (k: the lower index), the
-    // one that crosses, gives a secant guess on alternate iterations, the
-    // others bisect: the bracket at least halves every two iterations.
-    const Stability::Result previous = begin.stability;
-    const int               index0   = previous.index;
-    const unsigned int      k        = std::max(0, std::min(previous.index, now.index));
+    // the softest at the start. The eigenvalue that crosses first (the
+    // index0-th, 0-based, when the index rises; the one below it when it
+    // falls) gives a secant guess on alternate iterations, the others
+    // bisect: the bracket at least halves every two iterations.
+    const Stability::Result &now    = end.stability;
+    const int                index0 = begin.stability.index;
+    const unsigned int       k      = now.index > index0 ? index0 : std::max(0, index0 - 1);
     // NaN where not all unstable pairs were computed: then bisection only.
     const auto eigenvalue = [k](const Stability::Result &r) {
       return r.consistent() && k < r.eigenvalues.size() ? r.eigenvalues[k] :
                                                           std::numeric_limits<double>::quiet_NaN();
     };
-    double            s0 = begin.s, s1 = ds, lambda0 = l0 + begin.s * tl, lambda1 = l0 + ds * tl;
-    Stability::Result r0 = previous, r1 = now;
-    BlockVector       u(u0), x0(begin.state), x1(u0);
-    x1.add(ds, tu);
-    bool have_x1 = false;
+    double            s0 = begin.s, s1 = end.s, lambda0 = begin.lambda, lambda1 = end.lambda;
+    Stability::Result r0 = begin.stability, r1 = now;
+    BlockVector       u(u0), x0(begin.state), x1(end.state);
+    bool              have_x1 = false, failed = false;
     for (unsigned int iteration = 0; iteration < 40; ++iteration)
       {
         if (std::abs(lambda1 - lambda0) <=
@@ -358,7 +357,10 @@ namespace buckle
         double       lambda = l0 + s * tl;
         unsigned int its;
         if (!correct(problem, u0, l0, tu, tl, s, u, lambda, its))
-          break;
+          {
+            failed = true;
+            break;
+          }
         const Stability::Result r = problem.stability(u);
         log << "      locating: " << parameters.parameter << " = " << std::setprecision(8) << lambda
             << ", index " << r.index << ", eigenvalue " << std::setprecision(4) << eigenvalue(r)
@@ -374,7 +376,10 @@ namespace buckle
       have_x1 && !(std::abs(eigenvalue(r1)) >= std::abs(eigenvalue(r0))); // NaN: the far end
     Stability::Result at = at_end1 ? r1 : r0;
     SpecialPoint      p;
-    p.state         = at_end1 ? x1 : x0;
+    p.state           = at_end1 ? x1 : x0;
+    p.state_parameter = at_end1 ? lambda1 : lambda0;
+    // A corrector that failed leaves the bracket as it was: not located.
+    p.located       = !failed;
     const double g0 = eigenvalue(r0), g1 = eigenvalue(r1);
     p.parameter         = (std::isfinite(g0) && std::isfinite(g1) && g0 * g1 < 0) ?
                             lambda0 - g0 * (lambda1 - lambda0) / (g1 - g0) :
@@ -383,8 +388,8 @@ namespace buckle
     p.type              = "bifurcation";
     p.index_before      = index0;
     p.index_after       = r1.index;
-    begin               = {s1, r1, x1};
-    if (!at.modes.empty())
+    begin               = {s1, r1, x1, lambda1};
+    if (!at.modes.empty() && p.located)
       {
         // The mode whose eigenvalue is nearest zero.
         unsigned int nearest = 0;
@@ -476,18 +481,16 @@ namespace buckle
   }
 
   void
-  BranchFollower::bifurcations_in_step(Problem                 &problem,
-                                       const BlockVector       &u0,
-                                       const double             l0,
-                                       const BlockVector       &tu,
-                                       const double             tl,
-                                       const double             ds,
-                                       const double             l,
-                                       const Stability::Result &previous,
-                                       const Stability::Result &now,
-                                       const unsigned int       id,
-                                       std::deque<Start>       &queue,
-                                       Result                  &result) const
+  BranchFollower::bifurcations_in_step(Problem           &problem,
+                                       const BlockVector &u0,
+                                       const double       l0,
+                                       const BlockVector &tu,
+                                       const double       tl,
+                                       const BracketEnd  &start,
+                                       const BracketEnd  &end,
+                                       const unsigned int id,
+                                       std::deque<Start> &queue,
+                                       Result            &result) const
   {
     const unsigned int halves = parameters.both_halves ? 2 : 1;
     // Branches that can still be followed after those started and queued.
@@ -496,19 +499,21 @@ namespace buckle
       return parameters.max_branches > planned ? parameters.max_branches - planned : 0u;
     };
     // Every bifurcation with room for its branches, or the first only.
-    const bool   all = parameters.switch_branches && !parameters.stop_at_first_bifurcation;
-    BracketEnd   begin{0, previous, u0};
+    const bool   all     = parameters.switch_branches && !parameters.stop_at_first_bifurcation;
+    const int    index   = end.stability.index;
+    BracketEnd   begin   = start;
     unsigned int located = 0;
-    while (begin.stability.index != now.index && (all ? room() > 0 : located == 0))
+    while (begin.stability.index != index && (all ? room() > 0 : located == 0))
       {
-        SpecialPoint p = locate_bifurcation(problem, u0, l0, tu, tl, ds, begin, now);
+        SpecialPoint p = locate_bifurcation(problem, u0, l0, tu, tl, begin, end);
         p.branch       = id;
         ++located;
         if (parameters.switch_branches && p.mode.size() > 0)
           for (const int sign : {1, -1})
             if ((sign == 1 || halves == 2) && room() > 0)
               {
-                Start s{p.state, p.mode, p.parameter, 0, id};
+                // From the bracket's end nearer the crossing, at its parameter.
+                Start s{p.state, p.mode, p.state_parameter, 0, id};
                 s.tangent *= sign / norm(problem, p.mode, 0);
                 queue.push_back(s);
               }
@@ -516,21 +521,23 @@ namespace buckle
         if (parameters.stop_at_first_bifurcation)
           return;
       }
-    if (begin.stability.index != now.index && parameters.switch_branches)
+    if (begin.stability.index != index)
       {
-        // No branch would be switched onto here ('Maximum branches'): the
-        // index change is listed where it is, between the step's points.
+        // Not located (no branch would be switched onto there, or only the
+        // first of a step is): the index change is listed where it is,
+        // between the last point located and the step's end.
         SpecialPoint p;
         p.type              = "bifurcation";
         p.located           = false;
         p.branch            = id;
-        p.parameter_bracket = {l0 + begin.s * tl, l};
-        p.parameter         = 0.5 * (p.parameter_bracket.first + l);
+        p.parameter_bracket = {begin.lambda, end.lambda};
+        p.parameter         = 0.5 * (begin.lambda + end.lambda);
         p.index_before      = begin.stability.index;
-        p.index_after       = now.index;
+        p.index_after       = index;
         result.special_points.push_back(std::move(p));
       }
   }
+
 
   void
   BranchFollower::keep_crossing(Problem           &problem,
@@ -629,11 +636,13 @@ namespace buckle
               {
                 // The first step off a bifurcation constrains the mode's
                 // amplitude only: a corrector that ran far along the
-                // parameter left the new branch.
+                // parameter left the new branch. Halved four times at most
+                // (where the parameter moves in proportion to the amplitude,
+                // as at a transcritical bifurcation, the ratio stays).
                 secant = u;
                 secant -= u0;
                 const double distance = norm(problem, secant, l - l0);
-                if (distance > 2 * ds)
+                if (distance > 2 * ds && ds > parameters.switch_amplitude / 10)
                   {
                     log << "    branch " << id << ": the first step went " << distance
                         << " (more than twice its length " << ds << "): halved" << std::endl;
@@ -681,6 +690,7 @@ namespace buckle
               at);
             p.type              = "fold";
             p.parameter_bracket = {p.parameter, p.parameter};
+            p.state_parameter   = p.parameter;
             p.branch            = id;
             p.index_before      = previous.index;
             p.index_after       = now.index;
@@ -689,7 +699,8 @@ namespace buckle
         else if (now.index != previous.index && !(switched && n == 1))
           {
             type = "bifurcation";
-            bifurcations_in_step(problem, u0, l0, tu, tl, ds, l, previous, now, id, queue, result);
+            bifurcations_in_step(
+              problem, u0, l0, tu, tl, {0, previous, u0, l0}, {ds, now, u, l}, id, queue, result);
             if (parameters.stop_at_first_bifurcation)
               {
                 add(u, l, now, type, n);

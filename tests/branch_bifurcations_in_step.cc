@@ -173,9 +173,12 @@ namespace
     Pitchforks                       problem;
     const auto                       result = follower.run(problem, problem.make_vector(), 0.9);
 
+    unsigned int on_branch0 = 0;
+    for (const auto &p : result.points)
+      on_branch0 += p.branch == 0;
     out << "Switched halves " << (both_halves ? "both" : "one") << ", Maximum branches " << branches
         << (stop_at_first ? ", Stop at first bifurcation" : "") << ": " << result.n_branches
-        << " followed" << std::endl;
+        << " followed, " << on_branch0 << " point(s) on branch 0" << std::endl;
     for (const auto &p : result.special_points)
       if (p.branch == 0 || stop_at_first)
         {
@@ -188,8 +191,9 @@ namespace
           // a_(k+1) on the pitchfork of u_0 (whose own direction is stable).
           const unsigned int i = p.index_before + (p.branch > 0 ? 1 : 0);
           const double       c = a[i];
-          const bool         near =
-            p.located ? std::abs(p.parameter - c) <= 1e-3 * c : low <= c && c <= high;
+          // An unlocated bracket starts past the bifurcation located before.
+          const bool near = p.located ? std::abs(p.parameter - c) <= 1e-3 * c :
+                                        low <= c && c <= high && (i == 0 || low > a[i - 1]);
           out << (p.located ? ", at a_" : ", in its bracket a_") << i << ": "
               << (near ? "yes" : "NO") << std::endl;
         }

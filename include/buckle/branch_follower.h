@@ -139,6 +139,8 @@ namespace buckle
       // A bifurcation lies between these parameters (the index changes
       // between them); a fold's are both its parameter.
       std::pair<double, double> parameter_bracket = {0, 0};
+      // The parameter of 'state' (an end of the bracket; a fold's own).
+      double state_parameter = 0;
       // False for an index change that was not located (no branch would be
       // switched onto there): its parameter is the middle of its bracket.
       bool        located = true;
@@ -275,46 +277,44 @@ namespace buckle
       double            s;
       Stability::Result stability;
       BlockVector       state;
+      double            lambda; // the parameter of the state (the corrector's)
     };
 
     /**
      * The first bifurcation of the step from (@p u0, @p l0) along (@p tu,
-     * @p tl) between @p begin and the step's end (arclength @p ds, stability
-     * @p now; their indices differ), its critical mode and the mode's
-     * wavenumber. On return @p begin is the bracket's far end, the first
-     * point found past the index change: where the next bifurcation of the
-     * same step is looked for.
+     * @p tl) between @p begin and @p end (their indices differ), its
+     * critical mode and the mode's wavenumber; not located (and no mode) if
+     * a corrector fails on the way. On return @p begin is the bracket's far
+     * end, the first point found past the index change: where the next
+     * bifurcation of the same step is looked for.
      */
     SpecialPoint
-    locate_bifurcation(Problem                 &problem,
-                       const BlockVector       &u0,
-                       double                   l0,
-                       const BlockVector       &tu,
-                       double                   tl,
-                       double                   ds,
-                       BracketEnd              &begin,
-                       const Stability::Result &now) const;
+    locate_bifurcation(Problem           &problem,
+                       const BlockVector &u0,
+                       double             l0,
+                       const BlockVector &tu,
+                       double             tl,
+                       BracketEnd        &begin,
+                       const BracketEnd  &end) const;
 
     /**
-     * The index changes along the step from (@p u0, @p l0) (stability
-     * @p previous) by arclength @p ds to (@p l, stability @p now): locate
-     * its bifurcations, each while 'Maximum branches' leaves room for the
-     * branches switched onto there (one, the first, when not switching), and
-     * queue those branches; an index change left over is listed unlocated.
+     * The index changes along the step from (@p u0, @p l0), between its
+     * points @p start and @p end: locate its bifurcations, each while
+     * 'Maximum branches' leaves room for the branches switched onto there
+     * (the first only when not switching or stopping there), and queue
+     * those branches; an index change left over is listed unlocated.
      */
     void
-    bifurcations_in_step(Problem                 &problem,
-                         const BlockVector       &u0,
-                         double                   l0,
-                         const BlockVector       &tu,
-                         double                   tl,
-                         double                   ds,
-                         double                   l,
-                         const Stability::Result &previous,
-                         const Stability::Result &now,
-                         unsigned int             id,
-                         std::deque<Start>       &queue,
-                         Result                  &result) const;
+    bifurcations_in_step(Problem           &problem,
+                         const BlockVector &u0,
+                         double             l0,
+                         const BlockVector &tu,
+                         double             tl,
+                         const BracketEnd  &start,
+                         const BracketEnd  &end,
+                         unsigned int       id,
+                         std::deque<Start> &queue,
+                         Result            &result) const;
 
     /** The parameter component of the unit tangent at @p u, oriented along (@p tu, @p tl). */
     double
