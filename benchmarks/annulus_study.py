@@ -93,6 +93,23 @@ def rippled(x):
     return x.get("ripples") is not None and x["ripples"] > 0.25
 
 
+def turned_copy(x, others):
+    """True if @p x has the ripple count and, to 1e-6 relative, the energy of one of @p others:
+    the same ripples turned by half a wavelength (the plus and minus halves of a rippled branch,
+    both admissible on the sector but one equilibrium of the whole annulus)."""
+    return any(y["ripples"] == x["ripples"] and
+               abs(y["energy"] - x["energy"]) <= 1e-6 * abs(x["energy"]) for y in others)
+
+
+def distinct_rippled(solutions):
+    """The rippled solutions, turned copies left out (the lower in energy kept)."""
+    kept = []
+    for x in sorted((x for x in solutions if rippled(x)), key=lambda x: x["energy"]):
+        if not turned_copy(x, kept):
+            kept.append(x)
+    return kept
+
+
 def onset_run(width):
     """The onset run of @p width on the coarse mesh with gravity (onset_table.py), or {}."""
     if not os.path.exists(ONSETS):
@@ -126,7 +143,10 @@ def table(results, args):
         f"{args.time_limit:g} s, at most {args.maximum_iterations} iterations per deflated "
         "solve. Ripples: full-circle wavenumber (the count on the solved sector times the "
         "sectors); wavelength: circumference at r0 + l0/2 over it (D0); index: unstable "
-        "directions (0: stable). Each run's date, commit and machine: "
+        "directions (0: stable). Rippled equilibria: distinct ones; '+k turned': solutions "
+        "with the ripple count and energy (to 1e-6) of another, the same ripples turned by half "
+        "a wavelength, one equilibrium of the whole annulus. Each run's date, commit, machine "
+        "and settings: "
         "benchmarks/results/annulus_study_runs.json.",
         "",
         "| l0 | DoFs | axisymmetric index | rippled equilibria | minimum: Pi | ripples | "
@@ -144,7 +164,9 @@ def table(results, args):
         sols = r["solutions"]
         first = next((x for x in sols if x["id"] == 0), {})
         best = next((x for x in sols if x["minimum"]), sols[0])
-        n_rippled = sum(rippled(x) for x in sols)
+        distinct = distinct_rippled(sols)
+        copies = sum(rippled(x) for x in sols) - len(distinct)
+        n_rippled = f"{len(distinct)}" + (f" (+{copies} turned)" if copies else "")
         full = lambda x: None if x.get("ripples") is None else x["ripples"] * r["sector"]
         lines.append(
             f"| {width} | {r['dofs']} | {first.get('index', '-')} | {n_rippled} | "

@@ -34,7 +34,7 @@ import buckle_runs
 
 ROOT = buckle_runs.ROOT
 START = 0.4  # the default tau_n the branches start from
-START_GRAVITY0 = 0.1  # the same for rho_g = 0
+START_GRAVITY0 = 1e-4  # the same for rho_g = 0 (the flat sheet bulges near 1e-3)
 RUNS = os.path.join(buckle_runs.RESULTS, "onset_runs.json")
 SIZES = ("Element size in active region", "Element size inside", "Element size at clamp")
 
