@@ -68,7 +68,9 @@ namespace buckle
                       "1e-3",
                       Patterns::Double(0.0, 1.0),
                       "A bifurcation is located when the bracket in which the index "
-                      "changes is narrower than this, relative, in the parameter.");
+                      "changes is narrower than this, relative, in the parameter; a bracket "
+                      "the index jumps by more than one across is narrowed on, to 1/100 of "
+                      "this, to split crossings that lie close.");
     prm.declare_entry("Stop at first bifurcation",
                       "false",
                       Patterns::Bool(),
@@ -341,8 +343,14 @@ namespace buckle
     bool              have_x1 = false, failed = false;
     for (unsigned int iteration = 0; iteration < 40; ++iteration)
       {
-        if (std::abs(lambda1 - lambda0) <=
-            parameters.locate_tolerance * std::max(std::abs(lambda1), std::abs(lambda0)))
+        // Narrow enough; a bracket the index jumps by more than one across
+        // is narrowed on (to 1/100 of the tolerance) to split crossings that
+        // lie close, as the ripples' wavenumbers do at the onset.
+        const double width = std::abs(lambda1 - lambda0),
+                     scale = std::max(std::abs(lambda1), std::abs(lambda0));
+        if (width <= parameters.locate_tolerance * scale &&
+            (std::abs(r1.index - index0) <= 1 ||
+             width <= 0.01 * parameters.locate_tolerance * scale))
           break;
         const double g0 = eigenvalue(r0), g1 = eigenvalue(r1);
         double       s = 0.5 * (s0 + s1);
