@@ -149,6 +149,25 @@ namespace
     double residual[N], diagonal[N];
   };
 
+  /** The follower's settings of every run: from 0.9 by steps of 0.2 (three crossings in the first).
+   */
+  buckle::BranchFollower::Parameters
+  settings(const bool both_halves, const unsigned int branches)
+  {
+    buckle::BranchFollower::Parameters parameters;
+    parameters.parameter        = "lambda";
+    parameters.step             = 0.2;
+    parameters.maximum_step     = 0.2;
+    parameters.parameter_weight = 1;
+    parameters.minimum          = 0.5;
+    parameters.maximum          = 1.15;
+    parameters.max_points       = 20;
+    parameters.switch_amplitude = 0.02;
+    parameters.both_halves      = both_halves;
+    parameters.max_branches     = branches;
+    return parameters;
+  }
+
   /** The special points and branches of a run with @p halves and @p branches. */
   void
   report(std::ostream      &out,
@@ -156,18 +175,8 @@ namespace
          const unsigned int branches,
          const bool         stop_at_first = false)
   {
-    buckle::BranchFollower::Parameters parameters;
-    parameters.stop_at_first_bifurcation = stop_at_first;
-    parameters.parameter                 = "lambda";
-    parameters.step                      = 0.2;
-    parameters.maximum_step              = 0.2;
-    parameters.parameter_weight          = 1;
-    parameters.minimum                   = 0.5;
-    parameters.maximum                   = 1.15;
-    parameters.max_points                = 20;
-    parameters.switch_amplitude          = 0.02;
-    parameters.both_halves               = both_halves;
-    parameters.max_branches              = branches;
+    buckle::BranchFollower::Parameters parameters = settings(both_halves, branches);
+    parameters.stop_at_first_bifurcation          = stop_at_first;
     const dealii::ConditionalOStream quiet(std::cout, false);
     const buckle::BranchFollower     follower(parameters, quiet);
     Pitchforks                       problem;
@@ -232,18 +241,8 @@ main(int argc, char **argv)
   // bifurcations) is carried down to 0.9 and followed from there; the
   // pitchfork of u_0 switched onto at a_0 passes the given 1.1 with
   // u_0^2 = 1.1 - a_0: that state is kept.
-  buckle::BranchFollower::Parameters parameters;
-  parameters.parameter        = "lambda";
-  parameters.step             = 0.2;
-  parameters.maximum_step     = 0.2;
-  parameters.parameter_weight = 1;
-  parameters.minimum          = 0.5;
-  parameters.maximum          = 1.15;
-  parameters.max_points       = 20;
-  parameters.switch_amplitude = 0.02;
-  parameters.both_halves      = false;
-  parameters.max_branches     = 2;
-  parameters.start_at         = 0.9;
+  buckle::BranchFollower::Parameters parameters = settings(false, 2);
+  parameters.start_at                           = 0.9;
   const dealii::ConditionalOStream quiet(std::cout, false);
   const buckle::BranchFollower     follower(parameters, quiet);
   Pitchforks                       problem;
