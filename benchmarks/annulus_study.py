@@ -1,16 +1,17 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: LGPL-2.1-or-later
-"""The paper's annulus study at the common load of SPEC 4b: which ripples each width picks.
+"""The paper's annulus study at the loads of SPEC 4b: which ripples each width picks.
 
 For each electrode width l0 (prm/paper/annulus-l0-L0.prm: kappa 0.6, rho_g 3.6e-4, the common
-tau_n = 0.6176), runs the program with the search seeded by the branches and the unstable
+tau_n = 0.6176; with --onset-factor F instead F times the width's own onset, so tau_t follows),
+runs the program with the search seeded by the branches and the unstable
 directions of the axisymmetric state: the rippled branches of its first --branches bifurcations,
 followed (one half each) from 0.95 times the width's onset (benchmarks/onset_table.py) up to
-the common load, where their states are kept ('Deflation/Start from branches', 'Branches/Start
+the load, where their states are kept ('Deflation/Start from branches', 'Branches/Start
 at'); its --modes lowest eigenpairs, deflated Newton from the state plus and minus each
 ('Deflation/Start from unstable modes'); then the alpha schedule from every state found until
 --time-limit, all on the prm file's coarse mesh (Global refinements --refinements). A width
-stable at the common load has no branch below it: only the modes and the schedule. Reads from
+stable at the load has no branch below it: only the modes and the schedule. Reads from
 the run summary (output/benchmark-study-L0/summary.json) every solution's energy, ripple count
 (full circle), wavelength and index, and writes
 
@@ -23,11 +24,12 @@ the run summary (output/benchmark-study-L0/summary.json) every solution's energy
                                         it is known.
 
 Each run's log is kept as benchmarks/results/annulus_study-L0.log, its rows in
-annulus_study_runs.json (--reuse takes those instead of running again).
+annulus_study_runs.json (--reuse takes those instead of running again); with --onset-factor F
+the names end in -onsetF (annulus_study-onset1.2.md, ...).
 
     python3 benchmarks/annulus_study.py [--widths 20 40 53 80 120] [--ranks 2] [--modes 3]
         [--branches 3] [--time-limit 120] [--maximum-iterations 80] [--locate-tolerance 1e-2]
-        [--refinements 0] [--reuse]
+        [--refinements 0] [--onset-factor F] [--reuse]
 """
 import argparse
 import json
@@ -37,7 +39,6 @@ import os
 import buckle_runs
 
 ROOT = buckle_runs.ROOT
-RUNS = os.path.join(buckle_runs.RESULTS, "annulus_study_runs.json")
 ONSETS = os.path.join(buckle_runs.RESULTS, "onset_runs.json")
 COMMON = 0.6176  # the common tau_n of SPEC 4b (the prm files carry it)
 # The full circle over the domain a width is solved on (its prm file's 'Domain').
@@ -45,21 +46,39 @@ SECTORS = {"quarter": 4, "half": 2, "full": 1}
 L0 = {"20": 20.0, "40": 40.0, "53": 160 / 3, "80": 80.0, "120": 120.0}
 
 
+def tag(args):
+    """The suffix of the study's file names: '' at the common load, '-onsetF' at F times the
+    onset."""
+    return f"-onset{args.onset_factor:g}" if args.onset_factor else ""
+
+
+def load_of(width, args):
+    """The tau_n of the study of @p width (None: its onset is not known)."""
+    if not args.onset_factor:
+        return COMMON
+    onset = onset_of(width)
+    return round(args.onset_factor * onset, 4) if onset else None
+
+
 def run(width, args, executable):
     prm = os.path.join(ROOT, "prm", "paper", f"annulus-l0-{width}.prm")
-    output = f"output/benchmark-study-{width}"
-    settings = [f"Discretisation/Global refinements={args.refinements}",
+    output = f"output/benchmark-study{tag(args)}-{width}"
+    load = load_of(width, args)
+    if load is None:
+        return {"failed": "no onset in onset_runs.json", "elapsed": 0}
+    settings = [f"Loads/Normal traction={load}"] if load != COMMON else []
+    settings += [f"Discretisation/Global refinements={args.refinements}",
                 "Deflation/Enabled=true",
                 f"Deflation/Start from unstable modes={args.modes}",
                 f"Deflation/Time limit={args.time_limit}",
                 f"Deflation/Maximum iterations={args.maximum_iterations}"]
     onset = onset_of(width)
-    if args.branches and onset and onset < COMMON:
+    if args.branches and onset and onset < load:
         # The branches that leave the axisymmetric state at its first bifurcations, from just
-        # below them up to the common load, where their states are kept and swept from.
+        # below them up to the load, where their states are kept and swept from.
         settings += ["Deflation/Start from branches=true", "Branches/Enabled=true",
                      "Branches/Parameter=tau_n", f"Branches/Start at={0.95 * onset:.4f}",
-                     "Branches/Minimum=0.2", f"Branches/Maximum={COMMON + 0.01}",
+                     "Branches/Minimum=0.2", f"Branches/Maximum={load + 0.01:.4f}",
                      f"Branches/Locate tolerance={args.locate_tolerance}", "Branches/Step=2",
                      "Branches/Maximum step=4", "Branches/Switched halves=one",
                      f"Branches/Maximum branches={1 + args.branches}",
@@ -67,12 +86,12 @@ def run(width, args, executable):
                      "Stability/Unstable eigenpairs=4"]
     text = (f"include {prm}\nset Output directory = {output}\n"
             + buckle_runs.overrides(settings))
-    log = os.path.join(buckle_runs.RESULTS, f"annulus_study-{width}.log")
+    log = os.path.join(buckle_runs.RESULTS, f"annulus_study{tag(args)}-{width}.log")
     status, _, elapsed = buckle_runs.run(text, args.ranks, executable, log,
                                          output_directory=output)
     s = buckle_runs.read_summary(output)
     result = {"elapsed": elapsed, "ranks": args.ranks, "measured": buckle_runs.stamp(),
-              "settings": settings}
+              "settings": settings, "tau_n": load}
     if status != 0 or not buckle_runs.completed(s):
         result["failed"] = status if status != 0 else (s or {}).get("exit_reason", "no summary")
         return result
@@ -87,6 +106,10 @@ def run(width, args, executable):
          "found_by": x.get("found_by", ""), "minimum": bool(x.get("minimum_energy"))}
         for x in buckle_runs.solutions_by_energy(s)]
     return result
+
+
+def runs_file(args):
+    return os.path.join(buckle_runs.RESULTS, f"annulus_study{tag(args)}_runs.json")
 
 
 def rippled(x):
@@ -131,13 +154,15 @@ def fmt(x, digits=1):
 
 
 def table(results, args):
+    at = (f"{args.onset_factor:g} times each width's onset (onset_table.py's coarse mesh)"
+          if args.onset_factor else f"the common tau_n = {COMMON}")
     lines = [
-        f"The annulus study at the common tau_n = 0.6176 ({buckle_runs.stamp()}; command "
+        f"The annulus study at {at} ({buckle_runs.stamp()}; command "
         f"`{buckle_runs.command_line()}`): kappa 0.6, rho_g 3.6e-4, Global refinements "
         f"{args.refinements}; the search starts from the states where the rippled branches "
         f"of the axisymmetric state's first {args.branches} bifurcations (one half each, "
         f"followed from 0.95 times the width's onset, located to {args.locate_tolerance:g}) "
-        "pass the common load, and from the "
+        "pass the load, and from the "
         f"axisymmetric state's {args.modes} "
         f"lowest eigenpairs (plus and minus each), then the alpha schedule until "
         f"{args.time_limit:g} s, at most {args.maximum_iterations} iterations per deflated "
@@ -147,11 +172,11 @@ def table(results, args):
         "with the ripple count and energy (to 1e-6) of another, the same ripples turned by half "
         "a wavelength, one equilibrium of the whole annulus. Each run's date, commit, machine "
         "and settings: "
-        "benchmarks/results/annulus_study_runs.json.",
+        f"benchmarks/results/{os.path.basename(runs_file(args))}.",
         "",
-        "| l0 | DoFs | axisymmetric index | rippled equilibria | minimum: Pi | ripples | "
+        "| l0 | tau_n | DoFs | axisymmetric index | rippled equilibria | minimum: Pi | ripples | "
         "wavelength | index | found by | wall [s] (ranks) |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     details = ["", "Every solution, by energy:", "",
                "| l0 | id | Pi | ripples | wavelength | index | found by |",
@@ -159,7 +184,7 @@ def table(results, args):
     for width, r in results.items():
         if "failed" in r:
             lines.append(f"| {width} | failed ({r['failed']}) after {r['elapsed']:.0f} s "
-                         "| | | | | | | | |")
+                         "| | | | | | | | | |")
             continue
         sols = r["solutions"]
         first = next((x for x in sols if x["id"] == 0), {})
@@ -169,7 +194,8 @@ def table(results, args):
         n_rippled = f"{len(distinct)}" + (f" (+{copies} turned)" if copies else "")
         full = lambda x: None if x.get("ripples") is None else x["ripples"] * r["sector"]
         lines.append(
-            f"| {width} | {r['dofs']} | {first.get('index', '-')} | {n_rippled} | "
+            f"| {width} | {r.get('tau_n', COMMON):g} | {r['dofs']} | {first.get('index', '-')} | "
+            f"{n_rippled} | "
             f"{fmt(best['energy'], 4)} | {fmt(full(best))} | {fmt(best.get('wavelength'))} | "
             f"{best.get('index', '-')} | {best['found_by']} | {r['elapsed']:.0f} "
             f"({r['ranks']}) |")
@@ -180,7 +206,7 @@ def table(results, args):
     return "\n".join(lines + details) + "\n"
 
 
-def plot(results, path):
+def plot(results, path, label):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -201,7 +227,7 @@ def plot(results, path):
         if w:
             ox.append(L0[width])
             oy.append(w)
-    ax.plot(xs, ys, "o-", label="minimum-energy equilibrium at tau_n 0.6176")
+    ax.plot(xs, ys, "o-", label=f"minimum-energy equilibrium at {label}")
     ax.plot(ox, oy, "s--", markerfacecolor="none", label="critical mode at onset")
     ax.set_xlabel("electrode width l0 (D0)")
     ax.set_ylabel("ripple wavelength (D0)")
@@ -225,22 +251,26 @@ def main():
                         help="Deflation/Maximum iterations of one deflated solve")
     parser.add_argument("--branches", type=int, default=3,
                         help="the rippled branches of the first bifurcations, followed from "
-                             "0.95 times the onset (onset_runs.json) up to the common load, "
+                             "0.95 times the onset (onset_runs.json) up to the load, "
                              "where their states seed the search (0: none)")
     parser.add_argument("--locate-tolerance", type=float, default=1e-2,
                         help="Branches/Locate tolerance: the bifurcations only start the "
                              "branches here (the onsets are located to 1e-3 by "
                              "onset_table.py)")
     parser.add_argument("--refinements", type=int, default=0)
+    parser.add_argument("--onset-factor", type=float, default=0,
+                        help="study each width at this factor times its onset (onset_runs.json) "
+                             "instead of the common tau_n 0.6176 (0)")
     parser.add_argument("--reuse", action="store_true",
                         help="take the runs kept in benchmarks/results/annulus_study_runs.json")
     parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
     args = parser.parse_args()
 
     executable = buckle_runs.private_copy(args.executable)
+    report = os.path.join(buckle_runs.RESULTS, f"annulus_study{tag(args)}.md")
     kept = {}
-    if os.path.exists(RUNS):
-        with open(RUNS) as f:
+    if os.path.exists(runs_file(args)):
+        with open(runs_file(args)) as f:
             kept = json.load(f)
     results = {}
     for width in args.widths:
@@ -249,13 +279,12 @@ def main():
             continue
         print(f"running l0 {width} ...", flush=True)
         results[width] = kept[width] = run(width, args, executable)
-        with open(RUNS, "w") as f:
+        with open(runs_file(args), "w") as f:
             json.dump(kept, f, indent=1)
-        buckle_runs.write_report(os.path.join(buckle_runs.RESULTS, "annulus_study.md"),
-                                 table(results, args))
-    buckle_runs.write_report(os.path.join(buckle_runs.RESULTS, "annulus_study.md"),
-                             table(results, args))
-    plot(results, os.path.join(buckle_runs.RESULTS, "annulus_study.png"))
+        buckle_runs.write_report(report, table(results, args))
+    buckle_runs.write_report(report, table(results, args))
+    plot(results, os.path.join(buckle_runs.RESULTS, f"annulus_study{tag(args)}.png"),
+         f"{args.onset_factor:g} x onset" if args.onset_factor else f"tau_n {COMMON}")
 
 
 if __name__ == "__main__":

@@ -399,12 +399,18 @@ namespace buckle
     begin               = {s1, r1, x1, lambda1};
     if (!at.modes.empty() && p.located)
       {
-        // The mode whose eigenvalue is nearest zero.
-        unsigned int nearest = 0;
+        // The crossing eigenvalue's mode (the k-th lowest). Not the one
+        // nearest zero: where two crossings lie within one bracket width,
+        // the second is located at the first one's state, and the mode
+        // nearest zero there would be switched along twice. Without all
+        // the unstable pairs, the nearest zero.
+        unsigned int chosen = 0;
         for (unsigned int j = 0; j < at.eigenvalues.size(); ++j)
-          if (std::abs(at.eigenvalues[j]) < std::abs(at.eigenvalues[nearest]))
-            nearest = j;
-        p.mode = at.modes[nearest];
+          if (std::abs(at.eigenvalues[j]) < std::abs(at.eigenvalues[chosen]))
+            chosen = j;
+        if (at.consistent() && k < at.modes.size())
+          chosen = k;
+        p.mode = at.modes[chosen];
       }
     std::tie(p.wavenumber, p.wavelength) = problem.wavenumber(p.mode);
     return p;

@@ -370,23 +370,35 @@ namespace buckle
                               std::vector<BlockVector> &starts)
   {
     // Round k starts from the solutions round k - 1 found (the first: the
-    // first solution); those that are stable have no unstable mode.
-    std::vector<BlockVector> from = {first};
+    // first solution); those recorded as stable (index 0, on the final
+    // mesh) have no unstable mode and are not analysed again.
+    std::vector<BlockVector> from     = {first};
+    std::vector<int>         index_of = {-1};
     for (unsigned int round = 1; round <= parameters.unstable_mode_rounds && !from.empty(); ++round)
       {
-        const std::size_t before = starts.size();
+        const std::size_t before = starts.size(), records_before = recorder.records().size();
         for (unsigned int k = 0; k < from.size(); ++k)
           {
-            context.log << "Starting from the unstable modes of "
-                        << (round == 1 ? std::string("the first solution") :
-                                         "new solution " + std::to_string(k + 1) + " of round " +
-                                           std::to_string(round - 1))
-                        << " on mesh level "
+            const std::string name = round == 1 ? std::string("the first solution") :
+                                                  "new solution " + std::to_string(k + 1) +
+                                                    " of round " + std::to_string(round - 1);
+            if (index_of[k] == 0)
+              {
+                context.log << "Not starting from " << name << ": it is stable (index 0)"
+                            << std::endl;
+                continue;
+              }
+            context.log << "Starting from the unstable modes of " << name << " on mesh level "
                         << (on_coarse_mesh ? context.path_level : context.final_level) << ":"
                         << std::endl;
             modes_of(from[k], round, known, starts);
           }
+        // Each start this round added is one new record, in the same order.
         from.assign(starts.begin() + before, starts.end());
+        index_of.clear();
+        for (std::size_t j = records_before; j < recorder.records().size(); ++j)
+          index_of.push_back(recorder.records()[j].index);
+        index_of.resize(from.size(), -1);
       }
   }
 

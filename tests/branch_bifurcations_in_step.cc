@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // Several bifurcations within one continuation step: the diagonal system
-// F_i = (a_i - lambda) u_i + u_i^3 (six unknowns) has the trivial branch
-// u = 0, whose eigenvalues a_i - lambda cross zero at lambda = a_i, where
-// the pitchforks u_i^2 = lambda - a_i (i alone nonzero) leave it. With
+// F_i = g_i u_i + u_i^3 with g_i = (a_i - lambda) + 2 (a_i - lambda)^2 (six
+// unknowns) has the trivial branch u = 0, whose eigenvalues g_i cross zero
+// at lambda = a_i (curved, so that a secant does not land on them), where
+// the pitchforks u_i^2 = -g_i (i alone nonzero) leave it. With
 // a = 1, 1.02, 1.04, ... and a first step from 0.9 to 1.1, three
 // eigenvalues cross in one step. The follower must locate each bifurcation
 // in turn while 'Maximum branches' leaves room for its new branches, switch
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 
 namespace
 {
@@ -25,6 +27,18 @@ namespace
 
   constexpr unsigned int N    = 6;
   const double           a[N] = {1.0, 1.02, 1.04, 3.0, 4.0, 5.0};
+
+  /** The trivial branch's eigenvalue g_i at @p lambda, and its derivative in lambda. */
+  double
+  g(const unsigned int i, const double lambda)
+  {
+    return (a[i] - lambda) + 2 * (a[i] - lambda) * (a[i] - lambda);
+  }
+  double
+  dg(const unsigned int i, const double lambda)
+  {
+    return -1 - 4 * (a[i] - lambda);
+  }
 
   /** The diagonal equations, solved exactly; eigenpairs are the unit vectors. */
   class Pitchforks : public buckle::NonlinearSystem, public buckle::BranchFollower::Problem
@@ -45,8 +59,8 @@ namespace
       double norm = 0;
       for (unsigned int i = 0; i < N; ++i)
         {
-          residual[i] = (a[i] - lambda) * x(i) + std::pow(x(i), 3);
-          diagonal[i] = a[i] - lambda + 3 * x(i) * x(i);
+          residual[i] = g(i, lambda) * x(i) + std::pow(x(i), 3);
+          diagonal[i] = g(i, lambda) + 3 * x(i) * x(i);
           norm += residual[i] * residual[i];
         }
       Evaluation e;
@@ -90,7 +104,7 @@ namespace
     parameter_derivative(const BlockVector &x, BlockVector &dF) override
     {
       for (unsigned int i = 0; i < N; ++i)
-        dF(i) = -x(i);
+        dF(i) = dg(i, lambda) * x(i);
       dF.compress(dealii::VectorOperation::insert);
     }
     double
@@ -173,10 +187,13 @@ namespace
   report(std::ostream      &out,
          const bool         both_halves,
          const unsigned int branches,
-         const bool         stop_at_first = false)
+         const bool         stop_at_first    = false,
+         const double       locate_tolerance = 0)
   {
     buckle::BranchFollower::Parameters parameters = settings(both_halves, branches);
     parameters.stop_at_first_bifurcation          = stop_at_first;
+    if (locate_tolerance > 0)
+      parameters.locate_tolerance = locate_tolerance;
     const dealii::ConditionalOStream quiet(std::cout, false);
     const buckle::BranchFollower     follower(parameters, quiet);
     Pitchforks                       problem;
@@ -186,8 +203,10 @@ namespace
     for (const auto &p : result.points)
       on_branch0 += p.branch == 0;
     out << "Switched halves " << (both_halves ? "both" : "one") << ", Maximum branches " << branches
-        << (stop_at_first ? ", Stop at first bifurcation" : "") << ": " << result.n_branches
-        << " followed, " << on_branch0 << " point(s) on branch 0" << std::endl;
+        << (stop_at_first ? ", Stop at first bifurcation" : "")
+        << (locate_tolerance > 0 ? ", Locate tolerance " + std::to_string(locate_tolerance) : "")
+        << ": " << result.n_branches << " followed, " << on_branch0 << " point(s) on branch 0"
+        << std::endl;
     for (const auto &p : result.special_points)
       if (p.branch == 0 || stop_at_first)
         {
@@ -201,12 +220,15 @@ namespace
           const unsigned int i = p.index_before + (p.branch > 0 ? 1 : 0);
           const double       c = a[i];
           // An unlocated bracket starts past the bifurcation located before.
-          const bool near = p.located ? std::abs(p.parameter - c) <= 1e-3 * c :
-                                        low <= c && c <= high && (i == 0 || low > a[i - 1]);
+          const double tolerance = std::max(1e-3, locate_tolerance);
+          const bool   near      = p.located ? std::abs(p.parameter - c) <= tolerance * c :
+                                               low <= c && c <= high && (i == 0 || low > a[i - 1]);
           out << (p.located ? ", at a_" : ", in its bracket a_") << i << ": "
               << (near ? "yes" : "NO") << std::endl;
         }
-    // Each switched branch moves one unknown only: the critical mode's.
+    // Each switched branch moves one unknown only: the critical mode's;
+    // no two move the same one the same way.
+    std::set<std::pair<double, bool>> moves;
     for (unsigned int b = 1; b < result.n_branches; ++b)
       {
         double moved = -1, amplitude = 0;
@@ -221,7 +243,10 @@ namespace
             }
         out << "  branch " << b << ": u_" << moved << " alone, sign " << (amplitude > 0 ? "+" : "-")
             << ": " << (one ? "yes" : "NO") << std::endl;
+        moves.insert({moved, amplitude > 0});
       }
+    out << "  each switched branch along its own mode: "
+        << (moves.size() + 1 == result.n_branches ? "yes" : "NO") << std::endl;
   }
 } // namespace
 
@@ -236,11 +261,17 @@ main(int argc, char **argv)
   // Each branch to its first bifurcation: the trivial one to a_0, the
   // pitchfork u_0 switched onto there to a_1, where its index changes.
   report(out, false, 2, true);
+  // A tolerance wider than the crossings lie apart: the brackets are
+  // narrowed only until each holds one crossing, so the second and the
+  // third are located at the same state (the second's upper end, where
+  // u_1's eigenvalue is nearer zero than u_2's), and each must still be
+  // switched along its own mode (u_1, then u_2).
+  report(out, false, 4, false, 0.1);
 
   // 'Start at': the trivial state given at lambda = 1.1 (beyond the three
   // bifurcations) is carried down to 0.9 and followed from there; the
   // pitchfork of u_0 switched onto at a_0 passes the given 1.1 with
-  // u_0^2 = 1.1 - a_0: that state is kept.
+  // u_0^2 = -g_0(1.1): that state is kept.
   buckle::BranchFollower::Parameters parameters = settings(false, 2);
   parameters.start_at                           = 0.9;
   const dealii::ConditionalOStream quiet(std::cout, false);
@@ -250,7 +281,7 @@ main(int argc, char **argv)
   out << "Start at 0.9, given 1.1: branch 0 starts at " << result.points.front().parameter << "; "
       << result.crossings.size() << " state(s) kept at 1.1";
   for (const auto &c : result.crossings)
-    out << ", branch " << c.branch << " with u_0 = sqrt(1.1 - a_0): "
-        << (std::abs(std::abs(c.state(0)) - std::sqrt(1.1 - a[0])) < 1e-8 ? "yes" : "NO");
+    out << ", branch " << c.branch << " with u_0 = sqrt(-g_0(1.1)): "
+        << (std::abs(std::abs(c.state(0)) - std::sqrt(-g(0, 1.1))) < 1e-8 ? "yes" : "NO");
   out << std::endl;
 }
