@@ -47,6 +47,7 @@ set(BUCKLE_SOURCES
   source/stability.cc
   source/branch_follower.cc
   source/elasticity_branch.cc
+  source/voltage_series.cc
   source/symmetry_images.cc
   source/output_writer.cc
   source/run_summary.cc

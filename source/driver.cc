@@ -29,6 +29,7 @@ namespace buckle
     SolutionSearch::Parameters::declare_parameters(prm);
     Stability::Parameters::declare_parameters(prm);
     BranchFollower::Parameters::declare_parameters(prm);
+    VoltageSeries::Parameters::declare_parameters(prm);
   }
 
   Driver::Driver(MPI_Comm comm, ParameterHandler &prm, std::ostream &log)
@@ -49,6 +50,7 @@ namespace buckle
     search_parameters.parse_parameters(prm, loads);
     stability_parameters.parse_parameters(prm);
     branch_parameters.parse_parameters(prm);
+    voltage_parameters.parse_parameters(prm);
     scene = Scene::create(run_parameters.scene, prm, loads);
     ParameterTools::require(!search_parameters.continuation.enabled ||
                               scene->electrode_loads() != nullptr,
@@ -80,6 +82,12 @@ namespace buckle
                                 "kappa can only be followed with a normal traction and a "
                                 "fringe width (Loads: tau_n > 0, s0 > 0)");
       }
+    ParameterTools::require(!voltage_parameters.enabled() ||
+                              (scene->electrode_loads() != nullptr && loads.tau_n > 0),
+                            "Voltage",
+                            "Voltages",
+                            "a voltage series needs electrode loads with a normal traction "
+                            "(Loads/Normal traction > 0: the reference voltage's)");
     ParameterTools::require(!search_parameters.start_from_branches || branch_parameters.enabled,
                             "Deflation",
                             "Start from branches",
@@ -116,6 +124,8 @@ namespace buckle
         finish_on_final_mesh(level, state, writer, summary, residual);
         SolutionRecorder recorder(*scene, writer, stability, timer, pcout);
         record_first_solution(level, state, residual, recorder, summary);
+        if (voltage_parameters.enabled())
+          run_voltage_series(level, state, writer, recorder, summary);
         if (search_parameters.enabled())
           search(level, material, state, first_on_path_mesh, recorder, writer, timer, summary);
         if (branch_parameters.enabled && !summary.branches)
@@ -346,6 +356,53 @@ namespace buckle
       states.push_back(c.state);
     summary.branches = std::move(result);
     return states;
+  }
+
+  void
+  Driver::run_voltage_series(Level             &level,
+                             const BlockVector &first,
+                             OutputWriter      &writer,
+                             SolutionRecorder  &recorder,
+                             RunSummary        &summary)
+  {
+    std::ostringstream table;
+    table << "voltage,tau_n,tau_t,thickness,iterations,newton_iterations,energy,"
+             "central_deflection,max_deflection,ripples,wavelength,index,smallest_eigenvalue\n";
+    const auto on_point = [&](const VoltageSeries::Point &p, const BlockVector &x) {
+      Stability::Result stable;
+      SolutionRecord    r = recorder.measure(level, x, SolutionRecord(), stable);
+      r.id                = summary.voltage_series.size();
+      r.newton_iterations = p.newton_iterations;
+      std::ostringstream by;
+      by << "voltage " << p.voltage;
+      r.found_by = by.str();
+      summary.voltage_series.push_back({p, r});
+      std::ostringstream number;
+      number << std::setw(4) << std::setfill('0') << r.id;
+      const BlockVector g = level.problem.make_ghosted(x);
+      writer.write_solution(level.problem, g, "voltage", r.id, false);
+      writer.write_profile("profile-voltage-" + number.str() + ".csv",
+                           SolutionMeasures::midline_profile(level.problem, g));
+      table << std::setprecision(10) << p.voltage << ',' << p.tau_n << ',' << p.tau_t << ','
+            << p.thickness << ',' << p.iterations << ',' << p.newton_iterations << ','
+            << r.energy.total() << ',' << r.central_deflection << ',' << r.max_deflection << ',';
+      if (r.ripples >= 0)
+        table << r.ripples << ',' << r.wavelength;
+      else
+        table << ',';
+      table << ',' << (r.index < 0 ? std::string() : std::to_string(r.index)) << ',';
+      if (!r.eigenvalues.empty())
+        table << r.eigenvalues[0];
+      table << '\n';
+      writer.write_file("voltage_series.csv", table.str());
+      pcout << "  V = " << p.voltage << ": tau_n = " << std::setprecision(6) << p.tau_n
+            << ", tau_t = " << p.tau_t << ", D = " << p.thickness
+            << ", Pi = " << std::setprecision(10) << r.energy.total() << ", central deflection "
+            << r.central_deflection << " (" << p.iterations << " fixed-point iterations, "
+            << p.newton_iterations << " Newton)" << std::endl;
+    };
+    VoltageSeries series(voltage_parameters, level, *scene, loads, newton, pcout);
+    series.run(first, on_point);
   }
 
   void

@@ -268,6 +268,24 @@ namespace buckle
           json.open('{').entry("branch", c.branch).entry("energy", c.energy).close('}');
         json.close(']').close('}');
       }
+    if (!voltage_series.empty())
+      {
+        json.key("voltage_series").open('[');
+        for (const auto &v : voltage_series)
+          {
+            json.open('{')
+              .entry("voltage", v.point.voltage)
+              .entry("tau_n", v.point.tau_n)
+              .entry("tau_t", v.point.tau_t)
+              .entry("thickness", v.point.thickness)
+              .entry("iterations", v.point.iterations)
+              .entry("newton_iterations", v.point.newton_iterations)
+              .key("solution");
+            write_solution(json, v.measures);
+            json.close('}');
+          }
+        json.close(']');
+      }
     json.key("timings").open('{');
     for (const auto &[section, seconds] : timings)
       json.entry(section, seconds);

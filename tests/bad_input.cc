@@ -60,6 +60,11 @@ main(int argc, char **argv)
     {"tau_t without kappa or width",
      base + "subsection Loads\n set Fringing strength =\n set Fringe width =\n"
             " set Tangential traction = 0.01\nend\n"},
+    {"voltages not increasing", base + "subsection Voltage\n set Voltages = 0, 2, 1\nend\n"},
+    {"voltage not a number", base + "subsection Voltage\n set Voltages = 1, 2kV\nend\n"},
+    {"voltage series without a traction",
+     base + "subsection Loads\n set Normal traction = 0\n set Tangential traction = 0\n"
+            " set Fringe width =\nend\nsubsection Voltage\n set Voltages = 1, 2\nend\n"},
   };
 
   unsigned int k = 0;

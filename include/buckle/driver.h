@@ -16,6 +16,7 @@
 #include <buckle/solution_recorder.h>
 #include <buckle/solution_search.h>
 #include <buckle/stability.h>
+#include <buckle/voltage_series.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
@@ -98,6 +99,18 @@ namespace buckle
                     OutputWriter      &writer,
                     RunSummary        &summary);
 
+    /**
+     * The voltage series from the first solution @p first: each voltage's
+     * state measured (with its stability if the analysis is on), its VTU and
+     * profile written and its row added to voltage_series.csv as it is done.
+     */
+    void
+    run_voltage_series(Level             &level,
+                       const BlockVector &first,
+                       OutputWriter      &writer,
+                       SolutionRecorder  &recorder,
+                       RunSummary        &summary);
+
     /** Timings, memory and wall time into @p summary, written as summary.json. */
     void
     complete_summary(RunSummary &summary, const dealii::TimerOutput &timer, double wall_time) const;
@@ -128,6 +141,7 @@ namespace buckle
     SolutionSearch::Parameters search_parameters;
     Stability::Parameters      stability_parameters;
     BranchFollower::Parameters branch_parameters;
+    VoltageSeries::Parameters  voltage_parameters;
     std::unique_ptr<Scene>     scene;
     const NewtonSolver         newton;
     const Stability            stability;

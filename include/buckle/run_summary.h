@@ -6,6 +6,7 @@
 #include <buckle/newton_solver.h>
 #include <buckle/solution_measures.h>
 #include <buckle/solution_search.h>
+#include <buckle/voltage_series.h>
 
 #include <deal.II/base/types.h>
 
@@ -50,6 +51,13 @@ namespace buckle
     std::optional<ErrorNorms>                 errors;
     std::optional<SolutionSearch::Statistics> search;
     std::optional<BranchFollower::Result>     branches; // if followed
+    /** One voltage of a voltage series: the law's solution and the state's measures. */
+    struct Voltage
+    {
+      VoltageSeries::Point point;
+      SolutionRecord       measures;
+    };
+    std::vector<Voltage> voltage_series; // in the order run
 
     std::map<std::string, double> timings; // wall seconds per section of the timer
     double                        wall_time       = 0;

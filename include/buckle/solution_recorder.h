@@ -31,6 +31,14 @@ namespace buckle
                      dealii::TimerOutput              &timer,
                      const dealii::ConditionalOStream &log);
 
+    /**
+     * @p r with the measures of @p x (on @p level) filled in: energy,
+     * deflections, ripples and, if the analysis is on, stability (its result,
+     * with the modes, in @p stable). Writes nothing.
+     */
+    SolutionRecord
+    measure(Level &level, const BlockVector &x, SolutionRecord r, Stability::Result &stable) const;
+
     /** Measure, write and list @p x (on @p level) as the next solution; returns its record. */
     SolutionRecord
     record(Level &level, const BlockVector &x, SolutionRecord r);

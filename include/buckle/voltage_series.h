@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#pragma once
+
+#include <buckle/electrode_loads.h>
+#include <buckle/level.h>
+#include <buckle/newton_solver.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <functional>
+#include <vector>
+
+namespace buckle
+{
+  class Scene;
+
+  /**
+   * The paper's voltage law and a series of voltages (SPEC 7). The normal
+   * traction follows the voltage V as
+   *
+   *   tau_n(V) = tau_n_ref (V / V_ref)^2 (D_ref / D(V))^3,
+   *
+   * D the deformed thickness at the centre, solved at each voltage by the
+   * paper's fixed-point iteration (each iterate's tau_n from the previous
+   * iterate's D, each iterate Newton-solved from the last); tau_t follows at
+   * fixed kappa and s0. The reference is the run's first solution: the normal
+   * traction of subsection 'Loads' belongs to 'Reference voltage', and its
+   * thickness is D_ref. The voltages are taken in the given (increasing)
+   * order, each started from the previous voltage's solution (the first from
+   * the reference's), in halving steps of tau_n where a full step fails.
+   */
+  class VoltageSeries
+  {
+  public:
+    struct Parameters
+    {
+      std::vector<double> voltages; // empty: no series
+      double              reference_voltage = 3;
+      double              tolerance         = 1e-4;
+      unsigned int        max_iterations    = 30;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      bool
+      enabled() const
+      {
+        return !voltages.empty();
+      }
+    };
+
+    /** One voltage's equilibrium. */
+    struct Point
+    {
+      double       voltage           = 0;
+      double       tau_n             = 0;
+      double       tau_t             = 0;
+      double       thickness         = 0; // D at the centre
+      unsigned int iterations        = 0; // of the fixed point
+      unsigned int newton_iterations = 0; // all of its Newton solves
+    };
+
+    VoltageSeries(const Parameters                 &parameters,
+                  Level                            &level,
+                  Scene                            &scene,
+                  const ElectrodeLoads             &given,
+                  const NewtonSolver               &newton,
+                  const dealii::ConditionalOStream &log);
+
+    /**
+     * Every voltage in turn from the reference state @p reference (the
+     * first solution, at the given loads, on the level's mesh); @p on_point
+     * receives each voltage's point and state as it is done. Throws
+     * ConvergenceFailure (the points done kept by @p on_point) where Newton
+     * or the fixed point fails. The scene's loads are the given ones again on
+     * return.
+     */
+    std::vector<Point>
+    run(const BlockVector                                             &reference,
+        const std::function<void(const Point &, const BlockVector &)> &on_point);
+
+    /** The deformed distance between the top and bottom faces at the scene's centre. */
+    static double
+    thickness(const Problem &problem, const BlockVector &ghosted, const Scene &scene);
+
+  private:
+    /** The normal traction of voltage @p V at thickness @p D. */
+    double
+    traction(double V, double D) const;
+
+    /** Apply tau_n = @p tau (tau_t following) to the scene and the system. */
+    void
+    set_traction(double tau) const;
+
+    /**
+     * Newton at tau_n = @p tau from @p x (an equilibrium at @p from), halving
+     * the step in tau_n where one fails; adds the iterations to
+     * @p iterations. False if a step fails below 1/64 of the whole.
+     */
+    bool
+    solve_at(BlockVector &x, double from, double tau, unsigned int &iterations) const;
+
+    const Parameters                 &parameters;
+    Level                            &level;
+    Scene                            &scene;
+    const ElectrodeLoads              given;
+    const NewtonSolver               &newton;
+    const dealii::ConditionalOStream &log;
+    double                            reference_thickness = 0;
+  };
+} // namespace buckle

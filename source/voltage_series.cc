@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/load_parameter.h>
+#include <buckle/parameters.h>
+#include <buckle/scene.h>
+#include <buckle/solution_measures.h>
+#include <buckle/voltage_series.h>
+
+#include <deal.II/base/utilities.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** @p x with six significant digits, for messages. */
+    std::string
+    text(const double x)
+    {
+      std::ostringstream s;
+      s << std::setprecision(6) << x;
+      return s.str();
+    }
+  } // namespace
+
+  void
+  VoltageSeries::Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Voltage");
+    prm.declare_entry("Voltages",
+                      "",
+                      Patterns::Anything(),
+                      "A comma-separated, increasing list of voltages (in the unit of "
+                      "'Reference voltage', e.g. kV). Empty: no voltage series. Otherwise, "
+                      "after the first solution, the normal traction of each voltage V is "
+                      "tau_n = tau_n_ref (V/V_ref)^2 (D_ref/D)^3 (the paper's law), D the "
+                      "deformed thickness at the centre, solved by fixed-point iteration; "
+                      "tau_n_ref is subsection 'Loads' normal traction, D_ref the first "
+                      "solution's thickness, and tau_t follows at fixed kappa and s0. Each "
+                      "voltage starts from the previous one's solution. Writes "
+                      "voltage_series.csv (a row a voltage) and a profile and VTU a "
+                      "voltage.");
+    prm.declare_entry("Reference voltage",
+                      "3",
+                      Patterns::Double(0.0),
+                      "V_ref, the voltage at which the normal traction of subsection 'Loads' "
+                      "was calibrated (the paper's disc fit: 3 kV, 0.18).");
+    prm.declare_entry("Tolerance",
+                      "1e-4",
+                      Patterns::Double(0.0, 1.0),
+                      "The fixed point has converged when tau_n changes by less than this, "
+                      "relative, from one iterate to the next.");
+    prm.declare_entry("Maximum iterations",
+                      "30",
+                      Patterns::Integer(1),
+                      "Most fixed-point iterations at one voltage; more, and the run stops "
+                      "there (near the electromechanical instability the iteration stops "
+                      "contracting).");
+    prm.leave_subsection();
+  }
+
+  void
+  VoltageSeries::Parameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Voltage");
+    voltages.clear();
+    const std::string list = prm.get("Voltages");
+    for (const std::string &item : Utilities::split_string_list(list, ','))
+      {
+        std::istringstream in(item);
+        double             V;
+        in >> V;
+        ParameterTools::require(!in.fail() && (in >> std::ws).eof() && std::isfinite(V) && V >= 0,
+                                "Voltage",
+                                "Voltages",
+                                "'" + item + "' is not a finite, non-negative number");
+        ParameterTools::require(voltages.empty() || V > voltages.back(),
+                                "Voltage",
+                                "Voltages",
+                                "the list must increase, but " + item + " follows " +
+                                  text(voltages.empty() ? 0.0 : voltages.back()));
+        voltages.push_back(V);
+      }
+    reference_voltage = prm.get_double("Reference voltage");
+    tolerance         = prm.get_double("Tolerance");
+    max_iterations    = prm.get_integer("Maximum iterations");
+    ParameterTools::require(voltages.empty() || reference_voltage > 0,
+                            "Voltage",
+                            "Reference voltage",
+                            "must be positive for a voltage series");
+    prm.leave_subsection();
+  }
+
+  VoltageSeries::VoltageSeries(const Parameters         &parameters,
+                               Level                    &level,
+                               Scene                    &scene,
+                               const ElectrodeLoads     &given,
+                               const NewtonSolver       &newton,
+                               const ConditionalOStream &log)
+    : parameters(parameters)
+    , level(level)
+    , scene(scene)
+    , given(given)
+    , newton(newton)
+    , log(log)
+  {}
+
+  double
+  VoltageSeries::thickness(const Problem &problem, const BlockVector &ghosted, const Scene &scene)
+  {
+    const dealii::Point<3>        centre = scene.central_point();
+    const dealii::Point<3>        top(centre[0], centre[1], ElectrodeLoads::thickness);
+    const dealii::Point<3>        bottom(centre[0], centre[1], 0.0);
+    const Tensor<1, 3>    gap = top - bottom;
+    std::vector<dealii::Point<3>> faces{top, bottom};
+    double                squared = 0;
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        const std::vector<double> u = SolutionMeasures::path_values(problem, ghosted, faces, c);
+        squared += std::pow(gap[c] + u[0] - u[1], 2);
+      }
+    return std::sqrt(squared);
+  }
+
+  double
+  VoltageSeries::traction(const double V, const double D) const
+  {
+    return given.tau_n * std::pow(V / parameters.reference_voltage, 2) *
+           std::pow(reference_thickness / D, 3);
+  }
+
+  void
+  VoltageSeries::set_traction(const double tau) const
+  {
+    LoadParameter("tau_n", scene, given).set(tau, level.system);
+  }
+
+  bool
+  VoltageSeries::solve_at(BlockVector       &x,
+                          const double       from,
+                          const double       tau,
+                          unsigned int      &iterations) const
+  {
+    double       at = from, step = tau - from;
+    const double least = std::abs(tau - from) / 64;
+    while (at != tau)
+      {
+        const double next = std::abs(tau - at) <= std::abs(step) ? tau : at + step;
+        BlockVector  y(x);
+        set_traction(next);
+        const NewtonResult result = newton.solve(level.system, y, 1.0);
+        iterations += result.iterations;
+        if (result.converged)
+          {
+            x = y, at = next;
+            step *= 1.5;
+          }
+        else if (std::abs(step *= 0.5) < least)
+          return false;
+        else
+          log << "    Newton failed at tau_n = " << next << " (" << result.reason
+              << "); from " << at << " in a step of " << step << std::endl;
+      }
+    return true;
+  }
+
+  std::vector<VoltageSeries::Point>
+  VoltageSeries::run(const BlockVector                                             &reference,
+                     const std::function<void(const Point &, const BlockVector &)> &on_point)
+  {
+    reference_thickness = thickness(level.problem, level.problem.make_ghosted(reference), scene);
+    log << "Voltage series: the reference, tau_n = " << given.tau_n << " at V = "
+        << parameters.reference_voltage << ", has thickness D_ref = " << std::setprecision(8)
+        << reference_thickness << " at the centre" << std::endl;
+    std::vector<Point> points;
+    BlockVector        x   = reference;
+    double             tau = given.tau_n, D = reference_thickness;
+    for (const double V : parameters.voltages)
+      {
+        Point p;
+        p.voltage = V;
+        log << "  V = " << V << ":" << std::endl;
+        for (double next = traction(V, D);; next = traction(V, D))
+          {
+            if (p.iterations > 0 &&
+                std::abs(next - tau) <= parameters.tolerance * std::max(std::abs(next), 1e-300))
+              break;
+            if (p.iterations == parameters.max_iterations)
+              {
+                set_traction(given.tau_n);
+                throw ConvergenceFailure("the voltage law's fixed point did not converge at V = " +
+                                         text(V) + " in " +
+                                         text(parameters.max_iterations) +
+                                         " iterations (tau_n " + text(tau) +
+                                         " -> " + text(next) + ")");
+              }
+            if (!solve_at(x, tau, next, p.newton_iterations))
+              {
+                set_traction(given.tau_n);
+                throw ConvergenceFailure("Newton failed at V = " + text(V) +
+                                         " on the way from tau_n = " + text(tau) +
+                                         " to " + text(next));
+              }
+            const double change = next - tau;
+            tau                 = next;
+            D = thickness(level.problem, level.problem.make_ghosted(x), scene);
+            ++p.iterations;
+            log << "    iteration " << p.iterations << ": tau_n = " << std::setprecision(8) << tau
+                << " (change " << std::setprecision(3) << change << "), D = "
+                << std::setprecision(8) << D << ", Newton iterations " << p.newton_iterations
+                << std::endl;
+            if (V == 0)
+              break; // tau_n = 0 whatever D is
+          }
+        p.tau_n     = tau;
+        p.tau_t     = scene.electrode_loads()->tau_t;
+        p.thickness = D;
+        points.push_back(p);
+        on_point(p, x);
+      }
+    set_traction(given.tau_n);
+    return points;
+  }
+} // namespace buckle
