@@ -6,7 +6,7 @@ both switched halves. Checks that postprocess/vtu.py reads the solution's VTU
 pieces (the largest |u_z| over the points equals solutions.csv's maximum
 deflection to single precision), that bifurcation_diagram.py and gallery.py
 write their PNG files, and that the diagram's branches are the three the run
-followed.
+followed; and that voltage_series.py draws a small disc's voltage series.
 
     python3 tests/postprocess_pictures.py BUCKLE_EXECUTABLE WORK_DIRECTORY
 """
@@ -17,6 +17,55 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "postprocess"))
 import vtu  # noqa: E402
+
+
+# A small disc (that of the C++ tests' small_disc()) with a voltage series.
+SMALL_DISC_VOLTAGES = """set Scene = disc
+set Output directory = {output}
+subsection Loads
+  set Gravity           = 0.01
+  set Normal traction   = 0.1
+  set Fringing strength = 0.6
+  set Fringe width      = 4
+end
+subsection Disc
+  set Diameter                      = 60
+  set Electrode diameter            = 24
+  set Element size in active region = 4
+  set Element size at clamp         = 8
+end
+subsection Discretisation
+  set Global refinements = 0
+end
+subsection Output
+  set Write VTU = false
+end
+subsection Voltage
+  set Voltages = 0, 2, 3, 4
+end
+"""
+
+
+def voltage_series(executable, work):
+    """voltage_series.py on a small disc's series: one panel a voltage in its PNG."""
+    output = os.path.join(work, "voltages")
+    prm = os.path.join(work, "voltages.prm")
+    with open(prm, "w") as f:
+        f.write(SMALL_DISC_VOLTAGES.format(output=output))
+    subprocess.run([executable, prm], check=True, cwd=work, stdout=subprocess.DEVNULL)
+    rows = vtu.read_csv(os.path.join(output, "voltage_series.csv"))
+    print("voltage series: " + ", ".join(f"V {r['voltage']:g} tau_n {r['tau_n']:.4g}"
+                                        for r in rows))
+    out = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "voltage_series.py"),
+                          output], check=True, capture_output=True, text=True).stdout
+    print(out.strip().replace(output + "/", ""))
+    path = os.path.join(output, "voltage_series.png")
+    failures = []
+    if len(rows) != 4:
+        failures.append(f"voltage_series.csv has {len(rows)} rows, not 4")
+    if not os.path.exists(path) or os.path.getsize(path) < 1000:
+        failures.append("voltage_series.png missing or empty")
+    return failures
 
 
 def main():
@@ -53,6 +102,7 @@ def main():
             failures.append(f"{name} missing or empty")
         if script == "bifurcation_diagram.py" and "3 branch(es)" not in out:
             failures.append("the diagram does not show the three branches")
+    failures += voltage_series(executable, work)
     for f in failures:
         print("FAILED:", f)
     sys.exit(1 if failures else 0)
