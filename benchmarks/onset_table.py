@@ -228,10 +228,16 @@ def main():
                     r["requested_start"] = start  # noted in the header
                 results[key] = r
                 keep(key, r)
-                rows = [row(w, g, m, results[w, g, m], results.get((w, g, "coarse")))
-                        for g in args.gravities for w in args.widths for m in args.meshes
-                        if (w, g, m) in results]
-                buckle_runs.write_report(args.output, "\n".join(lines + rows) + "\n")
+                report(args, lines, results)
+    report(args, lines, results)  # also when every row was kept (--reuse)
+
+
+def report(args, lines, results):
+    """The table of the rows in @p results so far, written to --output."""
+    rows = [row(w, g, m, results[w, g, m], results.get((w, g, "coarse")))
+            for g in args.gravities for w in args.widths for m in args.meshes
+            if (w, g, m) in results]
+    buckle_runs.write_report(args.output, "\n".join(lines + rows) + "\n")
 
 if __name__ == "__main__":
     main()

@@ -10,7 +10,7 @@ and Newton iterations, Pi and central deflection, with the run's wall time:
   benchmarks/results/voltage_series.png   postprocess/voltage_series.py's panels
   benchmarks/results/voltage_series.log   the run's log
 
-    python3 benchmarks/voltage_series.py [--ranks 2] [--prm prm/paper/disc-voltages.prm]
+    python3 benchmarks/voltage_series.py [--ranks 2] [--prm prm/paper/disc-voltages.prm] [--reuse]
 """
 import argparse
 import os
@@ -30,15 +30,21 @@ def main():
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--prm", default=os.path.join(ROOT, "prm", "paper", "disc-voltages.prm"))
     parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
+    parser.add_argument("--reuse", action="store_true",
+                        help="tabulate the last run's output instead of running again")
     args = parser.parse_args()
 
     output = "output/benchmark-voltage-series"
     text = f"include {os.path.abspath(args.prm)}\nset Output directory = {output}\n"
     log = os.path.join(buckle_runs.RESULTS, "voltage_series.log")
-    executable = buckle_runs.private_copy(args.executable)
-    status, _, elapsed = buckle_runs.run(text, args.ranks, executable, log,
-                                         output_directory=output)
-    s = buckle_runs.read_summary(output)
+    if args.reuse:
+        s = buckle_runs.read_summary(output)
+        status, elapsed = 0, (s or {}).get("wall_time", 0)
+    else:
+        executable = buckle_runs.private_copy(args.executable)
+        status, _, elapsed = buckle_runs.run(text, args.ranks, executable, log,
+                                             output_directory=output)
+        s = buckle_runs.read_summary(output)
     if status != 0 or not buckle_runs.completed(s):
         sys.exit(f"the run failed (status {status}); see {log}")
     lines = [
@@ -46,7 +52,7 @@ def main():
         f"`{buckle_runs.command_line()}`: the 3 kV fit disc (tau_n 0.18) as the reference, "
         "then each voltage's tau_n from tau_n = 0.18 (V/3)^2 (D_ref/D)^3 by fixed-point "
         "iteration (D the deformed thickness at the centre), each voltage started from the "
-        f"previous one's solution; {s['n_dofs']} DoFs; wall time {elapsed:.0f} s for the whole "
+        f"previous one's solution; {s['dofs']} DoFs; wall time {elapsed:.0f} s for the whole "
         "run (load path, 3 kV solution and the series). 'paper': the values the paper states "
         "from the same law.",
         "",
