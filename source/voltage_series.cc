@@ -115,9 +115,9 @@ namespace buckle
     const dealii::Point<3>        centre = scene.central_point();
     const dealii::Point<3>        top(centre[0], centre[1], ElectrodeLoads::thickness);
     const dealii::Point<3>        bottom(centre[0], centre[1], 0.0);
-    const Tensor<1, 3>    gap = top - bottom;
+    const Tensor<1, 3>            gap = top - bottom;
     std::vector<dealii::Point<3>> faces{top, bottom};
-    double                squared = 0;
+    double                        squared = 0;
     for (unsigned int c = 0; c < 3; ++c)
       {
         const std::vector<double> u = SolutionMeasures::path_values(problem, ghosted, faces, c);
@@ -140,10 +140,10 @@ namespace buckle
   }
 
   bool
-  VoltageSeries::solve_at(BlockVector       &x,
-                          const double       from,
-                          const double       tau,
-                          unsigned int      &iterations) const
+  VoltageSeries::solve_at(BlockVector  &x,
+                          const double  from,
+                          const double  tau,
+                          unsigned int &iterations) const
   {
     double       at = from, step = tau - from;
     const double least = std::abs(tau - from) / 64;
@@ -162,8 +162,8 @@ namespace buckle
         else if (std::abs(step *= 0.5) < least)
           return false;
         else
-          log << "    Newton failed at tau_n = " << next << " (" << result.reason
-              << "); from " << at << " in a step of " << step << std::endl;
+          log << "    Newton failed at tau_n = " << next << " (" << result.reason << "); from "
+              << at << " in a step of " << step << std::endl;
       }
     return true;
   }
@@ -173,9 +173,10 @@ namespace buckle
                      const std::function<void(const Point &, const BlockVector &)> &on_point)
   {
     reference_thickness = thickness(level.problem, level.problem.make_ghosted(reference), scene);
-    log << "Voltage series: the reference, tau_n = " << given.tau_n << " at V = "
-        << parameters.reference_voltage << ", has thickness D_ref = " << std::setprecision(8)
-        << reference_thickness << " at the centre" << std::endl;
+    log << "Voltage series: the reference, tau_n = " << given.tau_n
+        << " at V = " << parameters.reference_voltage
+        << ", has thickness D_ref = " << std::setprecision(8) << reference_thickness
+        << " at the centre" << std::endl;
     std::vector<Point> points;
     BlockVector        x   = reference;
     double             tau = given.tau_n, D = reference_thickness;
@@ -192,27 +193,26 @@ namespace buckle
             if (p.iterations == parameters.max_iterations)
               {
                 set_traction(given.tau_n);
-                throw ConvergenceFailure("the voltage law's fixed point did not converge at V = " +
-                                         text(V) + " in " +
-                                         text(parameters.max_iterations) +
-                                         " iterations (tau_n " + text(tau) +
-                                         " -> " + text(next) + ")");
+                throw ConvergenceFailure(
+                  "the voltage law's fixed point did not converge at V = " + text(V) + " in " +
+                  text(parameters.max_iterations) + " iterations (tau_n " + text(tau) + " -> " +
+                  text(next) + ")");
               }
             if (!solve_at(x, tau, next, p.newton_iterations))
               {
                 set_traction(given.tau_n);
                 throw ConvergenceFailure("Newton failed at V = " + text(V) +
-                                         " on the way from tau_n = " + text(tau) +
-                                         " to " + text(next));
+                                         " on the way from tau_n = " + text(tau) + " to " +
+                                         text(next));
               }
             const double change = next - tau;
             tau                 = next;
-            D = thickness(level.problem, level.problem.make_ghosted(x), scene);
+            D                   = thickness(level.problem, level.problem.make_ghosted(x), scene);
             ++p.iterations;
             log << "    iteration " << p.iterations << ": tau_n = " << std::setprecision(8) << tau
-                << " (change " << std::setprecision(3) << change << "), D = "
-                << std::setprecision(8) << D << ", Newton iterations " << p.newton_iterations
-                << std::endl;
+                << " (change " << std::setprecision(3) << change
+                << "), D = " << std::setprecision(8) << D << ", Newton iterations "
+                << p.newton_iterations << std::endl;
             if (V == 0)
               break; // tau_n = 0 whatever D is
           }

@@ -15,16 +15,16 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream                            &out = buckle_test::output();
 
-  const buckle::RunSummary s = buckle_test::run(buckle_test::small_disc(R"(
+  const buckle::RunSummary s       = buckle_test::run(buckle_test::small_disc(R"(
 subsection Voltage
   set Voltages          = 0, 1, 2, 3, 4
   set Reference voltage = 3
   set Tolerance         = 1e-6
 end
 )"));
-  const double tau_ref = 0.1, D_ref = s.voltage_series[3].point.thickness;
-  const double E_ref = s.solution.energy.total();
-  bool         law = true, thinning = true, follows_kappa = true;
+  const double             tau_ref = 0.1, D_ref = s.voltage_series[3].point.thickness;
+  const double             E_ref = s.solution.energy.total();
+  bool                     law = true, thinning = true, follows_kappa = true;
   for (unsigned int i = 0; i < s.voltage_series.size(); ++i)
     {
       const auto  &v = s.voltage_series[i];
@@ -35,7 +35,8 @@ end
       if (V > 0)
         {
           // The law with the reference's thickness (V = 3's D is D_ref).
-          const double implied = tau_ref * std::pow(V / 3.0, 2) * std::pow(D_ref / v.point.thickness, 3);
+          const double implied =
+            tau_ref * std::pow(V / 3.0, 2) * std::pow(D_ref / v.point.thickness, 3);
           law = law && std::abs(v.point.tau_n / implied - 1) < 1e-5;
         }
       if (i > 0)
@@ -52,15 +53,14 @@ end
   const auto &back = s.voltage_series[3];
   out << "V = V_ref gives back the reference: tau_n "
       << (std::abs(back.point.tau_n / tau_ref - 1) < 1e-6 ? "yes" : "NO") << ", energy "
-      << (std::abs(back.measures.energy.total() / E_ref - 1) < 1e-7 ? "yes" : "NO")
-      << std::endl;
+      << (std::abs(back.measures.energy.total() / E_ref - 1) < 1e-7 ? "yes" : "NO") << std::endl;
 
   // The load path straight to V = 4's traction reaches the same state.
-  const auto              &four = s.voltage_series[4];
-  std::ostringstream       direct_loads;
-  direct_loads << std::setprecision(17) << "subsection Loads\n  set Normal traction = "
-               << four.point.tau_n << "\nend\n";
-  const buckle::RunSummary d = buckle_test::run(buckle_test::small_disc(direct_loads.str()));
+  const auto        &four = s.voltage_series[4];
+  std::ostringstream direct_loads;
+  direct_loads << std::setprecision(17)
+               << "subsection Loads\n  set Normal traction = " << four.point.tau_n << "\nend\n";
+  const buckle::RunSummary d  = buckle_test::run(buckle_test::small_disc(direct_loads.str()));
   const double             E4 = four.measures.energy.total(), Ed = d.solution.energy.total();
   out << "V = 4 as the load path reaches it: energy to 1e-8 "
       << (std::abs(E4 / Ed - 1) < 1e-8 ? "yes" : "NO") << ", central deflection to 1e-6 "
