@@ -453,6 +453,14 @@ namespace buckle
                 << std::setprecision(4) << r.shift << "  " << r.found_by << std::defaultfloat
                 << "\n";
       }
+    if (!summary.voltage_series.empty())
+      {
+        pcout << "  voltage series (V: tau_n, D at the centre, central deflection):\n";
+        for (const auto &v : summary.voltage_series)
+          pcout << "    " << std::setw(8) << v.point.voltage << ": " << std::setprecision(6)
+                << v.point.tau_n << ", " << v.point.thickness << ", "
+                << v.measures.central_deflection << "\n";
+      }
     pcout << "  DoFs                    = " << summary.n_dofs << "\n"
           << "  peak memory per rank    = " << std::setprecision(4) << summary.peak_memory_mib
           << " MiB\n"
