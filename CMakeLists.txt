@@ -30,6 +30,7 @@ set(BUCKLE_SOURCES
   source/load_parameter.cc
   source/assembler.cc
   source/problem.cc
+  source/profile_fit.cc
   source/linear_solver.cc
   source/linear_solver_${BACK_END}.cc
   source/elasticity_system.cc

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 namespace buckle
@@ -30,6 +31,7 @@ namespace buckle
     Stability::Parameters::declare_parameters(prm);
     BranchFollower::Parameters::declare_parameters(prm);
     VoltageSeries::Parameters::declare_parameters(prm);
+    ProfileFit::Parameters::declare_parameters(prm);
   }
 
   Driver::Driver(MPI_Comm comm, ParameterHandler &prm, std::ostream &log)
@@ -51,6 +53,7 @@ namespace buckle
     stability_parameters.parse_parameters(prm);
     branch_parameters.parse_parameters(prm);
     voltage_parameters.parse_parameters(prm);
+    fit_parameters.parse_parameters(prm);
     scene = Scene::create(run_parameters.scene, prm, loads);
     ParameterTools::require(!search_parameters.continuation.enabled ||
                               scene->electrode_loads() != nullptr,
@@ -88,6 +91,13 @@ namespace buckle
                             "Voltages",
                             "a voltage series needs electrode loads with a normal traction "
                             "(Loads/Normal traction > 0: the reference voltage's)");
+    ParameterTools::require(!fit_parameters.enabled() ||
+                              (scene->electrode_loads() != nullptr && loads.tau_n > 0 &&
+                               loads.tau_t > 0 && loads.rho_g > 0),
+                            "Fit",
+                            "Gravity profile",
+                            "a fit needs electrode loads whose rho_g, tau_n and tau_t (the "
+                            "starting guesses, subsection 'Loads') are positive");
     ParameterTools::require(!search_parameters.start_from_branches || branch_parameters.enabled,
                             "Deflation",
                             "Start from branches",
@@ -117,11 +127,13 @@ namespace buckle
     writer.start(prm);
     try
       {
-        Level             level(comm, *scene, material, discretisation.degree, timer);
-        double            residual = 0;
-        BlockVector       state    = follow_load_path(level, material, writer, summary, residual);
-        const BlockVector first_on_path_mesh = state;
+        Level       level(comm, *scene, material, discretisation.degree, timer);
+        double      residual = 0;
+        BlockVector state    = follow_load_path(level, material, writer, summary, residual);
+        BlockVector first_on_path_mesh = state;
         finish_on_final_mesh(level, state, writer, summary, residual);
+        if (fit_parameters.enabled())
+          fit_profiles(level, material, state, first_on_path_mesh, writer, timer, summary);
         SolutionRecorder recorder(*scene, writer, stability, timer, pcout);
         record_first_solution(level, state, residual, recorder, summary);
         if (voltage_parameters.enabled())
@@ -251,6 +263,54 @@ namespace buckle
       }
     summary.n_dofs  = level.problem.n_dofs();
     summary.n_cells = level.problem.triangulation.n_global_active_cells();
+  }
+
+  void
+  Driver::fit_profiles(Level              &level,
+                       const MooneyRivlin &material,
+                       BlockVector        &state,
+                       BlockVector        &on_path_mesh,
+                       OutputWriter       &writer,
+                       TimerOutput        &timer,
+                       RunSummary         &summary)
+  {
+    std::unique_ptr<Level> coarse;
+    if (path_level() < level.refinements())
+      {
+        coarse = std::make_unique<Level>(comm, *scene, material, discretisation.degree, timer);
+        coarse->build(path_level(), path_solver());
+      }
+    std::ostringstream iterates;
+    iterates << "stage,mesh_level,iteration,model_solves,rms_residual,values\n";
+    const auto on_iterate = [&](const ProfileFit::Iterate &it) {
+      iterates << it.stage << ',' << it.mesh_level << ',' << it.iteration << ',' << it.evaluations
+               << ',' << std::setprecision(10) << it.rms_residual << ',';
+      for (unsigned int k = 0; k < it.values.size(); ++k)
+        iterates << (k ? ";" : "") << it.values[k];
+      iterates << '\n';
+      writer.write_file("fit.csv", iterates.str());
+    };
+    ProfileFit         fit(fit_parameters, *scene, loads, newton, pcout);
+    ProfileFit::Result result = fit.run(coarse.get(), on_path_mesh, level, state, on_iterate);
+    std::ostringstream profiles;
+    profiles << "stage,position,stretched_position,measured,model\n" << std::setprecision(10);
+    for (const auto &stage : result.stages)
+      for (unsigned int i = 0; i < stage.data.position.size(); ++i)
+        profiles << stage.name << ',' << stage.data.position[i] << ','
+                 << result.stretch * stage.data.position[i] << ',' << stage.data.deflection[i]
+                 << ',' << stage.model[i] << '\n';
+    writer.write_file("fit_profiles.csv", profiles.str());
+    pcout << "Fitted: " << result.loads.summary() << ", stretch factor " << result.stretch
+          << std::endl;
+    for (const auto &stage : result.stages)
+      for (const auto &e : stage.estimates)
+        pcout << "  " << e.name << " = " << std::setprecision(6) << e.value << " +- "
+              << std::setprecision(2) << e.standard_error << " (" << stage.name
+              << " profile, rms residual " << std::setprecision(3) << stage.rms_residual << ")"
+              << std::endl;
+    loads = result.loads;
+    summary.newton_iterations += result.newton_iterations;
+    summary.fit = std::move(result);
   }
 
   void
@@ -453,6 +513,18 @@ namespace buckle
                 << std::setprecision(4) << r.shift << "  " << r.found_by << std::defaultfloat
                 << "\n";
       }
+    if (summary.fit)
+      for (const auto &stage : summary.fit->stages)
+        {
+          pcout << "  fit to the " << stage.name << " profile:";
+          for (const auto &e : stage.estimates)
+            pcout << ' ' << e.name << " = " << std::setprecision(6) << e.value << " +- "
+                  << std::setprecision(2) << e.standard_error;
+          if (stage.estimates.size() == 2)
+            pcout << ", correlation " << std::setprecision(3) << stage.correlation;
+          pcout << " (rms residual " << std::setprecision(3) << stage.rms_residual << ", "
+                << stage.evaluations << " model solves)\n";
+        }
     if (!summary.voltage_series.empty())
       {
         pcout << "  voltage series (V: tau_n, D at the centre, central deflection):\n";

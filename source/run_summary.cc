@@ -286,6 +286,35 @@ namespace buckle
           }
         json.close(']');
       }
+    if (fit)
+      {
+        json.key("fit").open('{').entry("stretch_factor", fit->stretch);
+        json.entry("newton_iterations", fit->newton_iterations).key("stages").open('[');
+        for (const auto &stage : fit->stages)
+          {
+            json.open('{')
+              .entry("name", stage.name)
+              .entry("profile", stage.data.file)
+              .entry("points", stage.data.position.size())
+              .entry("rms_residual", stage.rms_residual)
+              .entry("correlation", stage.correlation)
+              .entry("iterations", stage.iterations)
+              .entry("evaluations", stage.evaluations)
+              .key("estimates")
+              .open('{');
+            for (const auto &e : stage.estimates)
+              json.key(e.name)
+                .open('{')
+                .entry("value", e.value)
+                .entry("standard_error", e.standard_error)
+                .close('}');
+            json.close('}').close('}');
+          }
+        json.close(']')
+          .entry("kappa", fit->loads.kappa)
+          .entry("fringe_width", fit->loads.fringe_width)
+          .close('}');
+      }
     json.key("timings").open('{');
     for (const auto &[section, seconds] : timings)
       json.entry(section, seconds);

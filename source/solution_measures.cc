@@ -22,14 +22,11 @@ namespace buckle
 
   namespace SolutionMeasures
   {
-    double
-    point_value(const Problem     &problem,
-                const BlockVector &ghosted,
-                const Point<3>    &X,
-                const unsigned int component)
+    Vector<double>
+    field_value(const Problem &problem, const BlockVector &ghosted, const Point<3> &X)
     {
-      double value = 0;
-      int    found = 0;
+      Vector<double> value(4);
+      int            found = 0;
       // A point on a face between ranks lies in cells of both; take any
       // locally owned one (the field is continuous).
       try
@@ -46,7 +43,7 @@ namespace buckle
                 fe_values.reinit(hit.first);
                 std::vector<Vector<double>> v(1, Vector<double>(4));
                 fe_values.get_function_values(ghosted, v);
-                value = v[0][component];
+                value = v[0];
                 found = 1;
                 break;
               }
@@ -57,7 +54,20 @@ namespace buckle
         }
       const int n_found = Utilities::MPI::sum(found, problem.comm);
       AssertThrow(n_found > 0, ExcMessage("point outside the mesh"));
-      return Utilities::MPI::sum(value, problem.comm) / n_found;
+      std::vector<double> local(value.begin(), value.end()), sums(4);
+      Utilities::MPI::sum(local, problem.comm, sums);
+      for (unsigned int c = 0; c < 4; ++c)
+        value[c] = sums[c] / n_found;
+      return value;
+    }
+
+    double
+    point_value(const Problem     &problem,
+                const BlockVector &ghosted,
+                const Point<3>    &X,
+                const unsigned int component)
+    {
+      return field_value(problem, ghosted, X)[component];
     }
 
     double

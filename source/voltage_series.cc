@@ -145,27 +145,11 @@ namespace buckle
                           const double  tau,
                           unsigned int &iterations) const
   {
-    double       at = from, step = tau - from;
-    const double least = std::abs(tau - from) / 64;
-    while (at != tau)
-      {
-        const double next = std::abs(tau - at) <= std::abs(step) ? tau : at + step;
-        BlockVector  y(x);
-        set_traction(next);
-        const NewtonResult result = newton.solve(level.system, y, 1.0);
-        iterations += result.iterations;
-        if (result.converged)
-          {
-            x = y, at = next;
-            step *= 1.5;
-          }
-        else if (std::abs(step *= 0.5) < least)
-          return false;
-        else
-          log << "    Newton failed at tau_n = " << next << " (" << result.reason << "); from "
-              << at << " in a step of " << step << std::endl;
-      }
-    return true;
+    const LoadParameter traction("tau_n", scene, given);
+    ElectrodeLoads      at     = traction.loads_at(from);
+    unsigned int        solves = 0;
+    return solve_along_loads(
+      level, scene, newton, log, x, at, traction.loads_at(tau), iterations, solves);
   }
 
   std::vector<VoltageSeries::Point>

@@ -43,7 +43,16 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream                            &out = buckle_test::output();
 
-  const std::string                                      base  = buckle_test::small_disc();
+  const std::string base = buckle_test::small_disc();
+  // Measured profiles for the fit: one good, and one bad in each way.
+  write("good.csv", "position,deflection\n0,1\n10,0.5\n20,0.1\n");
+  write("garbled.csv", "# a comment\nposition,deflection\n0,1\n10,0.5 0.4\n");
+  write("infinite.csv", "0,1\n\n10,inf\n");
+  write("one_row.csv", "position,deflection\n0,1\n");
+  const auto fit = [&](const std::string &gravity, const std::string &reference) {
+    return base + "subsection Fit\n set Gravity profile = " + gravity +
+           "\n set Reference profile = " + reference + "\nend\n";
+  };
   const std::vector<std::pair<std::string, std::string>> cases = {
     {"unknown entry", base + "set Colour = blue\n"},
     {"unknown entry in a subsection", base + "subsection Disc\n set Radius = 3\nend\n"},
@@ -65,6 +74,11 @@ main(int argc, char **argv)
     {"voltage series without a traction",
      base + "subsection Loads\n set Normal traction = 0\n set Tangential traction = 0\n"
             " set Fringe width =\nend\nsubsection Voltage\n set Voltages = 1, 2\nend\n"},
+    {"profile row that does not parse", fit("garbled.csv", "good.csv")},
+    {"profile value not finite", fit("good.csv", "infinite.csv")},
+    {"profile with fewer points than values fitted", fit("good.csv", "one_row.csv")},
+    {"profile file missing", fit("absent.csv", "good.csv")},
+    {"fit without a reference profile", fit("good.csv", "")},
   };
 
   unsigned int k = 0;

@@ -11,6 +11,7 @@
 #include <buckle/output_writer.h>
 #include <buckle/parameters.h>
 #include <buckle/problem.h>
+#include <buckle/profile_fit.h>
 #include <buckle/run_summary.h>
 #include <buckle/scene.h>
 #include <buckle/solution_recorder.h>
@@ -68,6 +69,22 @@ namespace buckle
                          OutputWriter &writer,
                          RunSummary   &summary,
                          double       &residual) const;
+
+    /**
+     * Fit the loads to the measured profiles, on the load path's mesh (a
+     * second level, from @p on_path_mesh) and then on @p level (from
+     * @p state); both states are the fitted loads' equilibria on return, and
+     * the fitted loads are the run's from then on. Writes fit.csv and
+     * fit_profiles.csv.
+     */
+    void
+    fit_profiles(Level               &level,
+                 const MooneyRivlin  &material,
+                 BlockVector         &state,
+                 BlockVector         &on_path_mesh,
+                 OutputWriter        &writer,
+                 dealii::TimerOutput &timer,
+                 RunSummary          &summary);
 
     /** The first solution into the table, with its error norms if the scene has an exact one. */
     void
@@ -142,6 +159,7 @@ namespace buckle
     Stability::Parameters      stability_parameters;
     BranchFollower::Parameters branch_parameters;
     VoltageSeries::Parameters  voltage_parameters;
+    ProfileFit::Parameters     fit_parameters;
     std::unique_ptr<Scene>     scene;
     const NewtonSolver         newton;
     const Stability            stability;

@@ -2,12 +2,17 @@
 #pragma once
 
 #include <buckle/electrode_loads.h>
+#include <buckle/linear_algebra.h>
+
+#include <deal.II/base/conditional_ostream.h>
 
 #include <string>
 
 namespace buckle
 {
   class ElasticitySystem;
+  class Level;
+  class NewtonSolver;
   class Scene;
 
   /**
@@ -35,6 +40,10 @@ namespace buckle
     double
     given_value() const;
 
+    /** The loads with this parameter at @p value, the others as given. */
+    ElectrodeLoads
+    loads_at(double value) const;
+
     /** Apply @p value, the other loads as given, and update @p system's external force. */
     void
     set(double value, ElasticitySystem &system) const;
@@ -44,4 +53,24 @@ namespace buckle
     Scene               &scene;
     const ElectrodeLoads given;
   };
+
+  /**
+   * Newton from @p x, an equilibrium of @p level at the loads @p from, to the
+   * loads @p to along the straight line between them (each load linear along
+   * it), in steps that grow by half after a success and halve after a
+   * failure. On return @p from holds the loads reached, @p x their
+   * equilibrium, and the scene and the system carry them; @p iterations
+   * counts Newton's iterations and @p solves its solves. False (the failures
+   * logged) if a step would fall below 1/64 of the line.
+   */
+  bool
+  solve_along_loads(Level                            &level,
+                    Scene                            &scene,
+                    const NewtonSolver               &newton,
+                    const dealii::ConditionalOStream &log,
+                    BlockVector                      &x,
+                    ElectrodeLoads                   &from,
+                    const ElectrodeLoads             &to,
+                    unsigned int                     &iterations,
+                    unsigned int                     &solves);
 } // namespace buckle

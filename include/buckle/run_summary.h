@@ -4,6 +4,7 @@
 #include <buckle/branch_follower.h>
 #include <buckle/load_path.h>
 #include <buckle/newton_solver.h>
+#include <buckle/profile_fit.h>
 #include <buckle/solution_measures.h>
 #include <buckle/solution_search.h>
 #include <buckle/voltage_series.h>
@@ -57,7 +58,8 @@ namespace buckle
       VoltageSeries::Point point;
       SolutionRecord       measures;
     };
-    std::vector<Voltage> voltage_series; // in the order run
+    std::vector<Voltage>              voltage_series; // in the order run
+    std::optional<ProfileFit::Result> fit;            // if profiles were fitted
 
     std::map<std::string, double> timings; // wall seconds per section of the timer
     double                        wall_time       = 0;

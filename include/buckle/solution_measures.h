@@ -6,6 +6,7 @@
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/point.h>
+#include <deal.II/lac/vector.h>
 
 #include <string>
 #include <vector>
@@ -55,6 +56,10 @@ namespace buckle
    */
   namespace SolutionMeasures
   {
+    /** The solution (u_x, u_y, u_z, p) at reference point @p X (every rank). */
+    dealii::Vector<double>
+    field_value(const Problem &problem, const BlockVector &ghosted, const dealii::Point<3> &X);
+
     /** Component @p component of the solution at reference point @p X. */
     double
     point_value(const Problem          &problem,
@@ -70,13 +75,6 @@ namespace buckle
     std::vector<ProfilePoint>
     midline_profile(const Problem &problem, const BlockVector &ghosted);
 
-    /**
-     * Ripples of u_z along a path of the mid-surface sampled at @p points
-     * (equally spaced, ends included) of length @p length: half the number of
-     * sign changes of u_z minus its mean (so 1.5 is a crest, a trough and a
-     * crest). @p wavelength is the length over the count, for the annulus the
-     * paper's circumference over the wavenumber (0 if flat).
-     */
     /** Component @p component of the state at each of @p points (every rank). */
     std::vector<double>
     path_values(const Problem                       &problem,
@@ -84,6 +82,13 @@ namespace buckle
                 const std::vector<dealii::Point<3>> &points,
                 unsigned int                         component);
 
+    /**
+     * Ripples of u_z along a path of the mid-surface sampled at @p points
+     * (equally spaced, ends included) of length @p length: half the number of
+     * sign changes of u_z minus its mean (so 1.5 is a crest, a trough and a
+     * crest). @p wavelength is the length over the count, for the annulus the
+     * paper's circumference over the wavenumber (0 if flat).
+     */
     double
     ripple_count(const Problem                       &problem,
                  const BlockVector                   &ghosted,
