@@ -112,7 +112,8 @@ def main():
                 f"{e['standard_error']:.2g} | {error} | {stage['rms_residual']:.3g} | "
                 f"{stage['evaluations']} | {stage['iterations']} |")
     lines += ["", f"Fitted kappa {fit['kappa']:.4g} (true 0.6) at the fringe width "
-              f"{fit['fringe_width']:.4g}."]
+              f"{fit['fringe_width']:.4g}; the correlation of the tau_n and tau_t estimates "
+              f"{fit['stages'][1].get('correlation', float('nan')):.3f}."]
     buckle_runs.write_report(os.path.join(buckle_runs.RESULTS, "profile_fit.md"),
                              "\n".join(lines) + "\n")
     subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "fit.py"),

@@ -401,6 +401,32 @@ namespace buckle
     return solve(system, deflation, x, found, capped);
   }
 
+  bool
+  DeflationSweep::solve_along_mode(NonlinearSystem                &system,
+                                   const Problem                  &problem,
+                                   const std::vector<BlockVector> &known,
+                                   const double                    alpha,
+                                   const BlockVector              &x0,
+                                   const BlockVector              &mode,
+                                   const int                       sign,
+                                   double                         &amplitude,
+                                   BlockVector                    &x,
+                                   Found                          &found) const
+  {
+    const DeflationNorm norm(parameters.norm, problem);
+    const double        size      = std::sqrt(norm.inner(mode, mode));
+    bool                converged = false;
+    for (unsigned int attempt = 0;; ++attempt)
+      {
+        x = x0;
+        x.add(sign * amplitude / size, mode);
+        converged = solve_deflated(system, problem, known, alpha, x, found);
+        if (found.iterations > 0 || attempt == 3)
+          return converged;
+        amplitude *= 0.5;
+      }
+  }
+
   DeflationSweep::Statistics
   DeflationSweep::run(NonlinearSystem                &system,
                       const Problem                  &problem,

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/deflation_sweep.h>
 #include <buckle/driver.h>
 #include <buckle/elasticity_branch.h>
 #include <buckle/load_parameter.h>
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -426,7 +428,7 @@ namespace buckle
                              RunSummary        &summary)
   {
     std::ostringstream table;
-    table << "voltage,tau_n,tau_t,thickness,iterations,newton_iterations,energy,"
+    table << "voltage,tau_n,tau_t,thickness,iterations,newton_iterations,switches,energy,"
              "central_deflection,max_deflection,ripples,wavelength,index,smallest_eigenvalue\n";
     const auto on_point = [&](const VoltageSeries::Point &p, const BlockVector &x) {
       Stability::Result stable;
@@ -444,8 +446,9 @@ namespace buckle
       writer.write_profile("profile-voltage-" + number.str() + ".csv",
                            SolutionMeasures::midline_profile(level.problem, g));
       table << std::setprecision(10) << p.voltage << ',' << p.tau_n << ',' << p.tau_t << ','
-            << p.thickness << ',' << p.iterations << ',' << p.newton_iterations << ','
-            << r.energy.total() << ',' << r.central_deflection << ',' << r.max_deflection << ',';
+            << p.thickness << ',' << p.iterations << ',' << p.newton_iterations << ',' << p.switches
+            << ',' << r.energy.total() << ',' << r.central_deflection << ',' << r.max_deflection
+            << ',';
       if (r.ripples >= 0)
         table << r.ripples << ',' << r.wavelength;
       else
@@ -458,11 +461,73 @@ namespace buckle
       pcout << "  V = " << p.voltage << ": tau_n = " << std::setprecision(6) << p.tau_n
             << ", tau_t = " << p.tau_t << ", D = " << p.thickness
             << ", Pi = " << std::setprecision(10) << r.energy.total() << ", central deflection "
-            << r.central_deflection << " (" << p.iterations << " fixed-point iterations, "
-            << p.newton_iterations << " Newton)" << std::endl;
+            << r.central_deflection;
+      if (r.ripples >= 0)
+        pcout << ", ripples " << r.ripples;
+      if (r.index >= 0)
+        pcout << ", index " << r.index;
+      pcout << " (" << p.iterations << " fixed-point iterations, " << p.newton_iterations
+            << " Newton, " << p.switches << " switches)" << std::endl;
     };
-    VoltageSeries series(voltage_parameters, level, *scene, loads, newton, pcout);
-    series.run(first, on_point);
+    VoltageSeries         series(voltage_parameters, level, *scene, loads, newton, pcout);
+    VoltageSeries::Switch leave;
+    if (voltage_parameters.leave_unstable)
+      leave = [&](BlockVector &x) { return leave_unstable_state(level, x); };
+    series.run(first, on_point, leave);
+  }
+
+  bool
+  Driver::leave_unstable_state(Level &level, BlockVector &x) const
+  {
+    Stability::Parameters analysis_parameters = stability_parameters;
+    analysis_parameters.enabled               = true;
+    analysis_parameters.lowest                = true;
+    analysis_parameters.n_eigenvalues         = std::max(2u, stability_parameters.n_eigenvalues);
+    const Stability::Result analysis = Stability(analysis_parameters, pcout).analyse(level, x);
+    if (analysis.index <= 0 || analysis.negative_eigenvalues == 0)
+      return false;
+    DeflationSweep::Parameters unlimited = search_parameters.sweep;
+    unlimited.time_limit                 = 0;
+    const DeflationSweep deflated(unlimited,
+                                  newton_parameters.absolute_tolerance,
+                                  newton_parameters.relative_tolerance,
+                                  pcout);
+    const auto           energy = [&](const BlockVector &y) {
+      return level.system.assembler().energy(level.problem.make_ghosted(y), 1.0).total();
+    };
+    double      best  = energy(x);
+    bool        found = false;
+    BlockVector chosen;
+    for (const int sign : {1, -1})
+      {
+        DeflationSweep::Found result{search_parameters.sweep.initial_shift, 0, 0};
+        BlockVector           y;
+        double                amplitude = search_parameters.unstable_mode_amplitude;
+        const bool            converged = deflated.solve_along_mode(level.system,
+                                                         level.problem,
+                                                         {x},
+                                                         search_parameters.sweep.initial_shift,
+                                                         x,
+                                                         analysis.modes[0],
+                                                         sign,
+                                                         amplitude,
+                                                         y,
+                                                         result);
+        const double          E = converged ? energy(y) : std::numeric_limits<double>::quiet_NaN();
+        pcout << "    unstable (index " << analysis.index << ", eigenvalue " << std::setprecision(4)
+              << analysis.eigenvalues[0] << "): deflated Newton along " << (sign > 0 ? "+" : "-")
+              << " its mode, " << result.iterations << " iterations, "
+              << (converged ? "converged" : "not converged");
+        if (converged)
+          pcout << ", Pi " << std::setprecision(10) << E << " (the unstable state's " << energy(x)
+                << ")";
+        pcout << std::endl;
+        if (converged && E < best)
+          best = E, chosen = y, found = true;
+      }
+    if (found)
+      x = chosen;
+    return found;
   }
 
   void
@@ -527,11 +592,19 @@ namespace buckle
         }
     if (!summary.voltage_series.empty())
       {
-        pcout << "  voltage series (V: tau_n, D at the centre, central deflection):\n";
+        pcout << "  voltage series (V: tau_n, D at the centre, central deflection"
+              << "[, ripples][, index]):\n";
         for (const auto &v : summary.voltage_series)
-          pcout << "    " << std::setw(8) << v.point.voltage << ": " << std::setprecision(6)
-                << v.point.tau_n << ", " << v.point.thickness << ", "
-                << v.measures.central_deflection << "\n";
+          {
+            pcout << "    " << std::setw(8) << v.point.voltage << ": " << std::setprecision(6)
+                  << v.point.tau_n << ", " << v.point.thickness << ", "
+                  << v.measures.central_deflection;
+            if (v.measures.ripples >= 0)
+              pcout << ", " << v.measures.ripples;
+            if (v.measures.index >= 0)
+              pcout << ", " << v.measures.index;
+            pcout << "\n";
+          }
       }
     pcout << "  DoFs                    = " << summary.n_dofs << "\n"
           << "  peak memory per rank    = " << std::setprecision(4) << summary.peak_memory_mib

@@ -280,6 +280,7 @@ namespace buckle
               .entry("thickness", v.point.thickness)
               .entry("iterations", v.point.iterations)
               .entry("newton_iterations", v.point.newton_iterations)
+              .entry("switches", v.point.switches)
               .key("solution");
             write_solution(json, v.measures);
             json.close('}');

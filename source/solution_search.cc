@@ -432,26 +432,24 @@ namespace buckle
     for (unsigned int j = 0; j < n; ++j)
       for (const int sign : {1, -1})
         {
-          const double size = std::sqrt(search_norm->inner(analysis.modes[j], analysis.modes[j]));
           std::vector<BlockVector> deflate = known;
           deflate.push_back(x0);
           DeflationSweep::Found found{parameters.sweep.initial_shift, 0, 0};
           BlockVector           x;
-          bool                  converged = false;
-          // A start Newton cannot take a step from (strained past the
-          // residual cap, or inverted) is tried again nearer x0.
-          double amplitude = parameters.unstable_mode_amplitude;
-          for (unsigned int attempt = 0; attempt < 4 && (attempt == 0 || found.iterations == 0);
-               ++attempt, amplitude *= 0.5)
-            {
-              x = x0;
-              x.add(sign * amplitude / size, analysis.modes[j]);
-              converged = deflated.solve_deflated(
-                search->system, search->problem, deflate, parameters.sweep.initial_shift, x, found);
-            }
+          double                amplitude = parameters.unstable_mode_amplitude;
+          const bool            converged = deflated.solve_along_mode(search->system,
+                                                           search->problem,
+                                                           deflate,
+                                                           parameters.sweep.initial_shift,
+                                                           x0,
+                                                           analysis.modes[j],
+                                                           sign,
+                                                           amplitude,
+                                                           x,
+                                                           found);
           log << "  mode " << j << " (eigenvalue " << std::setprecision(4)
               << analysis.eigenvalues[j] << "), " << (sign > 0 ? "+" : "-") << ", amplitude "
-              << 2 * amplitude << ": " << found.iterations << " iterations, "
+              << amplitude << ": " << found.iterations << " iterations, "
               << (converged ? "converged" : "not converged") << std::endl;
           if (!converged)
             continue;

@@ -60,6 +60,21 @@ namespace buckle
                       "Most fixed-point iterations at one voltage; more, and the run stops "
                       "there (near the electromechanical instability the iteration stops "
                       "contracting).");
+    prm.declare_entry("Leave unstable states",
+                      "false",
+                      Patterns::Bool(),
+                      "true: where a voltage's equilibrium is unstable (index > 0: the "
+                      "axisymmetric annulus past the onset of ripples), deflated Newton from it "
+                      "plus and minus its most unstable mode (subsection 'Deflation': 'Unstable "
+                      "mode amplitude', norm, shift), deflating it, and the voltage's fixed "
+                      "point goes on from the lowest-energy state found below its energy; the "
+                      "series then follows that branch. false: the series stays on the branch "
+                      "it is on and reports its index.");
+    prm.declare_entry("Maximum switches",
+                      "3",
+                      Patterns::Integer(1),
+                      "With 'Leave unstable states': most switches at one voltage (each "
+                      "switched-to state that is unstable again is left again).");
     prm.leave_subsection();
   }
 
@@ -88,6 +103,8 @@ namespace buckle
     reference_voltage = prm.get_double("Reference voltage");
     tolerance         = prm.get_double("Tolerance");
     max_iterations    = prm.get_integer("Maximum iterations");
+    leave_unstable    = prm.get_bool("Leave unstable states");
+    max_switches      = prm.get_integer("Maximum switches");
     ParameterTools::require(voltages.empty() || reference_voltage > 0,
                             "Voltage",
                             "Reference voltage",
@@ -152,9 +169,43 @@ namespace buckle
       level, scene, newton, log, x, at, traction.loads_at(tau), iterations, solves);
   }
 
+  void
+  VoltageSeries::fixed_point(const double V, BlockVector &x, double &tau, double &D, Point &p) const
+  {
+    for (double next = traction(V, D);; next = traction(V, D))
+      {
+        if (p.iterations > 0 &&
+            std::abs(next - tau) <= parameters.tolerance * std::max(std::abs(next), 1e-300))
+          return;
+        if (p.iterations == parameters.max_iterations)
+          {
+            set_traction(given.tau_n);
+            throw ConvergenceFailure("the voltage law's fixed point did not converge at V = " +
+                                     text(V) + " in " + text(parameters.max_iterations) +
+                                     " iterations (tau_n " + text(tau) + " -> " + text(next) + ")");
+          }
+        if (!solve_at(x, tau, next, p.newton_iterations))
+          {
+            set_traction(given.tau_n);
+            throw ConvergenceFailure("Newton failed at V = " + text(V) +
+                                     " on the way from tau_n = " + text(tau) + " to " + text(next));
+          }
+        const double change = next - tau;
+        tau                 = next;
+        D                   = thickness(level.problem, level.problem.make_ghosted(x), scene);
+        ++p.iterations;
+        log << "    iteration " << p.iterations << ": tau_n = " << std::setprecision(8) << tau
+            << " (change " << std::setprecision(3) << change << "), D = " << std::setprecision(8)
+            << D << ", Newton iterations " << p.newton_iterations << std::endl;
+        if (V == 0)
+          return; // tau_n = 0 whatever D is
+      }
+  }
+
   std::vector<VoltageSeries::Point>
   VoltageSeries::run(const BlockVector                                             &reference,
-                     const std::function<void(const Point &, const BlockVector &)> &on_point)
+                     const std::function<void(const Point &, const BlockVector &)> &on_point,
+                     const Switch                                                  &leave_unstable)
   {
     reference_thickness = thickness(level.problem, level.problem.make_ghosted(reference), scene);
     log << "Voltage series: the reference, tau_n = " << given.tau_n
@@ -169,36 +220,15 @@ namespace buckle
         Point p;
         p.voltage = V;
         log << "  V = " << V << ":" << std::endl;
-        for (double next = traction(V, D);; next = traction(V, D))
+        fixed_point(V, x, tau, D, p);
+        while (parameters.leave_unstable && leave_unstable &&
+               p.switches < parameters.max_switches && leave_unstable(x))
           {
-            if (p.iterations > 0 &&
-                std::abs(next - tau) <= parameters.tolerance * std::max(std::abs(next), 1e-300))
-              break;
-            if (p.iterations == parameters.max_iterations)
-              {
-                set_traction(given.tau_n);
-                throw ConvergenceFailure(
-                  "the voltage law's fixed point did not converge at V = " + text(V) + " in " +
-                  text(parameters.max_iterations) + " iterations (tau_n " + text(tau) + " -> " +
-                  text(next) + ")");
-              }
-            if (!solve_at(x, tau, next, p.newton_iterations))
-              {
-                set_traction(given.tau_n);
-                throw ConvergenceFailure("Newton failed at V = " + text(V) +
-                                         " on the way from tau_n = " + text(tau) + " to " +
-                                         text(next));
-              }
-            const double change = next - tau;
-            tau                 = next;
-            D                   = thickness(level.problem, level.problem.make_ghosted(x), scene);
-            ++p.iterations;
-            log << "    iteration " << p.iterations << ": tau_n = " << std::setprecision(8) << tau
-                << " (change " << std::setprecision(3) << change
-                << "), D = " << std::setprecision(8) << D << ", Newton iterations "
-                << p.newton_iterations << std::endl;
-            if (V == 0)
-              break; // tau_n = 0 whatever D is
+            ++p.switches;
+            D = thickness(level.problem, level.problem.make_ghosted(x), scene);
+            log << "    left the unstable state (switch " << p.switches << "), D = " << D
+                << "; the fixed point goes on from there" << std::endl;
+            fixed_point(V, x, tau, D, p);
           }
         p.tau_n     = tau;
         p.tau_t     = scene.electrode_loads()->tau_t;

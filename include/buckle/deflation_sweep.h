@@ -134,6 +134,25 @@ namespace buckle
                    BlockVector                    &x,
                    Found                          &found) const;
 
+    /**
+     * solve_deflated() from @p x0 plus @p sign times @p amplitude along
+     * @p mode (scaled to length @p amplitude in the sweep's norm); where
+     * Newton takes no step from the start (strained past the residual cap,
+     * or inverted) the amplitude is halved, up to three times. @p x is the
+     * state reached and @p amplitude the one used; true if |F| converged.
+     */
+    bool
+    solve_along_mode(NonlinearSystem                &system,
+                     const Problem                  &problem,
+                     const std::vector<BlockVector> &known,
+                     double                          alpha,
+                     const BlockVector              &x0,
+                     const BlockVector              &mode,
+                     int                             sign,
+                     double                         &amplitude,
+                     BlockVector                    &x,
+                     Found                          &found) const;
+
   private:
     /** Deflated Newton from @p x; returns true if |F| converged. */
     bool

@@ -128,6 +128,15 @@ namespace buckle
                        SolutionRecorder  &recorder,
                        RunSummary        &summary);
 
+    /**
+     * For a voltage series: if @p x (an equilibrium on @p level) is unstable,
+     * deflated Newton from it plus and minus its most unstable mode; @p x
+     * becomes the lowest-energy state found below its own energy (true), or
+     * stays (false).
+     */
+    bool
+    leave_unstable_state(Level &level, BlockVector &x) const;
+
     /** Timings, memory and wall time into @p summary, written as summary.json. */
     void
     complete_summary(RunSummary &summary, const dealii::TimerOutput &timer, double wall_time) const;

@@ -39,6 +39,8 @@ namespace buckle
       double              reference_voltage = 3;
       double              tolerance         = 1e-4;
       unsigned int        max_iterations    = 30;
+      bool                leave_unstable    = false;
+      unsigned int        max_switches      = 3;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -61,7 +63,15 @@ namespace buckle
       double       thickness         = 0; // D at the centre
       unsigned int iterations        = 0; // of the fixed point
       unsigned int newton_iterations = 0; // all of its Newton solves
+      unsigned int switches          = 0; // times it left an unstable state
     };
+
+    /**
+     * Given an equilibrium, replace it by a more stable one at the same loads
+     * and return true, or return false (it is stable, or nothing better was
+     * found).
+     */
+    using Switch = std::function<bool(BlockVector &)>;
 
     VoltageSeries(const Parameters                 &parameters,
                   Level                            &level,
@@ -73,20 +83,31 @@ namespace buckle
     /**
      * Every voltage in turn from the reference state @p reference (the
      * first solution, at the given loads, on the level's mesh); @p on_point
-     * receives each voltage's point and state as it is done. Throws
-     * ConvergenceFailure (the points done kept by @p on_point) where Newton
-     * or the fixed point fails. The scene's loads are the given ones again on
-     * return.
+     * receives each voltage's point and state as it is done. With
+     * @p leave_unstable (and 'Leave unstable states'), each voltage's
+     * converged state is handed to it, and where it switches to another
+     * state the fixed point goes on from there (up to 'Maximum switches'
+     * times a voltage). Throws ConvergenceFailure (the points done kept by
+     * @p on_point) where Newton or the fixed point fails. The scene's loads
+     * are the given ones again on return.
      */
     std::vector<Point>
     run(const BlockVector                                             &reference,
-        const std::function<void(const Point &, const BlockVector &)> &on_point);
+        const std::function<void(const Point &, const BlockVector &)> &on_point,
+        const Switch                                                  &leave_unstable = Switch());
 
     /** The deformed distance between the top and bottom faces at the scene's centre. */
     static double
     thickness(const Problem &problem, const BlockVector &ghosted, const Scene &scene);
 
   private:
+    /**
+     * The fixed point at voltage @p V from @p x at @p tau and @p D (both
+     * updated), counting into @p p. Throws ConvergenceFailure.
+     */
+    void
+    fixed_point(double V, BlockVector &x, double &tau, double &D, Point &p) const;
+
     /** The normal traction of voltage @p V at thickness @p D. */
     double
     traction(double V, double D) const;
