@@ -38,12 +38,18 @@ namespace
     return rows;
   }
 
-  /** @p rows with noise of @p level times the largest |w|, written to @p file (rank 0). */
+  /**
+   * @p rows with noise of @p level times the largest |w|, written to @p file
+   * (rank 0); the positions multiplied by @p shrink (a laser path shorter
+   * than the diameter), both columns by @p mm (mm per D0).
+   */
   void
   write_data(const std::vector<std::pair<double, double>> &rows,
              const double                                  level,
              std::mt19937                                 &random,
-             const std::string                            &file)
+             const std::string                            &file,
+             const double                                  shrink = 1,
+             const double                                  mm     = 1)
   {
     double largest = 0;
     for (const auto &r : rows)
@@ -58,9 +64,9 @@ namespace
       {
         for (auto r = rows.rbegin(); r != rows.rend(); ++r)
           if (r->first > 0)
-            s << -r->first << ',' << r->second + noise(random) << '\n';
+            s << -mm * shrink * r->first << ',' << mm * (r->second + noise(random)) << '\n';
         for (const auto &r : rows)
-          s << r.first << ',' << r.second + noise(random) << '\n';
+          s << mm * shrink * r.first << ',' << mm * (r.second + noise(random)) << '\n';
       }
     if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
       std::ofstream(file) << s.str();
@@ -110,7 +116,10 @@ end
   report(const buckle::RunSummary &s, const bool tight, const double deflection)
   {
     std::ostream                       &out = buckle_test::output();
-    const std::map<std::string, double> truth{{"rho_g", 0.002}, {"tau_n", 0.15}, {"tau_t", 0.0375}};
+    const std::map<std::string, double> truth{{"rho_g", 0.002},
+                                              {"tau_n", 0.15},
+                                              {"tau_t", 0.0375},
+                                              {"stretch", 1.042}};
     for (const auto &stage : s.fit->stages)
       for (const auto &e : stage.estimates)
         {
@@ -183,4 +192,15 @@ end
   write_data(reference, 0.01, random, "reference.csv");
   out << "1 % noise:" << std::endl;
   report(fit(), false, truth.solution.central_deflection);
+
+  // The noise-free profiles as the paper's laser measured them: the
+  // positions 4.2 % short, in mm of a 0.5 mm sheet. Fitting the stretch
+  // factor with rho_g must give back 1.042 and the same loads.
+  write_data(gravity, 0, random, "gravity.csv", 1 / 1.042, 0.5);
+  write_data(reference, 0, random, "reference.csv", 1 / 1.042, 0.5);
+  out << "Noise-free data in mm, positions 4.2 % short, the stretch factor fitted:" << std::endl;
+  report(fit("subsection Fit\n  set Stretch factor = fit\n  set Units = mm\n"
+             "  set Thickness = 0.5\nend\n"),
+         true,
+         truth.solution.central_deflection);
 }
