@@ -12,7 +12,9 @@
 // 2 %, each within four of its standard errors (each below 2 %; tau_t's is
 // about 1 % here), with an rms residual near the noise; on the noise-free
 // data it must recover them within 1e-4 (the Jacobian and the deformed-frame
-// evaluation are exact, so only the fit's tolerance is left).
+// evaluation are exact, so only the fit's tolerance is left), and so it must
+// from the same data in mm with the positions 4.2 % short, fitting the
+// stretch factor too (back to 1.042).
 #include "test_tools.h"
 
 #include <random>
