@@ -34,6 +34,8 @@ set(BUCKLE_SOURCES
   source/linear_solver.cc
   source/linear_solver_${BACK_END}.cc
   source/elasticity_system.cc
+  source/axisymmetric_system.cc
+  source/axisymmetric_model.cc
   source/level.cc
   source/newton_solver.cc
   source/load_path.cc

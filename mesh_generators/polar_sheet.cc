@@ -192,4 +192,29 @@ namespace buckle
     tria.copy_triangulation(sheet);
     tria.set_manifold(1, CylindricalManifold<3>(2));
   }
+
+  void
+  PolarSheet::create_meridian(Triangulation<2> &tria) const
+  {
+    const unsigned int  n = n_angular / 2;
+    std::vector<double> faces;
+    for (unsigned int i = 0; i <= n; ++i)
+      faces.push_back(i * core_side / n);
+    const double first_circle = ring_radii.faces()[0];
+    for (unsigned int k = 1; k <= n_transition; ++k)
+      faces.push_back(core_side + (first_circle - core_side) * k / n_transition);
+    faces.insert(faces.end(), ring_radii.faces().begin() + 1, ring_radii.faces().end());
+
+    std::vector<std::vector<double>> steps(2);
+    for (unsigned int i = 1; i < faces.size(); ++i)
+      steps[0].push_back(faces[i] - faces[i - 1]);
+    steps[1].assign(layers, ElectrodeLoads::thickness / layers);
+    GridGenerator::subdivided_hyper_rectangle(
+      tria, steps, Point<2>(0, 0), Point<2>(faces.back(), ElectrodeLoads::thickness), true);
+    // colorize numbers the faces 0 (R = 0), 1 (R = outer), 2 (Z = 0), 3 (Z = D0).
+    const std::array<types::boundary_id, 4> ids = {{axis, clamp, bottom, top}};
+    for (const auto &face : tria.active_face_iterators())
+      if (face->at_boundary())
+        face->set_boundary_id(ids[face->boundary_id()]);
+  }
 } // namespace buckle

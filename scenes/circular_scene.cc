@@ -89,6 +89,12 @@ namespace buckle
     sheet->create(tria);
   }
 
+  void
+  CircularScene::create_meridian_mesh(Triangulation<2> &tria) const
+  {
+    sheet->create_meridian(tria);
+  }
+
   double
   CircularScene::n_coarse_cells() const
   {

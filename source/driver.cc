@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/axisymmetric_model.h>
 #include <buckle/deflation_sweep.h>
 #include <buckle/driver.h>
 #include <buckle/elasticity_branch.h>
 #include <buckle/load_parameter.h>
+#include <buckle/scenes/circular_scene.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
@@ -104,8 +106,31 @@ namespace buckle
                             "Deflation",
                             "Start from branches",
                             "needs subsection 'Branches' enabled (its parameter and range)");
+    if (run_parameters.model == "axisymmetric")
+      check_axisymmetric();
     scene->check_resolution(discretisation.global_refinements);
-    discretisation.check_size(scene->n_coarse_cells(), scene->subsection(), comm);
+    if (run_parameters.model == "3d")
+      discretisation.check_size(scene->n_coarse_cells(), scene->subsection(), comm);
+  }
+
+  void
+  Driver::check_axisymmetric() const
+  {
+    ParameterTools::require(dynamic_cast<const CircularScene *>(scene.get()) != nullptr,
+                            "",
+                            "Model",
+                            "the axisymmetric model needs a circular scene (disc or annulus), "
+                            "not '" +
+                              run_parameters.scene + "'");
+    const std::vector<std::pair<bool, std::string>> not_yet = {
+      {search_parameters.enabled(), "Deflation/Continuation"},
+      {branch_parameters.enabled, "Branches"},
+      {voltage_parameters.enabled() && voltage_parameters.leave_unstable,
+       "stability analysis for Voltage/Leave unstable states"},
+      {fit_parameters.enabled(), "Fit"}};
+    for (const auto &[on, what] : not_yet)
+      ParameterTools::require(
+        !on, "", "Model", "the axisymmetric model has no " + what + " yet: run it with Model = 3d");
   }
 
   RunSummary
@@ -115,7 +140,8 @@ namespace buckle
     TimerOutput timer(pcout, TimerOutput::summary, TimerOutput::wall_times);
     RunSummary  summary;
     summary.scene         = run_parameters.scene;
-    summary.linear_solver = solver_parameters.description();
+    summary.model         = run_parameters.model;
+    summary.linear_solver = solver_description();
     summary.n_ranks       = Utilities::MPI::n_mpi_processes(comm);
 #ifdef BUCKLE_USE_PETSC
     summary.back_end = "PETSc";
@@ -129,23 +155,10 @@ namespace buckle
     writer.start(prm);
     try
       {
-        Level       level(comm, *scene, material, discretisation.degree, timer);
-        double      residual = 0;
-        BlockVector state    = follow_load_path(level, material, writer, summary, residual);
-        BlockVector first_on_path_mesh = state;
-        finish_on_final_mesh(level, state, writer, summary, residual);
-        if (fit_parameters.enabled())
-          fit_profiles(level, material, state, first_on_path_mesh, writer, timer, summary);
-        SolutionRecorder recorder(*scene, writer, stability, timer, pcout);
-        record_first_solution(level, state, residual, recorder, summary);
-        if (voltage_parameters.enabled())
-          run_voltage_series(level, state, writer, recorder, summary);
-        if (search_parameters.enabled())
-          search(level, material, state, first_on_path_mesh, recorder, writer, timer, summary);
-        if (branch_parameters.enabled && !summary.branches)
-          follow_branches(level, state, writer, summary);
-        summary.solutions = recorder.records();
-        summary.solution  = summary.solutions.front();
+        if (run_parameters.model == "axisymmetric")
+          run_axisymmetric(material, writer, timer, summary);
+        else
+          run_3d(material, writer, timer, summary);
       }
     catch (const ConvergenceFailure &e)
       {
@@ -156,6 +169,55 @@ namespace buckle
     complete_summary(summary, timer, wall.wall_time());
     report_results(summary);
     return summary;
+  }
+
+  void
+  Driver::run_axisymmetric(const MooneyRivlin &material,
+                           OutputWriter       &writer,
+                           TimerOutput        &timer,
+                           RunSummary         &summary)
+  {
+    AxisymmetricModel::Setup setup;
+    setup.degree      = discretisation.degree;
+    setup.refinements = discretisation.global_refinements;
+    setup.load_path   = &load_path_parameters;
+    setup.voltages    = &voltage_parameters;
+    setup.loads       = &loads;
+    const AxisymmetricModel model(
+      dynamic_cast<CircularScene &>(*scene), material, setup, newton, pcout);
+    model.run(writer, timer, summary);
+  }
+
+  void
+  Driver::run_3d(const MooneyRivlin &material,
+                 OutputWriter       &writer,
+                 TimerOutput        &timer,
+                 RunSummary         &summary)
+  {
+    Level       level(comm, *scene, material, discretisation.degree, timer);
+    double      residual           = 0;
+    BlockVector state              = follow_load_path(level, material, writer, summary, residual);
+    BlockVector first_on_path_mesh = state;
+    finish_on_final_mesh(level, state, writer, summary, residual);
+    if (fit_parameters.enabled())
+      fit_profiles(level, material, state, first_on_path_mesh, writer, timer, summary);
+    SolutionRecorder recorder(*scene, writer, stability, timer, pcout);
+    record_first_solution(level, state, residual, recorder, summary);
+    if (voltage_parameters.enabled())
+      run_voltage_series(level, state, writer, recorder, summary);
+    if (search_parameters.enabled())
+      search(level, material, state, first_on_path_mesh, recorder, writer, timer, summary);
+    if (branch_parameters.enabled && !summary.branches)
+      follow_branches(level, state, writer, summary);
+    summary.solutions = recorder.records();
+    summary.solution  = summary.solutions.front();
+  }
+
+  std::string
+  Driver::solver_description() const
+  {
+    return run_parameters.model == "3d" ? solver_parameters.description() :
+                                          "direct (UMFPACK), every rank";
   }
 
   unsigned int
@@ -184,7 +246,7 @@ namespace buckle
           << " (reference pressure " << material.reference_pressure() << ")\n";
     if (const ElectrodeLoads *electrode_loads = scene->electrode_loads())
       pcout << "  loads: " << electrode_loads->summary() << "\n";
-    pcout << "  linear solver: " << solver_parameters.description()
+    pcout << "  model: " << run_parameters.model << "\n  linear solver: " << solver_description()
           << "\n  output: " << run_parameters.output_directory << std::endl;
   }
 
@@ -427,10 +489,8 @@ namespace buckle
                              SolutionRecorder  &recorder,
                              RunSummary        &summary)
   {
-    std::ostringstream table;
-    table << "voltage,tau_n,tau_t,thickness,iterations,newton_iterations,switches,energy,"
-             "central_deflection,max_deflection,ripples,wavelength,index,smallest_eigenvalue\n";
-    const auto on_point = [&](const VoltageSeries::Point &p, const BlockVector &x) {
+    std::string table    = VoltageSeries::csv_header();
+    const auto  on_point = [&](const VoltageSeries::Point &p, const BlockVector &x) {
       Stability::Result stable;
       SolutionRecord    r = recorder.measure(level, x, SolutionRecord(), stable);
       r.id                = summary.voltage_series.size();
@@ -445,31 +505,14 @@ namespace buckle
       writer.write_solution(level.problem, g, "voltage", r.id, false);
       writer.write_profile("profile-voltage-" + number.str() + ".csv",
                            SolutionMeasures::midline_profile(level.problem, g));
-      table << std::setprecision(10) << p.voltage << ',' << p.tau_n << ',' << p.tau_t << ','
-            << p.thickness << ',' << p.iterations << ',' << p.newton_iterations << ',' << p.switches
-            << ',' << r.energy.total() << ',' << r.central_deflection << ',' << r.max_deflection
-            << ',';
-      if (r.ripples >= 0)
-        table << r.ripples << ',' << r.wavelength;
-      else
-        table << ',';
-      table << ',' << (r.index < 0 ? std::string() : std::to_string(r.index)) << ',';
-      if (!r.eigenvalues.empty())
-        table << r.eigenvalues[0];
-      table << '\n';
-      writer.write_file("voltage_series.csv", table.str());
-      pcout << "  V = " << p.voltage << ": tau_n = " << std::setprecision(6) << p.tau_n
-            << ", tau_t = " << p.tau_t << ", D = " << p.thickness
-            << ", Pi = " << std::setprecision(10) << r.energy.total() << ", central deflection "
-            << r.central_deflection;
-      if (r.ripples >= 0)
-        pcout << ", ripples " << r.ripples;
-      if (r.index >= 0)
-        pcout << ", index " << r.index;
-      pcout << " (" << p.iterations << " fixed-point iterations, " << p.newton_iterations
-            << " Newton, " << p.switches << " switches)" << std::endl;
+      table += VoltageSeries::csv_row(p, r);
+      writer.write_file("voltage_series.csv", table);
+      pcout << VoltageSeries::describe(p, r) << std::endl;
     };
-    VoltageSeries         series(voltage_parameters, level, *scene, loads, newton, pcout);
+    const auto thickness = [&](const BlockVector &x) {
+      return VoltageSeries::thickness(level.problem, level.problem.make_ghosted(x), *scene);
+    };
+    VoltageSeries series(voltage_parameters, level.system, thickness, *scene, loads, newton, pcout);
     VoltageSeries::Switch leave;
     if (voltage_parameters.leave_unstable)
       leave = [&](BlockVector &x) { return leave_unstable_state(level, x); };

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/elasticity_system.h>
-#include <buckle/level.h>
 #include <buckle/load_parameter.h>
+#include <buckle/newton_solver.h>
 #include <buckle/parameters.h>
 #include <buckle/scene.h>
 
@@ -48,7 +47,7 @@ namespace buckle
   }
 
   void
-  LoadParameter::set(const double value, ElasticitySystem &system) const
+  LoadParameter::set(const double value, NonlinearSystem &system) const
   {
     scene.set_electrode_loads(loads_at(value));
     system.update_external_force();
@@ -73,7 +72,7 @@ namespace buckle
   } // namespace
 
   bool
-  solve_along_loads(Level                    &level,
+  solve_along_loads(NonlinearSystem          &system,
                     Scene                    &scene,
                     const NewtonSolver       &newton,
                     const ConditionalOStream &log,
@@ -90,9 +89,9 @@ namespace buckle
         const double         next  = std::min(1.0, at + step);
         const ElectrodeLoads loads = between(start, to, next);
         scene.set_electrode_loads(loads);
-        level.system.update_external_force();
+        system.update_external_force();
         BlockVector        y(x);
-        const NewtonResult result = newton.solve(level.system, y, 1.0);
+        const NewtonResult result = newton.solve(system, y, 1.0);
         iterations += result.iterations;
         ++solves;
         if (result.converged)
@@ -107,7 +106,7 @@ namespace buckle
         if (step < 1.0 / 64)
           {
             scene.set_electrode_loads(from);
-            level.system.update_external_force();
+            system.update_external_force();
             return false;
           }
       }

@@ -24,6 +24,18 @@ namespace buckle
                       "disc",
                       dealii::Patterns::Selection(Scene::names()),
                       Scene::documentation());
+    prm.declare_entry("Model",
+                      "3d",
+                      dealii::Patterns::Selection("3d|axisymmetric"),
+                      "'3d': the sheet in three dimensions on the scene's simulated domain "
+                      "(its Pi is that of the domain: a quarter, half or full disc). "
+                      "'axisymmetric' (disc and annulus only): the meridian (R, Z) of an "
+                      "axisymmetric sheet in two dimensions with the hoop stretch 1 + u_r/R, "
+                      "the same mesh sizes along the radius and through the thickness, the "
+                      "same loads and load path, solved on its final mesh with a direct "
+                      "solver; its Pi is that of the full disc. It finds the axisymmetric "
+                      "state and its voltage series; no search, branches, fit or stability "
+                      "analysis yet.");
     prm.declare_entry("Output directory",
                       "output/disc",
                       dealii::Patterns::Anything(),
@@ -35,6 +47,7 @@ namespace buckle
   RunParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     scene            = prm.get("Scene");
+    model            = prm.get("Model");
     output_directory = prm.get("Output directory");
     ParameterTools::require(!output_directory.empty(), "", "Output directory", "must not be empty");
     std::error_code error;

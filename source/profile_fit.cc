@@ -271,7 +271,7 @@ namespace buckle
   ProfileFit::solve(Model &model, const ElectrodeLoads &loads) const
   {
     unsigned int solves = 0;
-    const bool   done   = solve_along_loads(model.level,
+    const bool   done   = solve_along_loads(model.level.system,
                                         scene,
                                         newton,
                                         log,

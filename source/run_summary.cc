@@ -195,6 +195,7 @@ namespace buckle
     json.open('{')
       .entry("exit_reason", exit_reason)
       .entry("scene", scene)
+      .entry("model", model)
       .entry("back_end", back_end)
       .entry("linear_solver", linear_solver)
       .entry("ranks", n_ranks)

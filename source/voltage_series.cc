@@ -113,13 +113,15 @@ namespace buckle
   }
 
   VoltageSeries::VoltageSeries(const Parameters         &parameters,
-                               Level                    &level,
+                               NonlinearSystem          &system,
+                               const Thickness          &thickness,
                                Scene                    &scene,
                                const ElectrodeLoads     &given,
                                const NewtonSolver       &newton,
                                const ConditionalOStream &log)
     : parameters(parameters)
-    , level(level)
+    , system(system)
+    , thickness_of(thickness)
     , scene(scene)
     , given(given)
     , newton(newton)
@@ -143,6 +145,47 @@ namespace buckle
     return std::sqrt(squared);
   }
 
+  std::string
+  VoltageSeries::csv_header()
+  {
+    return "voltage,tau_n,tau_t,thickness,iterations,newton_iterations,switches,energy,"
+           "central_deflection,max_deflection,ripples,wavelength,index,smallest_eigenvalue\n";
+  }
+
+  std::string
+  VoltageSeries::csv_row(const Point &p, const SolutionRecord &r)
+  {
+    std::ostringstream row;
+    row << std::setprecision(10) << p.voltage << ',' << p.tau_n << ',' << p.tau_t << ','
+        << p.thickness << ',' << p.iterations << ',' << p.newton_iterations << ',' << p.switches
+        << ',' << r.energy.total() << ',' << r.central_deflection << ',' << r.max_deflection << ',';
+    if (r.ripples >= 0)
+      row << r.ripples << ',' << r.wavelength;
+    else
+      row << ',';
+    row << ',' << (r.index < 0 ? std::string() : std::to_string(r.index)) << ',';
+    if (!r.eigenvalues.empty())
+      row << r.eigenvalues[0];
+    row << '\n';
+    return row.str();
+  }
+
+  std::string
+  VoltageSeries::describe(const Point &p, const SolutionRecord &r)
+  {
+    std::ostringstream line;
+    line << "  V = " << p.voltage << ": tau_n = " << std::setprecision(6) << p.tau_n
+         << ", tau_t = " << p.tau_t << ", D = " << p.thickness << ", Pi = " << std::setprecision(10)
+         << r.energy.total() << ", central deflection " << r.central_deflection;
+    if (r.ripples >= 0)
+      line << ", ripples " << r.ripples;
+    if (r.index >= 0)
+      line << ", index " << r.index;
+    line << " (" << p.iterations << " fixed-point iterations, " << p.newton_iterations
+         << " Newton, " << p.switches << " switches)";
+    return line.str();
+  }
+
   double
   VoltageSeries::traction(const double V, const double D) const
   {
@@ -153,7 +196,7 @@ namespace buckle
   void
   VoltageSeries::set_traction(const double tau) const
   {
-    LoadParameter("tau_n", scene, given).set(tau, level.system);
+    LoadParameter("tau_n", scene, given).set(tau, system);
   }
 
   bool
@@ -166,7 +209,7 @@ namespace buckle
     ElectrodeLoads      at     = traction.loads_at(from);
     unsigned int        solves = 0;
     return solve_along_loads(
-      level, scene, newton, log, x, at, traction.loads_at(tau), iterations, solves);
+      system, scene, newton, log, x, at, traction.loads_at(tau), iterations, solves);
   }
 
   void
@@ -192,7 +235,7 @@ namespace buckle
           }
         const double change = next - tau;
         tau                 = next;
-        D                   = thickness(level.problem, level.problem.make_ghosted(x), scene);
+        D                   = thickness_of(x);
         ++p.iterations;
         log << "    iteration " << p.iterations << ": tau_n = " << std::setprecision(8) << tau
             << " (change " << std::setprecision(3) << change << "), D = " << std::setprecision(8)
@@ -207,7 +250,7 @@ namespace buckle
                      const std::function<void(const Point &, const BlockVector &)> &on_point,
                      const Switch                                                  &leave_unstable)
   {
-    reference_thickness = thickness(level.problem, level.problem.make_ghosted(reference), scene);
+    reference_thickness = thickness_of(reference);
     log << "Voltage series: the reference, tau_n = " << given.tau_n
         << " at V = " << parameters.reference_voltage
         << ", has thickness D_ref = " << std::setprecision(8) << reference_thickness
@@ -225,7 +268,7 @@ namespace buckle
                p.switches < parameters.max_switches && leave_unstable(x))
           {
             ++p.switches;
-            D = thickness(level.problem, level.problem.make_ghosted(x), scene);
+            D = thickness_of(x);
             log << "    left the unstable state (switch " << p.switches << "), D = " << D
                 << "; the fixed point goes on from there" << std::endl;
             fixed_point(V, x, tau, D, p);

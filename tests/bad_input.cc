@@ -79,6 +79,9 @@ main(int argc, char **argv)
     {"profile with fewer points than values fitted", fit("good.csv", "one_row.csv")},
     {"profile file missing", fit("absent.csv", "good.csv")},
     {"fit without a reference profile", fit("good.csv", "")},
+    {"axisymmetric model of a strip", base + "set Scene = strip\nset Model = axisymmetric\n"},
+    {"axisymmetric model with a deflation sweep",
+     base + "set Model = axisymmetric\nsubsection Deflation\n set Enabled = true\nend\n"},
   };
 
   unsigned int k = 0;

@@ -50,6 +50,24 @@ namespace buckle
     run();
 
   private:
+    /** The stages of the 3D model, from the load path to the search. */
+    void
+    run_3d(const MooneyRivlin  &material,
+           OutputWriter        &writer,
+           dealii::TimerOutput &timer,
+           RunSummary          &summary);
+
+    /** The axisymmetric model's run (AxisymmetricModel). */
+    void
+    run_axisymmetric(const MooneyRivlin  &material,
+                     OutputWriter        &writer,
+                     dealii::TimerOutput &timer,
+                     RunSummary          &summary);
+
+    /** Throw InputError unless the scene and the stages asked for have an axisymmetric model. */
+    void
+    check_axisymmetric() const;
+
     /** The log's header: scene, material, loads, solver, output. */
     void
     report_setup(const MooneyRivlin &material) const;
@@ -144,6 +162,10 @@ namespace buckle
     /** The log's results block. */
     void
     report_results(const RunSummary &summary) const;
+
+    /** The final mesh's linear solver and back end, for the log and the summary. */
+    std::string
+    solver_description() const;
 
     /** The linear solver of the load path's mesh (direct there if asked). */
     LinearSolver::Parameters

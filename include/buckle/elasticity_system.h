@@ -34,7 +34,7 @@ namespace buckle
 
     /** Reassemble the dead loads after the scene's loads changed. */
     void
-    update_external_force();
+    update_external_force() override;
 
     /**
      * Drop everything built on the current matrices (factorisation, AMG

@@ -10,9 +10,8 @@
 
 namespace buckle
 {
-  class ElasticitySystem;
-  class Level;
   class NewtonSolver;
+  class NonlinearSystem;
   class Scene;
 
   /**
@@ -46,7 +45,7 @@ namespace buckle
 
     /** Apply @p value, the other loads as given, and update @p system's external force. */
     void
-    set(double value, ElasticitySystem &system) const;
+    set(double value, NonlinearSystem &system) const;
 
   private:
     std::string          parameter_name;
@@ -55,7 +54,7 @@ namespace buckle
   };
 
   /**
-   * Newton from @p x, an equilibrium of @p level at the loads @p from, to the
+   * Newton from @p x, an equilibrium of @p system at the loads @p from, to the
    * loads @p to along the straight line between them (each load linear along
    * it), in steps that grow by half after a success and halve after a
    * failure. On return @p from holds the loads reached, @p x their
@@ -64,7 +63,7 @@ namespace buckle
    * logged) if a step would fall below 1/64 of the line.
    */
   bool
-  solve_along_loads(Level                            &level,
+  solve_along_loads(NonlinearSystem                  &system,
                     Scene                            &scene,
                     const NewtonSolver               &newton,
                     const dealii::ConditionalOStream &log,

@@ -42,5 +42,14 @@ namespace buckle
     /** Norm of the external force at load factor @p load. */
     virtual double
     load_scale(double load) const = 0;
+
+    /**
+     * Reassemble the external force after the scene's loads changed (a load
+     * parameter being followed). A system whose force does not come from a
+     * scene has nothing to do.
+     */
+    virtual void
+    update_external_force()
+    {}
   };
 } // namespace buckle

@@ -64,6 +64,13 @@ namespace buckle
     void
     write_file(const std::string &filename, const std::string &content) const;
 
+    /** Whether solutions are written as VTU ('Write VTU'). */
+    bool
+    writes_vtu() const
+    {
+      return parameters.write_vtu;
+    }
+
     const std::string &
     directory() const
     {

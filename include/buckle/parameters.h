@@ -38,6 +38,7 @@ namespace buckle
   struct RunParameters
   {
     std::string scene            = "disc";
+    std::string model            = "3d";
     std::string output_directory = "output/disc";
 
     static void

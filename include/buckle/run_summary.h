@@ -36,6 +36,7 @@ namespace buckle
     };
 
     std::string  scene;
+    std::string  model;         // 3d or axisymmetric (whose Pi is that of the full disc)
     std::string  back_end;      // Trilinos or PETSc
     std::string  linear_solver; // its description, as in the log
     unsigned int n_ranks = 1;

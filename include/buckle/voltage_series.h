@@ -2,8 +2,8 @@
 #pragma once
 
 #include <buckle/electrode_loads.h>
-#include <buckle/level.h>
 #include <buckle/newton_solver.h>
+#include <buckle/solution_measures.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
@@ -73,8 +73,13 @@ namespace buckle
      */
     using Switch = std::function<bool(BlockVector &)>;
 
+    /** The deformed thickness D at the scene's centre of a state. */
+    using Thickness = std::function<double(const BlockVector &)>;
+
+    /** Solves on @p system (3D or axisymmetric), measuring D with @p thickness. */
     VoltageSeries(const Parameters                 &parameters,
-                  Level                            &level,
+                  NonlinearSystem                  &system,
+                  const Thickness                  &thickness,
                   Scene                            &scene,
                   const ElectrodeLoads             &given,
                   const NewtonSolver               &newton,
@@ -82,7 +87,7 @@ namespace buckle
 
     /**
      * Every voltage in turn from the reference state @p reference (the
-     * first solution, at the given loads, on the level's mesh); @p on_point
+     * first solution, at the given loads, on the system's mesh); @p on_point
      * receives each voltage's point and state as it is done. With
      * @p leave_unstable (and 'Leave unstable states'), each voltage's
      * converged state is handed to it, and where it switches to another
@@ -96,9 +101,21 @@ namespace buckle
         const std::function<void(const Point &, const BlockVector &)> &on_point,
         const Switch                                                  &leave_unstable = Switch());
 
-    /** The deformed distance between the top and bottom faces at the scene's centre. */
+    /** The deformed distance between the top and bottom faces at the scene's centre (3D). */
     static double
     thickness(const Problem &problem, const BlockVector &ghosted, const Scene &scene);
+
+    /** The header line of voltage_series.csv. */
+    static std::string
+    csv_header();
+
+    /** The row of voltage_series.csv of point @p p, whose state measures @p r. */
+    static std::string
+    csv_row(const Point &p, const SolutionRecord &r);
+
+    /** The log's line of point @p p, whose state measures @p r. */
+    static std::string
+    describe(const Point &p, const SolutionRecord &r);
 
   private:
     /**
@@ -125,7 +142,8 @@ namespace buckle
     solve_at(BlockVector &x, double from, double tau, unsigned int &iterations) const;
 
     const Parameters                 &parameters;
-    Level                            &level;
+    NonlinearSystem                  &system;
+    const Thickness                   thickness_of;
     Scene                            &scene;
     const ElectrodeLoads              given;
     const NewtonSolver               &newton;

@@ -30,7 +30,8 @@ namespace buckle
       symmetry_x = 1,
       symmetry_y = 2,
       bottom     = 3,
-      top        = 4
+      top        = 4,
+      axis       = 5 // the meridian mesh's R = 0
     };
 
     /**
@@ -73,6 +74,16 @@ namespace buckle
 
     void
     create(dealii::Triangulation<3> &tria) const;
+
+    /**
+     * The meridian (R, Z) mesh of the same sheet, for the axisymmetric model:
+     * the element faces of create()'s mesh along the ray y = 0 (core,
+     * transition rings, polar rings) by the same layers, so that both models
+     * have the same radial resolution. Boundary ids: clamp, bottom and top
+     * as in create(), axis on R = 0.
+     */
+    void
+    create_meridian(dealii::Triangulation<2> &tria) const;
 
     std::string
     description() const;

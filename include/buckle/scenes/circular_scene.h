@@ -22,6 +22,12 @@ namespace buckle
   public:
     void
     create_coarse_mesh(dealii::Triangulation<3> &tria) const override;
+    /**
+     * The coarse meridian (R, Z) mesh of the axisymmetric model, with the
+     * radial faces of the 3D mesh along y = 0 (PolarSheet::create_meridian).
+     */
+    void
+    create_meridian_mesh(dealii::Triangulation<2> &tria) const;
     double
     n_coarse_cells() const override;
     std::string

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/axisymmetric_model.h>
+#include <buckle/axisymmetric_system.h>
+#include <buckle/electrode_loads.h>
+#include <buckle/scenes/circular_scene.h>
+
+#include <iomanip>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  AxisymmetricModel::AxisymmetricModel(CircularScene            &scene,
+                                       const MooneyRivlin       &material,
+                                       const Setup              &setup,
+                                       const NewtonSolver       &newton,
+                                       const ConditionalOStream &log)
+    : scene(scene)
+    , material(material)
+    , setup(setup)
+    , newton(newton)
+    , log(log)
+  {}
+
+  SolutionRecord
+  AxisymmetricModel::measure(const AxisymmetricSystem &system, const BlockVector &x) const
+  {
+    SolutionRecord r;
+    r.energy             = system.energy(x, 1.0);
+    r.central_deflection = system.point_value(x, 0, 0.5 * ElectrodeLoads::thickness, 1);
+    r.max_deflection     = system.max_deflection(x);
+    std::vector<Point<3>> ripple_points;
+    double                ripple_length = 0;
+    if (scene.ripple_path(1, ripple_points, ripple_length))
+      r.ripples = 0; // an axisymmetric state has none
+    return r;
+  }
+
+  void
+  AxisymmetricModel::run(OutputWriter &writer, TimerOutput &timer, RunSummary &summary) const
+  {
+    AxisymmetricSystem system(scene, material, setup.degree, timer);
+    system.setup(setup.refinements);
+    log << "  axisymmetric model: meridian mesh " << system.n_cells() << " cells (level "
+        << setup.refinements << "), " << system.n_dofs() << " DoFs (Q" << setup.degree << "-Q"
+        << setup.degree - 1
+        << "), direct solver (UMFPACK) on every rank; Pi is that of the full disc" << std::endl;
+    summary.meshes.push_back({setup.refinements, system.n_dofs(), system.n_cells(), {}});
+
+    const LoadPath    path(*setup.load_path, newton, log);
+    const BlockVector reference = system.reference_state(material.reference_pressure());
+    BlockVector       state     = reference;
+    double            last_load = 0;
+    log << "Load path on the meridian mesh:" << std::endl;
+    const NewtonResult result =
+      path.run(system, reference, state, last_load, [&](const LoadStep &s) {
+        summary.load_path.push_back(s);
+        writer.write_load_path(summary.load_path);
+      });
+    summary.load_steps             = summary.load_path.size();
+    summary.newton_iterations      = result.iterations;
+    summary.fine_newton_iterations = result.iterations;
+    summary.n_dofs                 = system.n_dofs();
+    summary.n_cells                = system.n_cells();
+    log << "  reached full load in " << summary.load_steps << " load steps, " << result.iterations
+        << " Newton iterations" << std::endl;
+
+    SolutionRecord first    = measure(system, state);
+    first.newton_iterations = result.iterations;
+    first.residual          = result.residual;
+    first.found_by          = "load path (axisymmetric)";
+    first.minimum_energy    = true;
+    summary.solutions       = {first};
+    summary.solution        = first;
+    writer.write_solution_table(summary.solutions);
+    writer.write_profile("profile-0000.csv", system.midline_profile(state));
+    if (writer.writes_vtu())
+      writer.write_file("meridian_0000.vtu", system.vtu(state));
+    if (setup.voltages->enabled())
+      run_voltage_series(system, state, writer, summary);
+  }
+
+  void
+  AxisymmetricModel::run_voltage_series(AxisymmetricSystem &system,
+                                        const BlockVector  &first,
+                                        OutputWriter       &writer,
+                                        RunSummary         &summary) const
+  {
+    std::string table    = VoltageSeries::csv_header();
+    const auto  on_point = [&](const VoltageSeries::Point &p, const BlockVector &x) {
+      SolutionRecord r    = measure(system, x);
+      r.id                = summary.voltage_series.size();
+      r.newton_iterations = p.newton_iterations;
+      r.found_by          = "voltage " + Utilities::to_string(p.voltage);
+      summary.voltage_series.push_back({p, r});
+      std::ostringstream number;
+      number << std::setw(4) << std::setfill('0') << r.id;
+      writer.write_profile("profile-voltage-" + number.str() + ".csv", system.midline_profile(x));
+      if (writer.writes_vtu())
+        writer.write_file("meridian-voltage_" + number.str() + ".vtu", system.vtu(x));
+      table += VoltageSeries::csv_row(p, r);
+      writer.write_file("voltage_series.csv", table);
+      log << VoltageSeries::describe(p, r) << std::endl;
+    };
+    VoltageSeries series(
+      *setup.voltages,
+      system,
+      [&](const BlockVector &x) { return system.thickness(x); },
+      scene,
+      *setup.loads,
+      newton,
+      log);
+    series.run(first, on_point);
+  }
+} // namespace buckle
