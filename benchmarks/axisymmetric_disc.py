@@ -2,8 +2,10 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
 """The paper's 3 kV disc in the axisymmetric model against the 3D model (SPEC 8), in one go:
 
-  3D             prm/disc.prm (quarter disc, its defaults) on --ranks ranks (2), and the same
-                 without the stability analysis (the axisymmetric model has none yet)
+  3D             prm/disc.prm (quarter disc, its defaults) on --ranks ranks (2), the same
+                 without the stability analysis (the axisymmetric model has none yet), and
+                 the same started from the revolved axisymmetric solution instead of the
+                 nested iteration (Discretisation/Start from axisymmetric)
   axisymmetric   prm/disc-axisymmetric.prm (the same radial faces and layers, 1 refinement)
                  on 1 rank, and at 2 ... --reference-refinements (4) global refinements, the
                  finest being the reference
@@ -88,6 +90,9 @@ def main():
         ("3d, Stability/Enabled = false", args.ranks,
          solve("3d-no-stability", DISC_3D, args.ranks, executable,
                "subsection Stability\n  set Enabled = false\nend\n")),
+        ("3d, Start from axisymmetric = true", args.ranks,
+         solve("3d-axisymmetric-start", DISC_3D, args.ranks, executable,
+               "subsection Discretisation\n  set Start from axisymmetric = true\nend\n")),
         ("axisymmetric (prm, 1 refinement)", 1, solve("axisymmetric", DISC_2D, 1, executable)),
     ]
     for level in range(2, args.reference_refinements + 1):
@@ -95,7 +100,7 @@ def main():
                      solve(f"axisymmetric-{level}", DISC_2D, 1, executable,
                            "subsection Discretisation\n  set Global refinements = "
                            f"{level}\nend\n")))
-    for _, _, r in runs[:2]:
+    for _, _, r in runs[:3]:
         r["energy"] *= 4  # the quarter disc's Pi
     ref = runs[-1][2]
 
@@ -110,21 +115,27 @@ def main():
         "it (summary.json).",
         "",
         "| model | ranks | DoFs | Pi (full disc) | dev. | central deflection | dev. | Newton "
-        "iterations | wall (s) |",
+        "iterations (all / final mesh) | wall (s) |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for name, ranks, r in runs:
         lines.append(
             f"| {name} | {ranks} | {r['dofs']} | {r['energy']:.8g} | "
             f"{deviation(r, 'energy'):+.3f} % | {r['deflection']:.7g} | "
-            f"{deviation(r, 'deflection'):+.3f} % | {r['newton']} | {r['wall']:.2f} |")
-    d, a = runs[0][2], runs[2][2]
+            f"{deviation(r, 'deflection'):+.3f} % | {r['newton']} / {r['newton_fine']} | "
+            f"{r['wall']:.2f} |")
+    d, a, started = runs[0][2], runs[3][2], runs[2][2]
     lines += [
         "",
         f"Axisymmetric against 3D: Pi {100 * (a['energy'] - d['energy']) / abs(d['energy']):+.3f} %, "
         f"central deflection {100 * (a['deflection'] - d['deflection']) / abs(d['deflection']):+.3f} %; "
         f"the axisymmetric run {d['wall'] / a['wall']:.0f} times faster than the 3D default "
         f"({runs[1][2]['wall'] / a['wall']:.0f} times without its stability analysis).",
+        "",
+        "The 3D disc started from the revolved axisymmetric solution: "
+        f"{started['newton_fine']} Newton iterations on the final mesh against the nested "
+        f"iteration's {d['newton_fine']}, {started['wall']:.1f} s against {d['wall']:.1f} s; Pi "
+        f"differs by {abs(started['energy'] - d['energy']) / abs(d['energy']):.1e} (relative).",
     ]
     if not args.skip_voltages:
         lines += voltage_table(executable, args.ranks)

@@ -37,10 +37,12 @@ namespace buckle
     return r;
   }
 
-  void
-  AxisymmetricModel::run(OutputWriter &writer, TimerOutput &timer, RunSummary &summary) const
+  BlockVector
+  AxisymmetricModel::follow_load_path(AxisymmetricSystem &system,
+                                      OutputWriter       &writer,
+                                      RunSummary         &summary,
+                                      double             &residual) const
   {
-    AxisymmetricSystem system(scene, material, setup.degree, timer);
     system.setup(setup.refinements);
     log << "  axisymmetric model: meridian mesh " << system.n_cells() << " cells (level "
         << setup.refinements << "), " << system.n_dofs() << " DoFs (Q" << setup.degree << "-Q"
@@ -65,14 +67,23 @@ namespace buckle
     summary.n_cells                = system.n_cells();
     log << "  reached full load in " << summary.load_steps << " load steps, " << result.iterations
         << " Newton iterations" << std::endl;
+    residual = result.residual;
+    return state;
+  }
 
-    SolutionRecord first    = measure(system, state);
-    first.newton_iterations = result.iterations;
-    first.residual          = result.residual;
-    first.found_by          = "load path (axisymmetric)";
-    first.minimum_energy    = true;
-    summary.solutions       = {first};
-    summary.solution        = first;
+  void
+  AxisymmetricModel::run(OutputWriter &writer, TimerOutput &timer, RunSummary &summary) const
+  {
+    AxisymmetricSystem system(scene, material, setup.degree, timer);
+    double             residual = 0;
+    const BlockVector  state    = follow_load_path(system, writer, summary, residual);
+    SolutionRecord     first    = measure(system, state);
+    first.newton_iterations     = summary.newton_iterations;
+    first.residual              = residual;
+    first.found_by              = "load path (axisymmetric)";
+    first.minimum_energy        = true;
+    summary.solutions           = {first};
+    summary.solution            = first;
     writer.write_solution_table(summary.solutions);
     writer.write_profile("profile-0000.csv", system.midline_profile(state));
     if (writer.writes_vtu())

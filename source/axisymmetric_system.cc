@@ -13,8 +13,10 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/fe_field_function.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -26,6 +28,46 @@ namespace buckle
 
   namespace
   {
+    /** A meridian state revolved about the axis (AxisymmetricSystem::revolved). */
+    class RevolvedField : public Function<3>
+    {
+    public:
+      RevolvedField(const DoFHandler<2> &dof_handler, Vector<double> &&values, const double outer)
+        : Function<3>(4)
+        , values(std::move(values))
+        , field(dof_handler, this->values)
+        , outer_radius(outer)
+      {}
+
+      void
+      vector_value(const Point<3> &X, Vector<double> &value) const override
+      {
+        const double   R = std::min(std::hypot(X[0], X[1]), outer_radius);
+        const double   Z = std::clamp(X[2], 0.0, ElectrodeLoads::thickness);
+        Vector<double> meridian(3);
+        field.vector_value(Point<2>(R, Z), meridian);
+        const double cos = R > 0 ? X[0] / std::hypot(X[0], X[1]) : 1;
+        const double sin = R > 0 ? X[1] / std::hypot(X[0], X[1]) : 0;
+        value[0]         = meridian[0] * cos;
+        value[1]         = meridian[0] * sin;
+        value[2]         = meridian[1];
+        value[3]         = meridian[2];
+      }
+
+      double
+      value(const Point<3> &X, const unsigned int component) const override
+      {
+        Vector<double> v(4);
+        vector_value(X, v);
+        return v[component];
+      }
+
+    private:
+      const Vector<double>                                values;
+      const Functions::FEFieldFunction<2, Vector<double>> field;
+      const double                                        outer_radius;
+    };
+
     /** The 3D point of meridian point @p X on the ray y = 0. */
     Point<3>
     spatial(const Point<2> &X)
@@ -137,9 +179,9 @@ namespace buckle
   double
   AxisymmetricSystem::assemble(const Vector<double> &x, const bool with_jacobian)
   {
-    const unsigned int degree = fe.degree;
-    const QGauss<2>    quadrature(degree + 1);
-    FEValues<2>        fe_values(fe,
+    const unsigned int               degree = fe.degree;
+    const QGauss<2>                  quadrature(degree + 1);
+    FEValues<2>                      fe_values(fe,
                           quadrature,
                           update_values | update_gradients | update_quadrature_points |
                             update_JxW_values);
@@ -181,14 +223,14 @@ namespace buckle
             for (unsigned int a = 0; a < 2; ++a)
               for (unsigned int b = 0; b < 2; ++b)
                 F[a][b] = (a == b ? 1.0 : 0.0) + grad_u[q][a][b];
-            F[2][2]              = 1.0 + u[q][0] / R;
-            const double       J = determinant(F);
-            const double       p = p_values[q];
-            const Tensor<2, 3> P = material.first_piola_kirchhoff(F, p);
-            const Tensor<2, 3> JH  = J * transpose(invert(F));
-            const double       w   = 2.0 * M_PI * R * fe_values.JxW(q);
-            min_J                  = std::min(min_J, J);
-            const Tensor<4, 3> A   = with_jacobian ? material.tangent(F, p) : Tensor<4, 3>();
+            F[2][2]               = 1.0 + u[q][0] / R;
+            const double       J  = determinant(F);
+            const double       p  = p_values[q];
+            const Tensor<2, 3> P  = material.first_piola_kirchhoff(F, p);
+            const Tensor<2, 3> JH = J * transpose(invert(F));
+            const double       w  = 2.0 * M_PI * R * fe_values.JxW(q);
+            min_J                 = std::min(min_J, J);
+            const Tensor<4, 3> A  = with_jacobian ? material.tangent(F, p) : Tensor<4, 3>();
             for (unsigned int i = 0; i < n_dofs; ++i)
               {
                 phi[i] = fe_values.shape_value(i, q);
@@ -331,12 +373,12 @@ namespace buckle
   EnergyParts
   AxisymmetricSystem::energy(const BlockVector &x, const double load) const
   {
-    const Vector<double>             v = to_serial(x);
-    const QGauss<2>                  quadrature(fe.degree + 1);
-    const QGauss<1>                  face_quadrature(fe.degree + 1);
-    const UpdateFlags                flags = update_values | update_quadrature_points | update_JxW_values;
-    FEValues<2>                      fe_values(fe, quadrature, flags | update_gradients);
-    FEFaceValues<2>                  fe_face_values(fe, face_quadrature, flags);
+    const Vector<double> v = to_serial(x);
+    const QGauss<2>      quadrature(fe.degree + 1);
+    const QGauss<1>      face_quadrature(fe.degree + 1);
+    const UpdateFlags    flags = update_values | update_quadrature_points | update_JxW_values;
+    FEValues<2>          fe_values(fe, quadrature, flags | update_gradients);
+    FEFaceValues<2>      fe_face_values(fe, face_quadrature, flags);
     const FEValuesExtractors::Vector displacement(0);
     std::vector<Tensor<1, 2>>        u(quadrature.size());
     std::vector<Tensor<2, 2>>        grad_u(quadrature.size());
@@ -405,8 +447,9 @@ namespace buckle
   double
   AxisymmetricSystem::max_deflection(const BlockVector &x) const
   {
-    const IndexSet u_z = DoFTools::extract_dofs(dof_handler, fe.component_mask(FEValuesExtractors::Scalar(1)));
-    double         extreme = 0;
+    const IndexSet u_z =
+      DoFTools::extract_dofs(dof_handler, fe.component_mask(FEValuesExtractors::Scalar(1)));
+    double extreme = 0;
     for (const auto i : u_z)
       if (std::abs(x.block(0)(i)) > std::abs(extreme))
         extreme = x.block(0)(i);
@@ -439,6 +482,15 @@ namespace buckle
         profile.push_back({R, Point<3>(R + value[0], 0, Z + value[1])});
       }
     return profile;
+  }
+
+  std::unique_ptr<Function<3>>
+  AxisymmetricSystem::revolved(const BlockVector &x) const
+  {
+    double outer = 0;
+    for (const auto &v : triangulation.get_vertices())
+      outer = std::max(outer, v[0]);
+    return std::make_unique<RevolvedField>(dof_handler, to_serial(x), outer);
   }
 
   std::string

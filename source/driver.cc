@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/axisymmetric_model.h>
+#include <buckle/axisymmetric_system.h>
 #include <buckle/deflation_sweep.h>
 #include <buckle/driver.h>
 #include <buckle/elasticity_branch.h>
@@ -8,6 +9,7 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/numerics/vector_tools.h>
 
 #include <algorithm>
 #include <iomanip>
@@ -108,6 +110,19 @@ namespace buckle
                             "needs subsection 'Branches' enabled (its parameter and range)");
     if (run_parameters.model == "axisymmetric")
       check_axisymmetric();
+    if (discretisation.start_from_axisymmetric)
+      {
+        ParameterTools::require(dynamic_cast<const CircularScene *>(scene.get()) != nullptr &&
+                                  run_parameters.model == "3d",
+                                "Discretisation",
+                                "Start from axisymmetric",
+                                "needs a circular scene (disc or annulus) in the 3d model");
+        ParameterTools::require(!search_parameters.enabled() && !fit_parameters.enabled(),
+                                "Discretisation",
+                                "Start from axisymmetric",
+                                "not with a deflation sweep, continuation or fit, which need the "
+                                "load path's coarse mesh");
+      }
     scene->check_resolution(discretisation.global_refinements);
     if (run_parameters.model == "3d")
       discretisation.check_size(scene->n_coarse_cells(), scene->subsection(), comm);
@@ -177,15 +192,68 @@ namespace buckle
                            TimerOutput        &timer,
                            RunSummary         &summary)
   {
+    const AxisymmetricModel model(
+      dynamic_cast<CircularScene &>(*scene), material, axisymmetric_setup(), newton, pcout);
+    model.run(writer, timer, summary);
+  }
+
+  AxisymmetricModel::Setup
+  Driver::axisymmetric_setup() const
+  {
     AxisymmetricModel::Setup setup;
     setup.degree      = discretisation.degree;
     setup.refinements = discretisation.global_refinements;
     setup.load_path   = &load_path_parameters;
     setup.voltages    = &voltage_parameters;
     setup.loads       = &loads;
+    return setup;
+  }
+
+  BlockVector
+  Driver::start_from_axisymmetric(Level              &level,
+                                  const MooneyRivlin &material,
+                                  OutputWriter       &writer,
+                                  TimerOutput        &timer,
+                                  RunSummary         &summary,
+                                  double             &residual) const
+  {
     const AxisymmetricModel model(
-      dynamic_cast<CircularScene &>(*scene), material, setup, newton, pcout);
-    model.run(writer, timer, summary);
+      dynamic_cast<CircularScene &>(*scene), material, axisymmetric_setup(), newton, pcout);
+    AxisymmetricSystem meridian(dynamic_cast<CircularScene &>(*scene),
+                                material,
+                                discretisation.degree,
+                                timer);
+    const BlockVector  axisymmetric = model.follow_load_path(meridian, writer, summary, residual);
+
+    level.build(discretisation.global_refinements, solver_parameters);
+    pcout << "Start from the axisymmetric solution, revolved onto " << level.description() << ":"
+          << std::endl;
+    BlockVector state = level.problem.make_vector();
+    {
+      TimerOutput::Scope scope(timer, "revolve axisymmetric state");
+      VectorTools::interpolate(level.problem.mapping,
+                               level.problem.dof_handler,
+                               *meridian.revolved(axisymmetric),
+                               state);
+      level.problem.constraints.distribute(state);
+    }
+    const NewtonResult result = newton.solve(level.system, state, 1.0);
+    summary.meshes.push_back({level.refinements(),
+                              level.problem.n_dofs(),
+                              level.problem.triangulation.n_global_active_cells(),
+                              result.steps});
+    if (!result.converged)
+      {
+        writer.write_solution(level.problem, level.problem.make_ghosted(state), "last-iterate", 0);
+        throw ConvergenceFailure("Newton failed on the final mesh from the axisymmetric start: " +
+                                 result.reason);
+      }
+    summary.newton_iterations += result.iterations;
+    summary.fine_newton_iterations = result.iterations;
+    summary.n_dofs                 = level.problem.n_dofs();
+    summary.n_cells                = level.problem.triangulation.n_global_active_cells();
+    residual                       = result.residual;
+    return state;
   }
 
   void
@@ -195,10 +263,15 @@ namespace buckle
                  RunSummary         &summary)
   {
     Level       level(comm, *scene, material, discretisation.degree, timer);
-    double      residual           = 0;
-    BlockVector state              = follow_load_path(level, material, writer, summary, residual);
+    double      residual = 0;
+    BlockVector state;
+    if (discretisation.start_from_axisymmetric)
+      state = start_from_axisymmetric(level, material, writer, timer, summary, residual);
+    else
+      state = follow_load_path(level, material, writer, summary, residual);
     BlockVector first_on_path_mesh = state;
-    finish_on_final_mesh(level, state, writer, summary, residual);
+    if (!discretisation.start_from_axisymmetric)
+      finish_on_final_mesh(level, state, writer, summary, residual);
     if (fit_parameters.enabled())
       fit_profiles(level, material, state, first_on_path_mesh, writer, timer, summary);
     SolutionRecorder recorder(*scene, writer, stability, timer, pcout);

@@ -47,6 +47,14 @@ namespace buckle
                       "converged state interpolated to each finer mesh, where Newton "
                       "finishes at full load; if false, the whole path is followed on "
                       "the final mesh.");
+    prm.declare_entry("Start from axisymmetric",
+                      "false",
+                      Patterns::Bool(),
+                      "For the disc and the annulus in 3D: follow the load path in the "
+                      "axisymmetric model on the meridian mesh of the final resolution, "
+                      "revolve its solution onto the final 3D mesh and finish there by "
+                      "Newton at full load, instead of the load path on the coarse 3D mesh "
+                      "and nested iteration. Not with a deflation sweep or a fit.");
     prm.leave_subsection();
   }
 
@@ -54,9 +62,10 @@ namespace buckle
   Problem::Parameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Discretisation");
-    degree             = prm.get_integer("Polynomial degree");
-    global_refinements = prm.get_integer("Global refinements");
-    nested_iteration   = prm.get_bool("Nested iteration");
+    degree                  = prm.get_integer("Polynomial degree");
+    global_refinements      = prm.get_integer("Global refinements");
+    nested_iteration        = prm.get_bool("Nested iteration");
+    start_from_axisymmetric = prm.get_bool("Start from axisymmetric");
     prm.leave_subsection();
   }
 

@@ -48,6 +48,18 @@ namespace buckle
     void
     run(OutputWriter &writer, dealii::TimerOutput &timer, RunSummary &summary) const;
 
+    /**
+     * Set up @p system on the meridian mesh and follow the load path there
+     * (load_path.csv, the summary's load path, mesh and iterations); returns
+     * the state at full load and its |R| in @p residual. Throws
+     * ConvergenceFailure.
+     */
+    BlockVector
+    follow_load_path(AxisymmetricSystem &system,
+                     OutputWriter       &writer,
+                     RunSummary         &summary,
+                     double             &residual) const;
+
   private:
     /** Energy, deflections and (for the annulus: none) ripples of @p x. */
     SolutionRecord

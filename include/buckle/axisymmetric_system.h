@@ -6,6 +6,7 @@
 #include <buckle/nonlinear_system.h>
 #include <buckle/solution_measures.h>
 
+#include <deal.II/base/function.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
@@ -16,6 +17,7 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -89,6 +91,16 @@ namespace buckle
      */
     std::vector<ProfilePoint>
     midline_profile(const BlockVector &x) const;
+
+    /**
+     * The state @p x revolved about the axis, as a function of the 3D point:
+     * (u_x, u_y, u_z, p) = (u_r cos theta, u_r sin theta, u_z, p) at
+     * (R cos theta, R sin theta, Z); points off the meridian rectangle by
+     * round-off are moved onto it. It holds a copy of @p x (and refers to
+     * this system's mesh).
+     */
+    std::unique_ptr<dealii::Function<3>>
+    revolved(const BlockVector &x) const;
 
     /** The meridian solution (u_r, u_z, p, region) as VTU text. */
     std::string

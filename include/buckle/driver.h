@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
+#include <buckle/axisymmetric_model.h>
 #include <buckle/branch_follower.h>
 #include <buckle/electrode_loads.h>
 #include <buckle/level.h>
@@ -56,6 +57,23 @@ namespace buckle
            OutputWriter        &writer,
            dealii::TimerOutput &timer,
            RunSummary          &summary);
+
+    /** What the axisymmetric model takes of the run's parameters. */
+    AxisymmetricModel::Setup
+    axisymmetric_setup() const;
+
+    /**
+     * 'Start from axisymmetric': the load path in the axisymmetric model,
+     * its state revolved onto @p level built at the final resolution, Newton
+     * at full load there; returns the 3D state and its |R| in @p residual.
+     */
+    BlockVector
+    start_from_axisymmetric(Level               &level,
+                            const MooneyRivlin  &material,
+                            OutputWriter        &writer,
+                            dealii::TimerOutput &timer,
+                            RunSummary          &summary,
+                            double              &residual) const;
 
     /** The axisymmetric model's run (AxisymmetricModel). */
     void

@@ -31,9 +31,10 @@ namespace buckle
   public:
     struct Parameters
     {
-      unsigned int degree             = 2;
-      unsigned int global_refinements = 1;
-      bool         nested_iteration   = true;
+      unsigned int degree                  = 2;
+      unsigned int global_refinements      = 1;
+      bool         nested_iteration        = true;
+      bool         start_from_axisymmetric = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
