@@ -20,7 +20,7 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream                            &out = buckle_test::output();
 
-  std::vector<double>        energy_gap, deflection_gap;
+  std::vector<double>             energy_gap, deflection_gap;
   std::vector<buckle::RunSummary> nested;
   for (const unsigned int level : {0u, 1u})
     {
