@@ -81,9 +81,11 @@ namespace buckle
     first.newton_iterations     = summary.newton_iterations;
     first.residual              = residual;
     first.found_by              = "load path (axisymmetric)";
-    first.minimum_energy        = true;
-    summary.solutions           = {first};
-    summary.solution            = first;
+    log << "  stability: not analysed (the axisymmetric model has no Fourier-mode analysis yet)"
+        << std::endl;
+    first.minimum_energy = true;
+    summary.solutions    = {first};
+    summary.solution     = first;
     writer.write_solution_table(summary.solutions);
     writer.write_profile("profile-0000.csv", system.midline_profile(state));
     if (writer.writes_vtu())
