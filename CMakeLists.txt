@@ -36,6 +36,8 @@ set(BUCKLE_SOURCES
   source/elasticity_system.cc
   source/axisymmetric_system.cc
   source/axisymmetric_model.cc
+  source/axisymmetric_branch.cc
+  source/fourier_stability.cc
   source/level.cc
   source/newton_solver.cc
   source/load_path.cc
@@ -47,6 +49,7 @@ set(BUCKLE_SOURCES
   source/solution_set.cc
   source/solution_recorder.cc
   source/solution_search.cc
+  source/spectrum.cc
   source/stability.cc
   source/branch_follower.cc
   source/elasticity_branch.cc

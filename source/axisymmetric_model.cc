@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/axisymmetric_branch.h>
 #include <buckle/axisymmetric_model.h>
 #include <buckle/axisymmetric_system.h>
 #include <buckle/electrode_loads.h>
@@ -81,8 +82,14 @@ namespace buckle
     first.newton_iterations     = summary.newton_iterations;
     first.residual              = residual;
     first.found_by              = "load path (axisymmetric)";
-    log << "  stability: not analysed (the axisymmetric model has no Fourier-mode analysis yet)"
-        << std::endl;
+    std::unique_ptr<FourierStability> analysis;
+    if (setup.stability->enabled || setup.branches->enabled)
+      analysis = std::make_unique<FourierStability>(
+        system, material, *setup.stability, *setup.fourier, scene.simulated_domain(), log);
+    if (setup.stability->enabled)
+      analyse(*analysis, state, first, true, writer, summary);
+    else
+      log << "  stability: not analysed (Stability/Enabled = false)" << std::endl;
     first.minimum_energy = true;
     summary.solutions    = {first};
     summary.solution     = first;
@@ -90,15 +97,75 @@ namespace buckle
     writer.write_profile("profile-0000.csv", system.midline_profile(state));
     if (writer.writes_vtu())
       writer.write_file("meridian_0000.vtu", system.vtu(state));
+    if (setup.branches->enabled)
+      follow_branch(system, *analysis, state, writer, summary);
     if (setup.voltages->enabled())
-      run_voltage_series(system, state, writer, summary);
+      run_voltage_series(
+        system, setup.stability->enabled ? analysis.get() : nullptr, state, writer, summary);
   }
 
   void
-  AxisymmetricModel::run_voltage_series(AxisymmetricSystem &system,
-                                        const BlockVector  &first,
-                                        OutputWriter       &writer,
-                                        RunSummary         &summary) const
+  AxisymmetricModel::analyse(const FourierStability &analysis,
+                             const BlockVector      &x,
+                             SolutionRecord         &record,
+                             const bool              table,
+                             OutputWriter           &writer,
+                             RunSummary             &summary) const
+  {
+    const FourierStability::Result result = analysis.analyse(x);
+    record.index                          = result.domain.index;
+    record.eigenvalues                    = result.domain.eigenvalues;
+    record.eigenvalue_residuals           = result.domain.residuals;
+    if (!table)
+      return;
+    summary.fourier_modes = result.modes;
+    std::ostringstream csv;
+    csv << "wavenumber,weight,index,negative_pivots,pressure_unknowns,eigenvalues\n";
+    for (const auto &m : result.modes)
+      {
+        csv << m.wavenumber << ',' << m.weight << ',' << m.index << ',' << m.negative_pivots << ','
+            << m.pressure_unknowns << ',' << std::setprecision(10);
+        for (unsigned int k = 0; k < m.eigenvalues.size(); ++k)
+          csv << (k > 0 ? " " : "") << m.eigenvalues[k];
+        csv << '\n';
+      }
+    writer.write_file("fourier_spectrum.csv", csv.str());
+  }
+
+  void
+  AxisymmetricModel::follow_branch(AxisymmetricSystem     &system,
+                                   const FourierStability &analysis,
+                                   const BlockVector      &first,
+                                   OutputWriter           &writer,
+                                   RunSummary             &summary) const
+  {
+    const BranchFollower::Parameters &parameters = *setup.branches;
+    const bool                        factor     = parameters.parameter == "load factor";
+    std::unique_ptr<LoadParameter>    parameter;
+    if (!factor)
+      parameter = std::make_unique<LoadParameter>(parameters.parameter, scene, *setup.loads);
+    const double         start = factor ? 1.0 : parameter->given_value();
+    AxisymmetricBranch   problem(system, scene, parameter.get(), analysis, *setup.newton);
+    const BranchFollower follower(parameters, log);
+    log << "Following the axisymmetric branch in " << parameters.parameter << " from " << start
+        << " within [" << parameters.minimum << ", " << parameters.maximum << "]:" << std::endl;
+    std::string            table = BranchFollower::csv_header(parameters.parameter);
+    BranchFollower::Result result =
+      follower.run(problem, first, start, [&](const BranchFollower::Point &p, const BlockVector &) {
+        table += BranchFollower::csv_row(p);
+        writer.write_file("branches.csv", table);
+      });
+    if (parameter)
+      parameter->set(start, system);
+    summary.branches = std::move(result);
+  }
+
+  void
+  AxisymmetricModel::run_voltage_series(AxisymmetricSystem     &system,
+                                        const FourierStability *analysis,
+                                        const BlockVector      &first,
+                                        OutputWriter           &writer,
+                                        RunSummary             &summary) const
   {
     std::string table    = VoltageSeries::csv_header();
     const auto  on_point = [&](const VoltageSeries::Point &p, const BlockVector &x) {
@@ -106,6 +173,8 @@ namespace buckle
       r.id                = summary.voltage_series.size();
       r.newton_iterations = p.newton_iterations;
       r.found_by          = "voltage " + Utilities::to_string(p.voltage);
+      if (analysis)
+        analyse(*analysis, x, r, false, writer, summary);
       summary.voltage_series.push_back({p, r});
       std::ostringstream number;
       number << std::setw(4) << std::setfill('0') << r.id;

@@ -143,8 +143,21 @@ namespace buckle
     factorised     = false;
   }
 
+  Tensor<2, 3>
+  AxisymmetricSystem::deformation_gradient(const Tensor<1, 2> &u,
+                                           const Tensor<2, 2> &grad_u,
+                                           const double        R)
+  {
+    Tensor<2, 3> F;
+    for (unsigned int a = 0; a < 2; ++a)
+      for (unsigned int b = 0; b < 2; ++b)
+        F[a][b] = (a == b ? 1.0 : 0.0) + grad_u[a][b];
+    F[2][2] = 1.0 + u[0] / R;
+    return F;
+  }
+
   Vector<double>
-  AxisymmetricSystem::to_serial(const BlockVector &x) const
+  AxisymmetricSystem::serial(const BlockVector &x) const
   {
     Vector<double> v(dof_handler.n_dofs());
     const auto     n_u = partitioning[0].size();
@@ -166,6 +179,14 @@ namespace buckle
     for (types::global_dof_index i = 0; i < partitioning[1].size(); ++i)
       x.block(1)(i) = v[n_u + i];
     x.compress(VectorOperation::insert);
+  }
+
+  BlockVector
+  AxisymmetricSystem::external_force_vector() const
+  {
+    BlockVector f;
+    from_serial(external_force, f);
+    return f;
   }
 
   BlockVector
@@ -218,12 +239,8 @@ namespace buckle
         fe_values[pressure].get_function_values(x, p_values);
         for (unsigned int q = 0; q < n_q; ++q)
           {
-            const double R = fe_values.quadrature_point(q)[0];
-            Tensor<2, 3> F;
-            for (unsigned int a = 0; a < 2; ++a)
-              for (unsigned int b = 0; b < 2; ++b)
-                F[a][b] = (a == b ? 1.0 : 0.0) + grad_u[q][a][b];
-            F[2][2]               = 1.0 + u[q][0] / R;
+            const double       R  = fe_values.quadrature_point(q)[0];
+            const Tensor<2, 3> F  = deformation_gradient(u[q], grad_u[q], R);
             const double       J  = determinant(F);
             const double       p  = p_values[q];
             const Tensor<2, 3> P  = material.first_piola_kirchhoff(F, p);
@@ -323,7 +340,7 @@ namespace buckle
   {
     TimerOutput::Scope scope(timer, with_jacobian ? "assemble Jacobian" : "assemble residual");
     Evaluation         e;
-    e.min_J = assemble(to_serial(x), with_jacobian);
+    e.min_J = assemble(serial(x), with_jacobian);
     residual.add(-load, external_force);
     jacobian_ready  = with_jacobian;
     factorised      = false;
@@ -350,7 +367,7 @@ namespace buckle
     if (!factorised)
       factorisation.factorize(jacobian);
     factorised       = true;
-    Vector<double> v = to_serial(rhs);
+    Vector<double> v = serial(rhs);
     factorisation.solve(v);
     constraints.distribute(v);
     from_serial(v, x);
@@ -373,7 +390,7 @@ namespace buckle
   EnergyParts
   AxisymmetricSystem::energy(const BlockVector &x, const double load) const
   {
-    const Vector<double> v = to_serial(x);
+    const Vector<double> v = serial(x);
     const QGauss<2>      quadrature(fe.degree + 1);
     const QGauss<1>      face_quadrature(fe.degree + 1);
     const UpdateFlags    flags = update_values | update_quadrature_points | update_JxW_values;
@@ -397,12 +414,7 @@ namespace buckle
           {
             const Point<2> X = fe_values.quadrature_point(q);
             const double   w = 2.0 * M_PI * X[0] * fe_values.JxW(q);
-            Tensor<2, 3>   F;
-            for (unsigned int a = 0; a < 2; ++a)
-              for (unsigned int b = 0; b < 2; ++b)
-                F[a][b] = (a == b ? 1.0 : 0.0) + grad_u[q][a][b];
-            F[2][2] = 1.0 + u[q][0] / X[0];
-            e.strain += material.strain_energy(F) * w;
+            e.strain += material.strain_energy(deformation_gradient(u[q], grad_u[q], X[0])) * w;
             e.gravity -= load * work(scene.body_force(spatial(X)), u[q]) * w;
           }
         for (const unsigned int f : cell->face_indices())
@@ -430,14 +442,14 @@ namespace buckle
                                   const unsigned int component) const
   {
     Vector<double> value(3);
-    VectorTools::point_value(dof_handler, to_serial(x), Point<2>(R, Z), value);
+    VectorTools::point_value(dof_handler, serial(x), Point<2>(R, Z), value);
     return value[component];
   }
 
   double
   AxisymmetricSystem::thickness(const BlockVector &x) const
   {
-    const Vector<double> v = to_serial(x);
+    const Vector<double> v = serial(x);
     Vector<double>       top(3), bottom(3);
     VectorTools::point_value(dof_handler, v, Point<2>(0, ElectrodeLoads::thickness), top);
     VectorTools::point_value(dof_handler, v, Point<2>(0, 0), bottom);
@@ -472,7 +484,7 @@ namespace buckle
         if (next == faces.end())
           radii.push_back(*it);
       }
-    const Vector<double>      v = to_serial(x);
+    const Vector<double>      v = serial(x);
     const double              Z = 0.5 * ElectrodeLoads::thickness;
     std::vector<ProfilePoint> profile;
     Vector<double>            value(3);
@@ -490,13 +502,13 @@ namespace buckle
     double outer = 0;
     for (const auto &v : triangulation.get_vertices())
       outer = std::max(outer, v[0]);
-    return std::make_unique<RevolvedField>(dof_handler, to_serial(x), outer);
+    return std::make_unique<RevolvedField>(dof_handler, serial(x), outer);
   }
 
   std::string
   AxisymmetricSystem::vtu(const BlockVector &x) const
   {
-    const Vector<double> v = to_serial(x);
+    const Vector<double> v = serial(x);
     Vector<float>        region(triangulation.n_active_cells());
     for (const auto &cell : triangulation.active_cell_iterators())
       region[cell->active_cell_index()] = scene.region(spatial(cell->center()));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <sstream>
 
 namespace buckle
 {
@@ -397,23 +398,46 @@ namespace buckle
     p.index_before      = index0;
     p.index_after       = r1.index;
     begin               = {s1, r1, x1, lambda1};
+    // The crossing eigenvalue's mode (the k-th lowest). Not the one nearest
+    // zero: where two crossings lie within one bracket width, the second is
+    // located at the first one's state, and the mode nearest zero there
+    // would be switched along twice. Without all the unstable pairs, the
+    // nearest zero.
+    unsigned int chosen = 0;
+    for (unsigned int j = 0; j < at.eigenvalues.size(); ++j)
+      if (std::abs(at.eigenvalues[j]) < std::abs(at.eigenvalues[chosen]))
+        chosen = j;
+    if (at.consistent() && k < at.eigenvalues.size())
+      chosen = k;
     if (!at.modes.empty() && p.located)
+      p.mode = at.modes[std::min<std::size_t>(chosen, at.modes.size() - 1)];
+    if (chosen < at.wavenumbers.size())
       {
-        // The crossing eigenvalue's mode (the k-th lowest). Not the one
-        // nearest zero: where two crossings lie within one bracket width,
-        // the second is located at the first one's state, and the mode
-        // nearest zero there would be switched along twice. Without all
-        // the unstable pairs, the nearest zero.
-        unsigned int chosen = 0;
-        for (unsigned int j = 0; j < at.eigenvalues.size(); ++j)
-          if (std::abs(at.eigenvalues[j]) < std::abs(at.eigenvalues[chosen]))
-            chosen = j;
-        if (at.consistent() && k < at.modes.size())
-          chosen = k;
-        p.mode = at.modes[chosen];
+        p.wavenumber = at.wavenumbers[chosen];
+        p.wavelength = problem.wavelength(p.wavenumber);
       }
-    std::tie(p.wavenumber, p.wavelength) = problem.wavenumber(p.mode);
+    else
+      std::tie(p.wavenumber, p.wavelength) = problem.wavenumber(p.mode);
     return p;
+  }
+
+  std::string
+  BranchFollower::csv_header(const std::string &parameter)
+  {
+    return "branch,point," + parameter +
+           ",energy,central_deflection,ripples,ripple_amplitude,index,smallest_eigenvalue,type\n";
+  }
+
+  std::string
+  BranchFollower::csv_row(const Point &p)
+  {
+    std::ostringstream row;
+    row << p.branch << ',' << p.number << ',' << std::setprecision(10) << p.parameter << ','
+        << p.measures.energy << ',' << p.measures.central_deflection << ','
+        << (p.measures.ripples < 0 ? std::string() : std::to_string(p.measures.ripples)) << ','
+        << p.measures.ripple_amplitude << ',' << p.index << ',' << p.smallest_eigenvalue << ','
+        << p.type << '\n';
+    return row.str();
   }
 
   BranchFollower::Result

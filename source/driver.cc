@@ -35,6 +35,7 @@ namespace buckle
     OutputWriter::Parameters::declare_parameters(prm);
     SolutionSearch::Parameters::declare_parameters(prm);
     Stability::Parameters::declare_parameters(prm);
+    FourierStability::Parameters::declare_parameters(prm);
     BranchFollower::Parameters::declare_parameters(prm);
     VoltageSeries::Parameters::declare_parameters(prm);
     ProfileFit::Parameters::declare_parameters(prm);
@@ -57,6 +58,7 @@ namespace buckle
     output_parameters.parse_parameters(prm);
     search_parameters.parse_parameters(prm, loads);
     stability_parameters.parse_parameters(prm);
+    fourier_parameters.parse_parameters(prm);
     branch_parameters.parse_parameters(prm);
     voltage_parameters.parse_parameters(prm);
     fit_parameters.parse_parameters(prm);
@@ -137,9 +139,14 @@ namespace buckle
                             "the axisymmetric model needs a circular scene (disc or annulus), "
                             "not '" +
                               run_parameters.scene + "'");
+    ParameterTools::require(!branch_parameters.enabled || !branch_parameters.switch_branches,
+                            "Branches",
+                            "Switch branches",
+                            "the axisymmetric model follows only the axisymmetric branch (its "
+                            "bifurcations lead to states that are not axisymmetric): set it to "
+                            "false, or run Model = 3d");
     const std::vector<std::pair<bool, std::string>> not_yet = {
       {search_parameters.enabled(), "Deflation/Continuation"},
-      {branch_parameters.enabled, "Branches"},
       {voltage_parameters.enabled() && voltage_parameters.leave_unstable,
        "stability analysis for Voltage/Leave unstable states"},
       {fit_parameters.enabled(), "Fit"}};
@@ -206,6 +213,10 @@ namespace buckle
     setup.load_path   = &load_path_parameters;
     setup.voltages    = &voltage_parameters;
     setup.loads       = &loads;
+    setup.stability   = &stability_parameters;
+    setup.fourier     = &fourier_parameters;
+    setup.branches    = &branch_parameters;
+    setup.newton      = &newton_parameters;
     return setup;
   }
 
@@ -524,17 +535,10 @@ namespace buckle
     pcout << "Following branches in " << branch_parameters.parameter << " from " << start
           << " within [" << branch_parameters.minimum << ", " << branch_parameters.maximum
           << "]:" << std::endl;
-    std::ostringstream table;
-    table << "branch,point," << branch_parameters.parameter
-          << ",energy,central_deflection,ripples,ripple_amplitude,index,smallest_eigenvalue,"
-             "type\n";
-    const auto on_point = [&](const BranchFollower::Point &p, const BlockVector &) {
-      table << p.branch << ',' << p.number << ',' << std::setprecision(10) << p.parameter << ','
-            << p.measures.energy << ',' << p.measures.central_deflection << ','
-            << (p.measures.ripples < 0 ? std::string() : std::to_string(p.measures.ripples)) << ','
-            << p.measures.ripple_amplitude << ',' << p.index << ',' << p.smallest_eigenvalue << ','
-            << p.type << '\n';
-      writer.write_file("branches.csv", table.str());
+    std::string table    = BranchFollower::csv_header(branch_parameters.parameter);
+    const auto  on_point = [&](const BranchFollower::Point &p, const BlockVector &) {
+      table += BranchFollower::csv_row(p);
+      writer.write_file("branches.csv", table);
     };
     BranchFollower::Result result = follower.run(problem, first, start, on_point);
     unsigned int           k      = 0;

@@ -242,6 +242,23 @@ namespace buckle
         .close('}');
     if (search)
       write_search(json, *search);
+    if (!fourier_modes.empty())
+      {
+        json.key("fourier_modes").open('[');
+        for (const auto &m : fourier_modes)
+          {
+            json.open('{')
+              .entry("wavenumber", m.wavenumber)
+              .entry("weight", m.weight)
+              .entry("index", m.index)
+              .key("eigenvalues")
+              .open('[');
+            for (const double lambda : m.eigenvalues)
+              json.value(lambda);
+            json.close(']').close('}');
+          }
+        json.close(']');
+      }
     if (branches)
       {
         json.key("branches")

@@ -2,16 +2,14 @@
 #include <buckle/deflation_norm.h>
 #include <buckle/level.h>
 #include <buckle/parameters.h>
+#include <buckle/spectrum.h>
 #include <buckle/stability.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/exceptions.h>
 
-#include <petscksp.h>
 #include <petscmat.h>
-
-#include <slepceps.h>
 
 #include <algorithm>
 #include <cmath>
@@ -98,11 +96,7 @@ namespace buckle
 
   namespace
   {
-    void
-    check(const PetscErrorCode error)
-    {
-      AssertThrow(error == 0, ExcPETScError(error));
-    }
+    using Spectrum::check;
 
     /**
      * The DoFs in a numbering PETSc can take: each rank's owned DoFs one
@@ -236,94 +230,6 @@ namespace buckle
       return A;
     }
 
-    /** Negative and zero pivots of an LDL^T (MUMPS) factorisation of @p A. */
-    std::pair<PetscInt, PetscInt>
-    inertia(const Mat A)
-    {
-      Mat F;
-      check(MatGetFactor(A, MATSOLVERMUMPS, MAT_FACTOR_CHOLESKY, &F));
-      // The inertia on every rank, without ScaLAPACK on the root node.
-      check(MatMumpsSetIcntl(F, 13, 1));
-      check(MatMumpsSetIcntl(F, 7, 5)); // METIS ordering
-      MatFactorInfo info;
-      check(MatFactorInfoInitialize(&info));
-      check(MatCholeskyFactorSymbolic(F, A, nullptr, &info));
-      check(MatCholeskyFactorNumeric(F, A, &info));
-      // The negative pivots only: asking for the zero ones would need MUMPS's
-      // null pivot detection (ICNTL(24)), which changes the factorisation.
-      PetscInt negative = 0;
-      check(MatGetInertia(F, &negative, nullptr, nullptr));
-      check(MatDestroy(&F));
-      return {negative, 0};
-    }
-    /** Eigenpairs of A v = lambda M v, in SLEPc's order. */
-    struct Eigenpairs
-    {
-      std::vector<double>      values, errors;
-      std::vector<BlockVector> vectors;
-    };
-
-    /**
-     * The @p wanted eigenpairs nearest to @p target (real part): Krylov-Schur
-     * with shift-and-invert, the shifted matrix factorised by MUMPS (LDL^T).
-     */
-    Eigenpairs
-    eigenpairs(const Problem     &problem,
-               const Mat          A,
-               const Mat          M,
-               const double       target,
-               const unsigned int wanted,
-               const double       tolerance)
-    {
-      EPS eps;
-      check(EPSCreate(problem.comm, &eps));
-      check(EPSSetOperators(eps, A, M));
-      check(EPSSetProblemType(eps, EPS_GHEP));
-      check(EPSSetType(eps, EPSKRYLOVSCHUR));
-      check(EPSSetTarget(eps, target));
-      check(EPSSetWhichEigenpairs(eps, EPS_TARGET_REAL));
-      check(EPSSetDimensions(eps, wanted, PETSC_DEFAULT, PETSC_DEFAULT));
-      check(EPSSetTolerances(eps, tolerance, 500));
-      ST st;
-      check(EPSGetST(eps, &st));
-      check(STSetType(st, STSINVERT));
-      KSP ksp;
-      check(STGetKSP(st, &ksp));
-      check(KSPSetType(ksp, KSPPREONLY));
-      PC pc;
-      check(KSPGetPC(ksp, &pc));
-      check(PCSetType(pc, PCCHOLESKY));
-      check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
-      // METIS ordering for the shifted matrix's factorisation too.
-      check(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_7", "5"));
-      check(EPSSolve(eps));
-      PetscInt n_converged;
-      check(EPSGetConverged(eps, &n_converged));
-      Vec v;
-      check(MatCreateVecs(A, &v, nullptr));
-      Eigenpairs pairs;
-      for (PetscInt i = 0; i < std::min<PetscInt>(n_converged, wanted); ++i)
-        {
-          PetscScalar lambda, lambda_i;
-          check(EPSGetEigenpair(eps, i, &lambda, &lambda_i, v, nullptr));
-          PetscReal error;
-          check(EPSComputeError(eps, i, EPS_ERROR_RELATIVE, &error));
-          BlockVector        mode = problem.make_vector();
-          const PetscScalar *values;
-          check(VecGetArrayRead(v, &values));
-          unsigned int k = 0;
-          for (const auto j : problem.owned_dofs)
-            mode(j) = values[k++];
-          check(VecRestoreArrayRead(v, &values));
-          mode.compress(VectorOperation::insert);
-          pairs.values.push_back(lambda);
-          pairs.errors.push_back(error);
-          pairs.vectors.push_back(std::move(mode));
-        }
-      check(VecDestroy(&v));
-      check(EPSDestroy(&eps));
-      return pairs;
-    }
   } // namespace
 
   Stability::Result
@@ -339,78 +245,43 @@ namespace buckle
     Mat                       A =
       make_petsc_matrix(numbering, [&](const auto &f) { for_each_jacobian_entry(problem, f); });
 
-    const auto [negative, zero] = inertia(A);
-    result.computed             = true;
-    result.negative_pivots      = negative;
-    result.zero_pivots          = zero;
-    result.pressure_unknowns    = problem.dofs_per_block[Problem::p_block];
-    result.index                = static_cast<int>(negative) - int(result.pressure_unknowns);
-
-    const unsigned int unstable  = std::max(0, result.index);
-    const bool         all_pairs = !parameters.lowest && unstable <= parameters.max_unstable_pairs;
-    const unsigned int wanted    = (all_pairs ? unstable : 0) + parameters.n_eigenvalues;
-    if (wanted > 0)
-      {
-        // The displacement mass, zero on the constrained DoFs (their
-        // eigenvalues are then infinite and never computed).
-        DeflationNorm::Parameters l2;
-        l2.type      = "L2";
-        l2.normalise = false;
-        const DeflationNorm mass(l2, problem);
-        Mat                 M = make_petsc_matrix(numbering, [&](const auto &f) {
-          const auto &m = mass.gram_matrix().block(0, 0);
-          for (const auto r : problem.owned_partitioning[0])
-            if (!problem.constraints.is_constrained(r))
-              for_each_in_row(m, r, [&](const auto c, const double v) {
-                if (!problem.constraints.is_constrained(c))
-                  f(r, c, v);
-              });
-        });
-
-        Eigenpairs pairs =
-          parameters.lowest && unstable > 0 ?
-            Eigenpairs() :
-            eigenpairs(problem, A, M, parameters.shift, wanted, parameters.tolerance);
-        unsigned int negative = 0;
-        double       lowest   = 0;
-        for (const auto &pair : pairs.values)
-          {
-            negative += pair < 0;
-            lowest = std::min(lowest, pair);
-          }
-        if ((all_pairs || parameters.lowest) && negative < unstable)
-          {
-            // Not all unstable directions are among the eigenvalues nearest to
-            // the shift: target below the lowest eigenvalue instead (the
-            // inertia of A - sigma M counts the eigenvalues below sigma).
-            double sigma = 2 * std::min(lowest, parameters.lowest ? -1e-4 : -1e-12);
-            for (unsigned int k = 0; k < 30; ++k, sigma *= 2)
-              {
-                Mat shifted;
-                check(MatDuplicate(A, MAT_COPY_VALUES, &shifted));
-                check(MatAXPY(shifted, -sigma, M, SUBSET_NONZERO_PATTERN));
-                const PetscInt below = inertia(shifted).first - result.pressure_unknowns;
-                check(MatDestroy(&shifted));
-                if (below <= 0)
-                  break;
-              }
-            pairs = eigenpairs(problem, A, M, sigma, wanted, parameters.tolerance);
-          }
-        std::vector<unsigned int> order(pairs.values.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::sort(order.begin(), order.end(), [&](const auto a, const auto b) {
-          return pairs.values[a] < pairs.values[b];
-        });
-        for (const auto i : order)
-          {
-            result.eigenvalues.push_back(pairs.values[i]);
-            result.residuals.push_back(pairs.errors[i]);
-            result.modes.push_back(std::move(pairs.vectors[i]));
-            result.negative_eigenvalues += pairs.values[i] < 0;
-          }
-        check(MatDestroy(&M));
-      }
+    result.computed          = true;
+    result.pressure_unknowns = problem.dofs_per_block[Problem::p_block];
+    // The displacement mass, zero on the constrained DoFs (their eigenvalues
+    // are then infinite and never computed).
+    const auto mass = [&]() {
+      DeflationNorm::Parameters l2;
+      l2.type      = "L2";
+      l2.normalise = false;
+      const DeflationNorm norm(l2, problem);
+      return make_petsc_matrix(numbering, [&](const auto &f) {
+        const auto &m = norm.gram_matrix().block(0, 0);
+        for (const auto r : problem.owned_partitioning[0])
+          if (!problem.constraints.is_constrained(r))
+            for_each_in_row(m, r, [&](const auto c, const double v) {
+              if (!problem.constraints.is_constrained(c))
+                f(r, c, v);
+            });
+      });
+    };
+    const Spectrum::Result spectrum =
+      Spectrum::analyse(A, mass, result.pressure_unknowns, parameters);
     check(MatDestroy(&A));
+    result.negative_pivots      = spectrum.negative_pivots;
+    result.index                = spectrum.index;
+    result.eigenvalues          = spectrum.eigenvalues;
+    result.residuals            = spectrum.residuals;
+    result.negative_eigenvalues = spectrum.negative_eigenvalues;
+    const bool all_pairs        = spectrum.all_pairs;
+    for (const auto &values : spectrum.vectors)
+      {
+        BlockVector  mode = problem.make_vector();
+        unsigned int k    = 0;
+        for (const auto j : problem.owned_dofs)
+          mode(j) = values[k++];
+        mode.compress(VectorOperation::insert);
+        result.modes.push_back(std::move(mode));
+      }
 
     log << "    stability: index " << result.index << " (" << result.negative_pivots
         << " negative pivots - " << result.pressure_unknowns << " pressure unknowns";

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
+#include <buckle/branch_follower.h>
+#include <buckle/fourier_stability.h>
 #include <buckle/load_path.h>
 #include <buckle/material.h>
 #include <buckle/newton_solver.h>
@@ -21,9 +23,11 @@ namespace buckle
    * on the meridian mesh at its final resolution (the 2D problem is small, so
    * there is no nested iteration), the first solution measured and written
    * (solutions.csv, the midline profile, the meridian VTU, the run summary's
-   * entries), then the voltage series if one is asked for. Pi is that of the
-   * full disc; the 3D model's is that of its simulated domain (a quarter,
-   * half or full disc).
+   * entries) with its stability by Fourier modes (fourier_spectrum.csv),
+   * then the axisymmetric branch followed in a load parameter to the onset
+   * of the first non-axisymmetric mode, and the voltage series, if asked
+   * for. Pi is that of the full disc; the 3D model's is that of its
+   * simulated domain (a quarter, half or full disc).
    */
   class AxisymmetricModel
   {
@@ -31,11 +35,15 @@ namespace buckle
     /** What the model needs of the run's parameters. */
     struct Setup
     {
-      unsigned int                     degree      = 2;
-      unsigned int                     refinements = 0;
-      const LoadPath::Parameters      *load_path   = nullptr;
-      const VoltageSeries::Parameters *voltages    = nullptr;
-      const ElectrodeLoads            *loads       = nullptr; // those of subsection 'Loads'
+      unsigned int                        degree      = 2;
+      unsigned int                        refinements = 0;
+      const LoadPath::Parameters         *load_path   = nullptr;
+      const VoltageSeries::Parameters    *voltages    = nullptr;
+      const ElectrodeLoads               *loads       = nullptr; // those of subsection 'Loads'
+      const Stability::Parameters        *stability   = nullptr;
+      const FourierStability::Parameters *fourier     = nullptr;
+      const BranchFollower::Parameters   *branches    = nullptr;
+      const NewtonSolver::Parameters     *newton      = nullptr;
     };
 
     AxisymmetricModel(CircularScene                    &scene,
@@ -65,12 +73,34 @@ namespace buckle
     SolutionRecord
     measure(const AxisymmetricSystem &system, const BlockVector &x) const;
 
+    /**
+     * The Fourier-mode stability of @p x into @p record (its index on the
+     * simulated domain and its softest eigenvalues) and, for the first
+     * solution (@p table), fourier_spectrum.csv and the summary.
+     */
+    void
+    analyse(const FourierStability &analysis,
+            const BlockVector      &x,
+            SolutionRecord         &record,
+            bool                    table,
+            OutputWriter           &writer,
+            RunSummary             &summary) const;
+
+    /** The axisymmetric branch through @p first followed (branches.csv, the summary). */
+    void
+    follow_branch(AxisymmetricSystem     &system,
+                  const FourierStability &analysis,
+                  const BlockVector      &first,
+                  OutputWriter           &writer,
+                  RunSummary             &summary) const;
+
     /** The voltage series from the first solution @p first; voltage_series.csv and profiles. */
     void
-    run_voltage_series(AxisymmetricSystem &system,
-                       const BlockVector  &first,
-                       OutputWriter       &writer,
-                       RunSummary         &summary) const;
+    run_voltage_series(AxisymmetricSystem     &system,
+                       const FourierStability *analysis,
+                       const BlockVector      &first,
+                       OutputWriter           &writer,
+                       RunSummary             &summary) const;
 
     CircularScene                    &scene;
     const MooneyRivlin               &material;

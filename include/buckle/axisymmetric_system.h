@@ -64,6 +64,10 @@ namespace buckle
     void
     update_external_force() override;
 
+    /** The external force at load factor 1, as a state vector. */
+    BlockVector
+    external_force_vector() const;
+
     /** u = 0 and the stress-free pressure @p p0. */
     BlockVector
     reference_state(double p0) const;
@@ -118,6 +122,46 @@ namespace buckle
       return triangulation.n_active_cells();
     }
 
+    /** The displacement's polynomial degree. */
+    unsigned int
+    degree() const
+    {
+      return fe.degree;
+    }
+
+    const dealii::Triangulation<2> &
+    mesh() const
+    {
+      return triangulation;
+    }
+
+    /** The DoFs of (u_r, u_z, p), numbered u first, then p. */
+    const dealii::DoFHandler<2> &
+    dofs() const
+    {
+      return dof_handler;
+    }
+
+    /** The Jacobian of the last evaluate() with one (constraints applied). */
+    const dealii::SparseMatrix<double> &
+    jacobian_matrix() const
+    {
+      return jacobian;
+    }
+
+    /** @p x as one vector in the numbering of dofs(). */
+    dealii::Vector<double>
+    serial(const BlockVector &x) const;
+
+    /**
+     * F in the (r, z, theta) x (R, Z, Theta) basis of the displacement
+     * (u_r, u_z) @p u with meridian gradient @p grad_u at radius @p R.
+     */
+    static dealii::Tensor<2, 3>
+    deformation_gradient(const dealii::Tensor<1, 2> &u,
+                         const dealii::Tensor<2, 2> &grad_u,
+                         double                      R);
+
   private:
     /** Residual (and with @p jacobian the Jacobian) of the internal forces at @p x. */
     double
@@ -125,9 +169,6 @@ namespace buckle
 
     void
     assemble_external_force();
-
-    dealii::Vector<double>
-    to_serial(const BlockVector &x) const;
 
     void
     from_serial(const dealii::Vector<double> &v, BlockVector &x) const;

@@ -111,6 +111,17 @@ namespace buckle
         return {0, 0};
       }
 
+      /**
+       * The wavelength of full-circle wavenumber @p wavenumber, for an
+       * analysis that names its modes' wavenumbers (0 if not known).
+       */
+      virtual double
+      wavelength(double wavenumber) const
+      {
+        (void)wavenumber;
+        return 0;
+      }
+
       /** Residual tolerance of the corrector at the current parameter. */
       virtual double
       tolerance() const = 0;
@@ -164,6 +175,14 @@ namespace buckle
     };
 
     BranchFollower(const Parameters &parameters, const dealii::ConditionalOStream &log);
+
+    /** The header line of branches.csv, the parameter named @p parameter. */
+    static std::string
+    csv_header(const std::string &parameter);
+
+    /** The line of branches.csv for @p point. */
+    static std::string
+    csv_row(const Point &point);
 
     /**
      * Follow the branch through the equilibrium @p x at parameter @p lambda

@@ -196,21 +196,22 @@ namespace buckle
     dealii::ParameterHandler  &prm;
     dealii::ConditionalOStream pcout;
 
-    RunParameters              run_parameters;
-    MooneyRivlin::Parameters   material_parameters;
-    ElectrodeLoads             loads;
-    Problem::Parameters        discretisation;
-    NewtonSolver::Parameters   newton_parameters;
-    LoadPath::Parameters       load_path_parameters;
-    LinearSolver::Parameters   solver_parameters;
-    OutputWriter::Parameters   output_parameters;
-    SolutionSearch::Parameters search_parameters;
-    Stability::Parameters      stability_parameters;
-    BranchFollower::Parameters branch_parameters;
-    VoltageSeries::Parameters  voltage_parameters;
-    ProfileFit::Parameters     fit_parameters;
-    std::unique_ptr<Scene>     scene;
-    const NewtonSolver         newton;
-    const Stability            stability;
+    RunParameters                run_parameters;
+    MooneyRivlin::Parameters     material_parameters;
+    ElectrodeLoads               loads;
+    Problem::Parameters          discretisation;
+    NewtonSolver::Parameters     newton_parameters;
+    LoadPath::Parameters         load_path_parameters;
+    LinearSolver::Parameters     solver_parameters;
+    OutputWriter::Parameters     output_parameters;
+    SolutionSearch::Parameters   search_parameters;
+    Stability::Parameters        stability_parameters;
+    FourierStability::Parameters fourier_parameters;
+    BranchFollower::Parameters   branch_parameters;
+    VoltageSeries::Parameters    voltage_parameters;
+    ProfileFit::Parameters       fit_parameters;
+    std::unique_ptr<Scene>       scene;
+    const NewtonSolver           newton;
+    const Stability              stability;
   };
 } // namespace buckle

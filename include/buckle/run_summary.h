@@ -53,6 +53,7 @@ namespace buckle
     std::optional<ErrorNorms>                 errors;
     std::optional<SolutionSearch::Statistics> search;
     std::optional<BranchFollower::Result>     branches; // if followed
+    std::vector<FourierMode> fourier_modes; // the axisymmetric model's first solution, m = 0 ... M
     /** One voltage of a voltage series: the law's solution and the state's measures. */
     struct Voltage
     {

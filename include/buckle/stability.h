@@ -13,6 +13,16 @@ namespace buckle
 {
   class Level;
 
+  /** One azimuthal wavenumber's analysis of an axisymmetric state (FourierStability). */
+  struct FourierMode
+  {
+    unsigned int        wavenumber = 0;
+    unsigned int        weight = 0; // how often the simulated domain counts it (0: not admitted)
+    int                 index  = -1;
+    unsigned int        negative_pivots = 0, pressure_unknowns = 0;
+    std::vector<double> eigenvalues, residuals; // ascending
+  };
+
   /**
    * The stability of an equilibrium (SPEC 4b): its index, the number of
    * unstable directions of the second variation of Pi on the incompressible
@@ -58,6 +68,9 @@ namespace buckle
       std::vector<double>      residuals;   // relative, |K v - lambda M v| / (|lambda| |v|)
       std::vector<BlockVector> modes;       // M-normalised, with their pressure part
       unsigned int             negative_eigenvalues = 0; // among those computed
+      // The full-circle wavenumber of each eigenvalue's mode where the
+      // analysis knows it (Fourier modes: FourierStability), else empty.
+      std::vector<unsigned int> wavenumbers;
 
       /** The smallest computed eigenvalue (NaN if none). */
       double

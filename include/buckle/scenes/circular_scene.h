@@ -55,6 +55,13 @@ namespace buckle
     std::vector<Symmetry>
     symmetries() const override;
 
+    /** The simulated sector: 'quarter', 'half' or 'full'. */
+    const std::string &
+    simulated_domain() const
+    {
+      return domain;
+    }
+
   protected:
     /**
      * The entries every circular scene has (disc diameter, domain, clamp
