@@ -139,12 +139,6 @@ namespace buckle
                             "the axisymmetric model needs a circular scene (disc or annulus), "
                             "not '" +
                               run_parameters.scene + "'");
-    ParameterTools::require(!branch_parameters.enabled || !branch_parameters.switch_branches,
-                            "Branches",
-                            "Switch branches",
-                            "the axisymmetric model follows only the axisymmetric branch (its "
-                            "bifurcations lead to states that are not axisymmetric): set it to "
-                            "false, or run Model = 3d");
     const std::vector<std::pair<bool, std::string>> not_yet = {
       {search_parameters.enabled(), "Deflation/Continuation"},
       {voltage_parameters.enabled() && voltage_parameters.leave_unstable,

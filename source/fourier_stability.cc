@@ -262,6 +262,37 @@ namespace buckle
       }
   }
 
+  BlockVector
+  FourierStability::axisymmetric_mode(const std::vector<double> &v) const
+  {
+    // Cell by cell: the Fourier DoF of component a, c or q and base index k
+    // is the state's DoF of component u_r, u_z or p with the same k.
+    const FiniteElement<2>              &state_fe = system.dofs().get_fe();
+    std::map<std::pair<unsigned int, unsigned int>, unsigned int> local;
+    for (unsigned int j = 0; j < state_fe.n_dofs_per_cell(); ++j)
+      local[state_fe.system_to_component_index(j)] = j;
+    const unsigned int to_state[4] = {0, 1, numbers::invalid_unsigned_int, 2};
+    Vector<double>     mode(system.dofs().n_dofs());
+    std::vector<types::global_dof_index> fourier_dofs(fe.n_dofs_per_cell()),
+      state_dofs(state_fe.n_dofs_per_cell());
+    auto state_cell = system.dofs().begin_active();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(fourier_dofs);
+        state_cell->get_dof_indices(state_dofs);
+        ++state_cell;
+        for (unsigned int i = 0; i < fourier_dofs.size(); ++i)
+          {
+            const auto [component, k] = fe.system_to_component_index(i);
+            if (to_state[component] != numbers::invalid_unsigned_int)
+              mode[state_dofs[local.at({to_state[component], k})]] = v[fourier_dofs[i]];
+          }
+      }
+    BlockVector x;
+    system.from_serial(mode, x);
+    return x;
+  }
+
   FourierStability::Result
   FourierStability::analyse(const BlockVector &x) const
   {
@@ -271,6 +302,7 @@ namespace buckle
       DoFTools::extract_dofs(dof_handler, fe.component_mask(FEValuesExtractors::Scalar(3)));
     std::vector<std::pair<double, unsigned int>> admitted; // (eigenvalue, m)
     std::vector<double>                          residuals;
+    std::vector<BlockVector>                     vectors; // m = 0: the state's; else empty
     result.full_circle_index = domain == "quarter" ? -1 : 0;
     int domain_index         = 0;
     for (unsigned int m = 0; m <= parameters.max_wavenumber; ++m)
@@ -309,6 +341,7 @@ namespace buckle
             {
               admitted.emplace_back(s.eigenvalues[j], m);
               residuals.push_back(s.residuals[j]);
+              vectors.push_back(m == 0 ? axisymmetric_mode(s.vectors[j]) : BlockVector());
             }
         result.modes.push_back(std::move(mode));
       }
@@ -325,6 +358,7 @@ namespace buckle
       {
         d.eigenvalues.push_back(admitted[i].first);
         d.residuals.push_back(residuals[i]);
+        d.modes.push_back(std::move(vectors[i]));
         d.wavenumbers.push_back(admitted[i].second);
         d.negative_eigenvalues += admitted[i].first < 0;
       }

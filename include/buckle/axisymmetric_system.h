@@ -153,6 +153,10 @@ namespace buckle
     dealii::Vector<double>
     serial(const BlockVector &x) const;
 
+    /** The inverse of serial(): @p v into @p x (reinitialised if its layout differs). */
+    void
+    from_serial(const dealii::Vector<double> &v, BlockVector &x) const;
+
     /**
      * F in the (r, z, theta) x (R, Z, Theta) basis of the displacement
      * (u_r, u_z) @p u with meridian gradient @p grad_u at radius @p R.
@@ -169,9 +173,6 @@ namespace buckle
 
     void
     assemble_external_force();
-
-    void
-    from_serial(const dealii::Vector<double> &v, BlockVector &x) const;
 
     const CircularScene &scene;
     const MooneyRivlin  &material;

@@ -55,7 +55,8 @@ namespace buckle
       int               full_circle_index = -1; // -1 on a quarter (its odd m not analysed)
       // The simulated domain's analysis: its index, and the admitted modes'
       // eigenvalues (each as often as the domain counts it), ascending, with
-      // their wavenumbers; no eigenvectors.
+      // their wavenumbers; the eigenvectors of m = 0 (axisymmetric: a state
+      // of the axisymmetric system, for branch switching), the others empty.
       Stability::Result domain;
     };
 
@@ -92,6 +93,10 @@ namespace buckle
     weight(unsigned int m) const;
 
   private:
+    /** The m = 0 eigenvector @p v (Fourier DoFs) as a state of the axisymmetric system. */
+    BlockVector
+    axisymmetric_mode(const std::vector<double> &v) const;
+
     const AxisymmetricSystem         &system;
     const MooneyRivlin               &material;
     const Stability::Parameters      &stability;
