@@ -79,14 +79,6 @@ namespace buckle
         }
       return dF;
     }
-
-    /** The axisymmetric state at one quadrature point. */
-    struct BaseState
-    {
-      Tensor<4, 3> A;  // dP/dF at fixed p
-      Tensor<2, 3> JH; // J F^{-T}
-      double       R, JxW;
-    };
   } // namespace
 
   FourierStability::FourierStability(const AxisymmetricSystem    &system,
@@ -117,6 +109,37 @@ namespace buckle
     return m % 2 == 0 ? 1 : 0; // quarter
   }
 
+  std::vector<FourierStability::BaseState>
+  FourierStability::base_state(const BlockVector &x) const
+  {
+    const QGauss<2>           quadrature(fe.degree + 1);
+    const unsigned int        n_q   = quadrature.size();
+    const Vector<double>      state = system.serial(x);
+    FEValues<2>               values(system.dofs().get_fe(),
+                       quadrature,
+                       update_values | update_gradients | update_quadrature_points |
+                         update_JxW_values);
+    std::vector<Tensor<1, 2>> u(n_q);
+    std::vector<Tensor<2, 2>> grad_u(n_q);
+    std::vector<double>       p(n_q);
+    std::vector<BaseState>    base;
+    for (const auto &cell : system.dofs().active_cell_iterators())
+      {
+        values.reinit(cell);
+        values[FEValuesExtractors::Vector(0)].get_function_values(state, u);
+        values[FEValuesExtractors::Vector(0)].get_function_gradients(state, grad_u);
+        values[FEValuesExtractors::Scalar(2)].get_function_values(state, p);
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            const double R = values.quadrature_point(q)[0];
+            const auto   F = AxisymmetricSystem::deformation_gradient(u[q], grad_u[q], R);
+            base.push_back(
+              {material.tangent(F, p[q]), determinant(F) * transpose(invert(F)), R, values.JxW(q)});
+          }
+      }
+    return base;
+  }
+
   void
   FourierStability::assemble(const unsigned int         m,
                              const BlockVector         &x,
@@ -125,16 +148,27 @@ namespace buckle
                              AffineConstraints<double> &constraints,
                              SparsityPattern           &sparsity) const
   {
+    assemble_mode(m, base_state(x), hessian, mass, constraints, sparsity);
+  }
+
+  void
+  FourierStability::assemble_mode(const unsigned int            m,
+                                  const std::vector<BaseState> &base,
+                                  SparseMatrix<double>         &hessian,
+                                  SparseMatrix<double>         &mass,
+                                  AffineConstraints<double>    &constraints,
+                                  SparsityPattern              &sparsity) const
+  {
     // The constraints: zero at the clamp; on the axis what keeps the
     // perturbation smooth there (m = 0: a = 0, and b is not part of it;
     // m = 1: c = 0 and a + b = 0; m >= 2: a = b = c = 0).
-    const FEValuesExtractors::Vector displacement(0);
+    // (a, c, b) are three components: not a Vector extractor's two.
     constraints.clear();
     VectorTools::interpolate_boundary_values(dof_handler,
                                              PolarSheet::clamp,
                                              Functions::ZeroFunction<2>(4),
                                              constraints,
-                                             fe.component_mask(displacement));
+                                             ComponentMask({true, true, true, false}));
     std::vector<bool> on_axis(4, false);
     if (m == 0)
       on_axis[0] = true;
@@ -188,19 +222,9 @@ namespace buckle
     hessian.reinit(sparsity);
     mass.reinit(sparsity);
 
-    // The axisymmetric state at every quadrature point.
-    const QGauss<2>           quadrature(fe.degree + 1);
-    const unsigned int        n_q   = quadrature.size();
-    const Vector<double>      state = system.serial(x);
-    FEValues<2>               base_values(system.dofs().get_fe(),
-                            quadrature,
-                            update_values | update_gradients | update_quadrature_points |
-                              update_JxW_values);
-    FEValues<2>               fe_values(fe, quadrature, update_values | update_gradients);
-    std::vector<Tensor<1, 2>> u(n_q);
-    std::vector<Tensor<2, 2>> grad_u(n_q);
-    std::vector<double>       p(n_q);
-    std::vector<BaseState>    base(n_q);
+    const QGauss<2>    quadrature(fe.degree + 1);
+    const unsigned int n_q = quadrature.size();
+    FEValues<2>        fe_values(fe, quadrature, update_values | update_gradients);
 
     const unsigned int                   n_dofs = fe.n_dofs_per_cell();
     std::vector<unsigned int>            component(n_dofs);
@@ -213,36 +237,30 @@ namespace buckle
     // The theta integral of cos^2 m theta (and sin^2): pi, or 2 pi for m = 0.
     const double theta_integral = m == 0 ? 2.0 * M_PI : M_PI;
 
-    auto base_cell = system.dofs().begin_active();
+    // The cells in the order of base_state()'s, which loops over the same mesh.
+    auto point = base.begin();
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
-        base_values.reinit(base_cell);
-        ++base_cell;
-        base_values[FEValuesExtractors::Vector(0)].get_function_values(state, u);
-        base_values[FEValuesExtractors::Vector(0)].get_function_gradients(state, grad_u);
-        base_values[FEValuesExtractors::Scalar(2)].get_function_values(state, p);
         fe_values.reinit(cell);
         cell_hessian = 0;
         cell_mass    = 0;
-        for (unsigned int q = 0; q < n_q; ++q)
+        for (unsigned int q = 0; q < n_q; ++q, ++point)
           {
-            const double       R  = base_values.quadrature_point(q)[0];
-            const auto         F  = AxisymmetricSystem::deformation_gradient(u[q], grad_u[q], R);
-            const Tensor<4, 3> A  = material.tangent(F, p[q]);
-            const Tensor<2, 3> JH = determinant(F) * transpose(invert(F));
-            const double       w  = theta_integral * R * base_values.JxW(q);
+            const double R = point->R;
+            const double w = theta_integral * R * point->JxW;
             for (unsigned int i = 0; i < n_dofs; ++i)
               {
                 phi[i] = fe_values.shape_value(i, q);
                 if (component[i] < 3)
                   {
                     dF[i]       = variation(component[i], m, phi[i], fe_values.shape_grad(i, q), R);
-                    A_dF[i]     = double_contract<2, 0, 3, 1>(A, dF[i]);
-                    coupling[i] = scalar_product(JH, dF[i]);
+                    A_dF[i]     = double_contract<2, 0, 3, 1>(point->A, dF[i]);
+                    coupling[i] = scalar_product(point->JH, dF[i]);
                   }
               }
+            // The upper triangle (the lower one is its mirror image).
             for (unsigned int i = 0; i < n_dofs; ++i)
-              for (unsigned int j = 0; j < n_dofs; ++j)
+              for (unsigned int j = i; j < n_dofs; ++j)
                 {
                   if (component[i] < 3 && component[j] < 3)
                     {
@@ -256,6 +274,12 @@ namespace buckle
                     cell_hessian(i, j) -= coupling[j] * phi[i] * w;
                 }
           }
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          for (unsigned int j = 0; j < i; ++j)
+            {
+              cell_hessian(i, j) = cell_hessian(j, i);
+              cell_mass(i, j)    = cell_mass(j, i);
+            }
         cell->get_dof_indices(dof_indices);
         constraints.distribute_local_to_global(cell_hessian, dof_indices, hessian);
         constraints.distribute_local_to_global(cell_mass, dof_indices, mass);
@@ -267,12 +291,12 @@ namespace buckle
   {
     // Cell by cell: the Fourier DoF of component a, c or q and base index k
     // is the state's DoF of component u_r, u_z or p with the same k.
-    const FiniteElement<2>              &state_fe = system.dofs().get_fe();
+    const FiniteElement<2>                                       &state_fe = system.dofs().get_fe();
     std::map<std::pair<unsigned int, unsigned int>, unsigned int> local;
     for (unsigned int j = 0; j < state_fe.n_dofs_per_cell(); ++j)
       local[state_fe.system_to_component_index(j)] = j;
-    const unsigned int to_state[4] = {0, 1, numbers::invalid_unsigned_int, 2};
-    Vector<double>     mode(system.dofs().n_dofs());
+    const unsigned int                   to_state[4] = {0, 1, numbers::invalid_unsigned_int, 2};
+    Vector<double>                       mode(system.dofs().n_dofs());
     std::vector<types::global_dof_index> fourier_dofs(fe.n_dofs_per_cell()),
       state_dofs(state_fe.n_dofs_per_cell());
     auto state_cell = system.dofs().begin_active();
@@ -303,8 +327,9 @@ namespace buckle
     std::vector<std::pair<double, unsigned int>> admitted; // (eigenvalue, m)
     std::vector<double>                          residuals;
     std::vector<BlockVector>                     vectors; // m = 0: the state's; else empty
-    result.full_circle_index = domain == "quarter" ? -1 : 0;
-    int domain_index         = 0;
+    result.full_circle_index                  = domain == "quarter" ? -1 : 0;
+    const std::vector<BaseState> base         = base_state(x);
+    int                          domain_index = 0;
     for (unsigned int m = 0; m <= parameters.max_wavenumber; ++m)
       {
         if (weight(m) == 0)
@@ -312,7 +337,7 @@ namespace buckle
         SparseMatrix<double>      hessian, mass;
         AffineConstraints<double> constraints;
         SparsityPattern           sparsity;
-        assemble(m, x, hessian, mass, constraints, sparsity);
+        assemble_mode(m, base, hessian, mass, constraints, sparsity);
         // The mass without the constrained rows and the pressure (their
         // eigenvalues are then infinite and never computed).
         std::vector<bool> keep(dof_handler.n_dofs(), true);

@@ -93,6 +93,27 @@ namespace buckle
     weight(unsigned int m) const;
 
   private:
+    /** The axisymmetric state at one quadrature point. */
+    struct BaseState
+    {
+      dealii::Tensor<4, 3> A;  // dP/dF at fixed p
+      dealii::Tensor<2, 3> JH; // J F^{-T}
+      double               R, JxW;
+    };
+
+    /** At every quadrature point of every cell of @p x's mesh, cell by cell. */
+    std::vector<BaseState>
+    base_state(const BlockVector &x) const;
+
+    /** assemble() at the base state @p base. */
+    void
+    assemble_mode(unsigned int                       m,
+                  const std::vector<BaseState>      &base,
+                  dealii::SparseMatrix<double>      &hessian,
+                  dealii::SparseMatrix<double>      &mass,
+                  dealii::AffineConstraints<double> &constraints,
+                  dealii::SparsityPattern           &sparsity) const;
+
     /** The m = 0 eigenvector @p v (Fourier DoFs) as a state of the axisymmetric system. */
     BlockVector
     axisymmetric_mode(const std::vector<double> &v) const;
