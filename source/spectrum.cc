@@ -55,12 +55,12 @@ namespace buckle
        * The @p wanted eigenpairs nearest to @p target (real part): Krylov-Schur
        * with shift-and-invert, the shifted matrix factorised by MUMPS (LDL^T).
        */
-      Eigenpairs
-      eigenpairs(const Mat          A,
-                 const Mat          M,
-                 const double       target,
-                 const unsigned int wanted,
-                 const double       tolerance)
+      EPS
+      make_solver(const Mat          A,
+                  const Mat          M,
+                  const double       target,
+                  const unsigned int wanted,
+                  const double       tolerance)
       {
         MPI_Comm comm;
         check(PetscObjectGetComm(reinterpret_cast<PetscObject>(A), &comm));
@@ -83,8 +83,35 @@ namespace buckle
         check(KSPGetPC(ksp, &pc));
         check(PCSetType(pc, PCCHOLESKY));
         check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
-        // METIS ordering for the shifted matrix's factorisation too.
+        // METIS ordering for the shifted matrix's factorisation too, and its
+        // inertia available (factor_inertia()).
         check(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_7", "5"));
+        check(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"));
+        return eps;
+      }
+
+      /** Set @p eps up: the negative pivots of its factorisation of A - target M. */
+      PetscInt
+      factor_inertia(const EPS eps)
+      {
+        check(EPSSetUp(eps));
+        ST st;
+        check(EPSGetST(eps, &st));
+        KSP ksp;
+        check(STGetKSP(st, &ksp));
+        PC pc;
+        check(KSPGetPC(ksp, &pc));
+        Mat F;
+        check(PCFactorGetMatrix(pc, &F));
+        PetscInt negative = 0;
+        check(MatGetInertia(F, &negative, nullptr, nullptr));
+        return negative;
+      }
+
+      /** Solve with @p eps (then destroyed) for @p wanted pairs of A (its vectors' layout). */
+      Eigenpairs
+      solve(EPS eps, const Mat A, const unsigned int wanted)
+      {
         check(EPSSolve(eps));
         PetscInt n_converged;
         check(EPSGetConverged(eps, &n_converged));
@@ -110,6 +137,16 @@ namespace buckle
         check(EPSDestroy(&eps));
         return pairs;
       }
+
+      Eigenpairs
+      eigenpairs(const Mat          A,
+                 const Mat          M,
+                 const double       target,
+                 const unsigned int wanted,
+                 const double       tolerance)
+      {
+        return solve(make_solver(A, M, target, wanted, tolerance), A, wanted);
+      }
     } // namespace
 
     Result
@@ -119,7 +156,14 @@ namespace buckle
             const Stability::Parameters &parameters)
     {
       Result result;
-      result.negative_pivots = negative_pivots(A);
+      // With eigenpairs nearest 0 wanted anyway, the inertia comes from the
+      // eigensolver's own factorisation of A (one factorisation, not two).
+      const bool shared =
+        parameters.n_eigenvalues > 0 && parameters.shift == 0 && !parameters.lowest;
+      Mat M = shared ? mass() : nullptr;
+      EPS eps =
+        shared ? make_solver(A, M, 0, parameters.n_eigenvalues, parameters.tolerance) : nullptr;
+      result.negative_pivots = shared ? factor_inertia(eps) : negative_pivots(A);
       result.index           = static_cast<int>(result.negative_pivots) - int(pressure_unknowns);
 
       const unsigned int unstable = std::max(0, result.index);
@@ -127,11 +171,17 @@ namespace buckle
       const unsigned int wanted   = (result.all_pairs ? unstable : 0) + parameters.n_eigenvalues;
       if (wanted == 0)
         return result;
-      Mat M = mass();
+      if (!shared)
+        M = mass();
 
-      Eigenpairs   pairs    = parameters.lowest && unstable > 0 ?
-                                Eigenpairs() :
-                                eigenpairs(A, M, parameters.shift, wanted, parameters.tolerance);
+      Eigenpairs pairs;
+      if (shared)
+        {
+          check(EPSSetDimensions(eps, wanted, PETSC_DEFAULT, PETSC_DEFAULT));
+          pairs = solve(eps, A, wanted);
+        }
+      else if (!(parameters.lowest && unstable > 0))
+        pairs = eigenpairs(A, M, parameters.shift, wanted, parameters.tolerance);
       unsigned int negative = 0;
       double       lowest   = 0;
       for (const auto &pair : pairs.values)
