@@ -30,7 +30,8 @@ import buckle_runs
 ROOT = buckle_runs.ROOT
 RUNS = os.path.join(buckle_runs.RESULTS, "onset_map_runs.json")
 WIDTHS = {"20": 20.0, "40": 40.0, "53": 160.0 / 3, "80": 80.0, "120": 120.0}
-START = {3.6e-4: 0.05, 0.0: 1e-4}  # where the branch starts
+START = {3.6e-4: 0.15, 0.0: 1e-4}  # where the branch starts
+MAXIMUM = 1.0  # where it stops
 MAXIMUM_WAVENUMBER = 40
 
 
@@ -49,7 +50,7 @@ def run(width, kappa, gravity, check, executable):
                 "Stability/Unstable eigenpairs=0",
                 f"Stability/Maximum wavenumber={MAXIMUM_WAVENUMBER}", "Branches/Enabled=true",
                 "Branches/Parameter=tau_n", "Branches/Step=2", "Branches/Maximum step=4",
-                "Branches/Maximum=1.5", "Branches/Maximum points=80",
+                f"Branches/Maximum={MAXIMUM}", "Branches/Maximum points=80",
                 "Branches/Stop at first bifurcation=true", "Branches/Switch branches=false"]
     if not check:
         settings += [f"Annulus/Electrode width={WIDTHS[width]!r}", "Annulus/Domain=full"]
@@ -95,7 +96,7 @@ def onset_text(r):
     if r.get("start_index"):
         return f"unstable at the start (index {r['start_index']})"
     if "parameter" not in r:
-        return "none to 1.5"
+        return f"none to {MAXIMUM:g}"
     m = round(r["wavenumber"])
     # At the largest wavenumber analysed the critical one may lie beyond it.
     return f"{r['parameter']:.4g} (m {m}{'+' if m == MAXIMUM_WAVENUMBER else ''})"
