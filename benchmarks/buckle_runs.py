@@ -196,8 +196,11 @@ def private_copy(executable=EXECUTABLE):
 
 
 def run(prm_text, ranks, executable=EXECUTABLE, log_path=None, timeout=None,
-        output_directory=None):
+        output_directory=None, bind=True):
     """Run the program on @p prm_text with mpirun; (status, stdout + stderr, elapsed s).
+
+    With @p bind False the ranks are not bound to cores: for runs side by side, which mpirun
+    would otherwise each bind to the first cores.
 
     Give the run's `Output directory` as @p output_directory to remove a stale summary.json
     there first; then read_summary(output_directory) reads this run's.
@@ -212,7 +215,8 @@ def run(prm_text, ranks, executable=EXECUTABLE, log_path=None, timeout=None,
     env["LD_LIBRARY_PATH"] = os.pathsep.join(
         [os.path.dirname(os.path.abspath(executable))]
         + [p for p in [os.environ.get("LD_LIBRARY_PATH")] if p])
-    command = ["mpirun", "-np", str(ranks), "--oversubscribe", executable, name]
+    command = (["mpirun", "-np", str(ranks), "--oversubscribe"]
+               + ([] if bind else ["--bind-to", "none"]) + [executable, name])
     start = time.time()
     try:
         out = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True,

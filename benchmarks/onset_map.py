@@ -60,7 +60,8 @@ def run(width, kappa, gravity, check, executable):
     text = (f"include {prm}\nset Model = axisymmetric\nset Output directory = {output}\n"
             + buckle_runs.overrides(settings))
     log_path = os.path.join(buckle_runs.RESULTS, "onset_map", name + ".log")
-    status, _, elapsed = buckle_runs.run(text, 1, executable, log_path, output_directory=output)
+    status, _, elapsed = buckle_runs.run(text, 1, executable, log_path, output_directory=output,
+                                         bind=False)
     s = buckle_runs.read_summary(output)
     r = {"elapsed": elapsed, "measured": buckle_runs.stamp()}
     if status != 0 or not buckle_runs.completed(s):
