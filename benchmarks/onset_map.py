@@ -120,9 +120,12 @@ def picture(args, results, path):
         for i, kappa in enumerate(args.kappas):
             for j, width in enumerate(args.widths):
                 r = results.get(key(width, kappa, gravity, False)) or {}
-                label = (f"m {round(r['wavenumber'])}" if "wavenumber" in r and not
-                         r.get("start_index") else "-")
-                ax.text(j, i, label, ha="center", va="center", color="w", fontsize=8)
+                stable = "parameter" not in r or r.get("start_index")
+                label = (f"none to {MAXIMUM:g}" if "parameter" not in r else
+                         "unstable at start" if r.get("start_index") else
+                         f"m {round(r['wavenumber'])}")
+                ax.text(j, i, label, ha="center", va="center", fontsize=8,
+                        color="0.3" if stable else "w")
         ax.set_xticks(range(len(args.widths)),
                       [f"{WIDTHS[w]:.4g}" for w in args.widths])
         ax.set_yticks(range(len(args.kappas)), [f"{k:g}" for k in args.kappas])
@@ -168,6 +171,14 @@ def main():
             print(f"{key(*c)}: {onset_text(results[key(*c)])}, "
                   f"{results[key(*c)]['elapsed']:.1f} s", flush=True)
     wall = time.time() - start
+    if todo:
+        # The wall time of the runs made now, kept with them.
+        kept[json.dumps(["wall", len(todo), buckle_runs.command_line()])] = {
+            "runs": len(todo), "jobs": args.jobs, "wall": wall, "measured": buckle_runs.stamp(),
+            "command": buckle_runs.command_line()}
+        with open(RUNS, "w") as f:
+            json.dump(kept, f, indent=1)
+    walls = [v for k, v in kept.items() if k.startswith('["wall"')]
 
     lines = [f"Onset map of the annuli, axisymmetric model with Fourier modes m = 0 ... 40 on the "
              f"full circle ({buckle_runs.stamp()}); command `{buckle_runs.command_line()}`. "
@@ -176,9 +187,9 @@ def main():
              f"axisymmetric branch followed up in tau_n from {START[3.6e-4]} (rho_g 3.6e-4) or "
              f"{START[0.0]} (rho_g 0, onto the bulge first). Each cell: tau_n_c (critical "
              f"full-circle wavenumber; m 40+: the largest analysed, so the critical one "
-             f"may lie beyond). {len(todo)} runs, {args.jobs} at a time on one rank "
-             f"each: {wall:.0f} s wall"
-             + (" (the others reused)" if len(todo) < len(cases) else "") + ".", ""]
+             f"may lie beyond). The runs were made {args.jobs} at a time on one rank each: "
+             + "; ".join(f"{w['runs']} runs in {w['wall']:.0f} s wall ({w['measured']}, "
+                         f"`{w['command']}`)" for w in walls) + ".", ""]
     for gravity in args.gravities:
         rows = [(f"kappa {k:g}", [results.get(key(w, k, gravity, False)) for w in args.widths])
                 for k in args.kappas]

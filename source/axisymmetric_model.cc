@@ -5,6 +5,7 @@
 #include <buckle/electrode_loads.h>
 #include <buckle/scenes/circular_scene.h>
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -83,11 +84,12 @@ namespace buckle
     first.residual              = residual;
     first.found_by              = "load path (axisymmetric)";
     std::unique_ptr<FourierStability> analysis;
-    if (setup.stability->enabled || setup.branches->enabled)
-      analysis = std::make_unique<FourierStability>(
-        system, material, *setup.stability, *setup.fourier, scene.simulated_domain(), log);
     if (setup.stability->enabled)
-      analyse(*analysis, state, first, true, writer, summary);
+      {
+        analysis = std::make_unique<FourierStability>(
+          system, material, *setup.stability, *setup.fourier, scene.simulated_domain(), log);
+        analyse(*analysis, state, first, true, writer, summary);
+      }
     else
       log << "  stability: not analysed (Stability/Enabled = false)" << std::endl;
     first.minimum_energy = true;
@@ -98,10 +100,9 @@ namespace buckle
     if (writer.writes_vtu())
       writer.write_file("meridian_0000.vtu", system.vtu(state));
     if (setup.branches->enabled)
-      follow_branch(system, *analysis, state, writer, summary);
+      follow_branch(system, state, writer, summary);
     if (setup.voltages->enabled())
-      run_voltage_series(
-        system, setup.stability->enabled ? analysis.get() : nullptr, state, writer, summary);
+      run_voltage_series(system, analysis.get(), state, writer, summary);
   }
 
   void
@@ -133,12 +134,18 @@ namespace buckle
   }
 
   void
-  AxisymmetricModel::follow_branch(AxisymmetricSystem     &system,
-                                   const FourierStability &analysis,
-                                   const BlockVector      &first,
-                                   OutputWriter           &writer,
-                                   RunSummary             &summary) const
+  AxisymmetricModel::follow_branch(AxisymmetricSystem &system,
+                                   const BlockVector  &first,
+                                   OutputWriter       &writer,
+                                   RunSummary         &summary) const
   {
+    // Always analysed along the branch, with an eigenvalue per mode at least
+    // (the crossing one names the critical wavenumber).
+    Stability::Parameters stability = *setup.stability;
+    stability.enabled               = true;
+    stability.n_eigenvalues         = std::max(1u, stability.n_eigenvalues);
+    const FourierStability analysis(
+      system, material, stability, *setup.fourier, scene.simulated_domain(), log);
     const BranchFollower::Parameters &parameters = *setup.branches;
     const bool                        factor     = parameters.parameter == "load factor";
     std::unique_ptr<LoadParameter>    parameter;

@@ -50,25 +50,26 @@ namespace
     prm.parse_input_from_string(buckle_test::small_disc());
     buckle::ElectrodeLoads loads;
     loads.parse_parameters(prm);
-    const auto scene = buckle::Scene::create("disc", prm, loads);
-    auto      &disc  = dynamic_cast<buckle::CircularScene &>(*scene);
+    const auto                       scene = buckle::Scene::create("disc", prm, loads);
+    auto                            &disc  = dynamic_cast<buckle::CircularScene &>(*scene);
     buckle::MooneyRivlin::Parameters material_parameters;
     material_parameters.parse_parameters(prm);
-    const buckle::MooneyRivlin material(material_parameters);
+    const buckle::MooneyRivlin       material(material_parameters);
     buckle::NewtonSolver::Parameters newton_parameters;
     newton_parameters.parse_parameters(prm);
     buckle::LoadPath::Parameters path_parameters;
     path_parameters.parse_parameters(prm);
-    std::ostringstream                 sink;
-    const dealii::ConditionalOStream   log(sink, false);
-    const buckle::NewtonSolver         newton(newton_parameters, log);
-    dealii::TimerOutput                timer(sink, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
-    buckle::AxisymmetricSystem         system(disc, material, 2, timer);
+    std::ostringstream               sink;
+    const dealii::ConditionalOStream log(sink, false);
+    const buckle::NewtonSolver       newton(newton_parameters, log);
+    dealii::TimerOutput timer(sink, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+    buckle::AxisymmetricSystem system(disc, material, 2, timer);
     system.setup(0);
     const buckle::BlockVector reference = system.reference_state(material.reference_pressure());
     buckle::BlockVector       x         = reference;
     double                    last      = 0;
-    buckle::LoadPath(path_parameters, newton, log).run(system, reference, x, last, [](const auto &) {});
+    buckle::LoadPath(path_parameters, newton, log)
+      .run(system, reference, x, last, [](const auto &) {});
 
     buckle::Stability::Parameters stability;
     stability.n_eigenvalues = 4;
@@ -79,17 +80,18 @@ namespace
 
     // The axisymmetric Jacobian at x and the displacement mass with 2 pi R.
     system.evaluate(x, 1.0, true);
-    const auto                     &dofs = system.dofs();
-    dealii::DynamicSparsityPattern  dsp(dofs.n_dofs());
+    const auto                    &dofs = system.dofs();
+    dealii::DynamicSparsityPattern dsp(dofs.n_dofs());
     dealii::DoFTools::make_sparsity_pattern(dofs, dsp);
     dealii::SparsityPattern sparsity;
     sparsity.copy_from(dsp);
     dealii::SparseMatrix<double> mass(sparsity);
     const Hoop                   hoop;
     dealii::MatrixCreator::create_mass_matrix(dofs, dealii::QGauss<2>(3), mass, &hoop);
-    dealii::AffineConstraints<double> constraints; // those of the system: u_r = 0 on the axis, clamp
-    const dealii::IndexSet            pressure =
-      dealii::DoFTools::extract_dofs(dofs, dofs.get_fe().component_mask(dealii::FEValuesExtractors::Scalar(2)));
+    dealii::AffineConstraints<double>
+                           constraints; // those of the system: u_r = 0 on the axis, clamp
+    const dealii::IndexSet pressure = dealii::DoFTools::extract_dofs(
+      dofs, dofs.get_fe().component_mask(dealii::FEValuesExtractors::Scalar(2)));
     std::vector<bool> keep(dofs.n_dofs());
     const auto       &J = system.jacobian_matrix();
     for (unsigned int i = 0; i < keep.size(); ++i)
@@ -97,7 +99,10 @@ namespace
       keep[i] = !pressure.is_element(i) && J.get_row_length(i) > 1;
     Mat        A = buckle::Spectrum::sequential_copy(J, {});
     const auto s = buckle::Spectrum::analyse(
-      A, [&]() { return buckle::Spectrum::sequential_copy(mass, keep); }, pressure.n_elements(), stability);
+      A,
+      [&]() { return buckle::Spectrum::sequential_copy(mass, keep); },
+      pressure.n_elements(),
+      stability);
     buckle::Spectrum::check(MatDestroy(&A));
 
     out << "small disc, m = 0 against the axisymmetric Hessian: index " << m0.index << " / "
@@ -107,9 +112,12 @@ namespace
       {
         out << ' ' << buckle_test::round(m0.eigenvalues.at(k), 6) << " / "
             << buckle_test::round(s.eigenvalues[k], 6);
-        worst = std::max(worst, std::abs(m0.eigenvalues[k] - s.eigenvalues[k]) / std::abs(s.eigenvalues[k]));
+        worst =
+          std::max(worst,
+                   std::abs(m0.eigenvalues[k] - s.eigenvalues[k]) / std::abs(s.eigenvalues[k]));
       }
-    out << "; equal to 1e-8: " << (m0.index == s.index && s.eigenvalues.size() == 4 && worst < 1e-8 ? "yes" : "NO")
+    out << "; equal to 1e-8: "
+        << (m0.index == s.index && s.eigenvalues.size() == 4 && worst < 1e-8 ? "yes" : "NO")
         << std::endl;
   }
 
@@ -129,8 +137,8 @@ subsection Stability
   set Maximum wavenumber = 16
 end
 )");
-    const auto three_d = buckle_test::run(annulus);
-    const auto axi     = buckle_test::run(annulus + "set Model = axisymmetric\n");
+    const auto        three_d = buckle_test::run(annulus);
+    const auto        axi     = buckle_test::run(annulus + "set Model = axisymmetric\n");
     // The Fourier eigenvalues of the admitted (even) m, ascending.
     std::vector<std::pair<double, unsigned int>> fourier;
     for (const auto &m : axi.fourier_modes)
@@ -139,8 +147,8 @@ end
           fourier.emplace_back(lambda, m.wavenumber);
     std::sort(fourier.begin(), fourier.end());
     const auto &lowest = three_d.solution.eigenvalues;
-    out << "small annulus, quarter disc: 3D index " << three_d.solution.index
-        << ", Fourier index " << axi.solution.index << std::endl;
+    out << "small annulus, quarter disc: 3D index " << three_d.solution.index << ", Fourier index "
+        << axi.solution.index << std::endl;
     double worst = 0;
     for (unsigned int k = 0; k < lowest.size(); ++k)
       {
@@ -150,7 +158,8 @@ end
             << buckle_test::round(fourier[k].first, 3) << " (m " << fourier[k].second << ")"
             << std::endl;
       }
-    out << "  the lowest " << lowest.size() << " agree within 1 %: " << (lowest.size() == 6 && worst < 0.01 ? "yes" : "NO")
+    out << "  the lowest " << lowest.size()
+        << " agree within 1 %: " << (lowest.size() == 6 && worst < 0.01 ? "yes" : "NO")
         << std::endl;
   }
 } // namespace

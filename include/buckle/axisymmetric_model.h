@@ -86,13 +86,15 @@ namespace buckle
             OutputWriter           &writer,
             RunSummary             &summary) const;
 
-    /** The axisymmetric branch through @p first followed (branches.csv, the summary). */
+    /**
+     * The axisymmetric branch through @p first followed, its Fourier-mode
+     * stability at every point (branches.csv, the summary).
+     */
     void
-    follow_branch(AxisymmetricSystem     &system,
-                  const FourierStability &analysis,
-                  const BlockVector      &first,
-                  OutputWriter           &writer,
-                  RunSummary             &summary) const;
+    follow_branch(AxisymmetricSystem &system,
+                  const BlockVector  &first,
+                  OutputWriter       &writer,
+                  RunSummary         &summary) const;
 
     /** The voltage series from the first solution @p first; voltage_series.csv and profiles. */
     void
