@@ -52,6 +52,7 @@ set(BUCKLE_SOURCES
   source/spectrum.cc
   source/stability.cc
   source/branch_follower.cc
+  source/load_parameter_branch.cc
   source/elasticity_branch.cc
   source/voltage_series.cc
   source/symmetry_images.cc

@@ -14,48 +14,14 @@ namespace buckle
                                      const LoadParameter            *parameter,
                                      const Stability                &stability,
                                      const NewtonSolver::Parameters &newton)
-    : level(level)
+    : LoadParameterBranch(level.system,
+                          parameter,
+                          newton,
+                          [&level]() { return level.system.external_force(); })
+    , level(level)
     , scene(scene)
-    , parameter(parameter)
     , analysis(stability)
-    , newton(newton)
-    , current(parameter ? parameter->given_value() : 1.0)
-  {
-    // F = F_int(u) - F_ext(lambda), F_ext affine in lambda (for the load
-    // factor, F = F_int - lambda F_ext).
-    if (parameter)
-      {
-        parameter->set(current + 1.0, level.system);
-        derivative = level.system.external_force();
-        parameter->set(current, level.system);
-        derivative -= level.system.external_force();
-      }
-    else
-      derivative = level.system.external_force();
-    derivative *= -1.0;
-  }
-
-  NonlinearSystem::Evaluation
-  ElasticityBranch::evaluate(const BlockVector &u, const bool with_jacobian)
-  {
-    return level.system.evaluate(u, parameter ? 1.0 : current, with_jacobian);
-  }
-
-  void
-  ElasticityBranch::set_parameter(const double lambda)
-  {
-    if (lambda == current)
-      return;
-    if (parameter)
-      parameter->set(lambda, level.system);
-    current = lambda;
-  }
-
-  void
-  ElasticityBranch::parameter_derivative(const BlockVector &, BlockVector &dF)
-  {
-    dF = derivative;
-  }
+  {}
 
   double
   ElasticityBranch::inner(const BlockVector &a, const BlockVector &b) const
@@ -114,11 +80,4 @@ namespace buckle
     return {m, 2 * M_PI * radius / m};
   }
 
-  double
-  ElasticityBranch::tolerance() const
-  {
-    return std::max(newton.absolute_tolerance,
-                    newton.relative_tolerance *
-                      level.system.load_scale(parameter ? 1.0 : std::abs(current)));
-  }
 } // namespace buckle

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
-#include <buckle/branch_follower.h>
 #include <buckle/fourier_stability.h>
-#include <buckle/load_parameter.h>
-#include <buckle/newton_solver.h>
+#include <buckle/load_parameter_branch.h>
 
 namespace buckle
 {
@@ -17,9 +15,10 @@ namespace buckle
    * Fourier modes, so that the follower locates where the first
    * non-axisymmetric mode turns unstable (the onset of ripples) and names
    * its wavenumber. Its states carry no 3D mode, so no branch can be
-   * switched onto from it.
+   * switched onto from it. The load parameter and dF/dlambda:
+   * LoadParameterBranch.
    */
-  class AxisymmetricBranch : public BranchFollower::Problem
+  class AxisymmetricBranch : public LoadParameterBranch
   {
   public:
     /** @p parameter: the load parameter followed, or nullptr for the load factor. */
@@ -29,14 +28,6 @@ namespace buckle
                        const FourierStability         &stability,
                        const NewtonSolver::Parameters &newton);
 
-    NonlinearSystem &
-    system() override;
-    void
-    set_parameter(double lambda) override;
-    NonlinearSystem::Evaluation
-    evaluate(const BlockVector &u, bool with_jacobian) override;
-    void
-    parameter_derivative(const BlockVector &x, BlockVector &dF) override;
     double
     inner(const BlockVector &a, const BlockVector &b) const override;
     /** The simulated domain's index and eigenvalues, with their wavenumbers. */
@@ -47,16 +38,10 @@ namespace buckle
     /** The circumference of the scene's ripple circle over @p wavenumber. */
     double
     wavelength(double wavenumber) const override;
-    double
-    tolerance() const override;
 
   private:
-    AxisymmetricSystem             &meridian;
-    const CircularScene            &scene;
-    const LoadParameter            *parameter;
-    const FourierStability         &analysis;
-    const NewtonSolver::Parameters &newton;
-    double                          current;    // the parameter's value (or the load factor)
-    BlockVector                     derivative; // dF/dlambda
+    AxisymmetricSystem     &meridian;
+    const CircularScene    &scene;
+    const FourierStability &analysis;
   };
 } // namespace buckle

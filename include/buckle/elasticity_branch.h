@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
-#include <buckle/branch_follower.h>
 #include <buckle/level.h>
-#include <buckle/load_parameter.h>
+#include <buckle/load_parameter_branch.h>
 #include <buckle/stability.h>
 
 namespace buckle
@@ -12,13 +11,11 @@ namespace buckle
 
   /**
    * The finite element equations of one Level as a problem for the
-   * BranchFollower: the load parameter (through LoadParameter, so the
-   * scene's loads change), dF/dlambda (the loads are dead and linear in each
-   * parameter, so it is one difference of external forces, computed once),
+   * BranchFollower (the load parameter and dF/dlambda: LoadParameterBranch):
    * the arclength's inner product (mean square displacement), the stability
    * of a state, its measures, and a mode's azimuthal wavenumber.
    */
-  class ElasticityBranch : public BranchFollower::Problem
+  class ElasticityBranch : public LoadParameterBranch
   {
   public:
     /** @p parameter: the load parameter followed, or nullptr for the load factor. */
@@ -28,17 +25,6 @@ namespace buckle
                      const Stability                &stability,
                      const NewtonSolver::Parameters &newton);
 
-    NonlinearSystem &
-    system() override
-    {
-      return level.system;
-    }
-    void
-    set_parameter(double lambda) override;
-    NonlinearSystem::Evaluation
-    evaluate(const BlockVector &u, bool with_jacobian) override;
-    void
-    parameter_derivative(const BlockVector &x, BlockVector &dF) override;
     double
     inner(const BlockVector &a, const BlockVector &b) const override;
     Stability::Result
@@ -52,16 +38,10 @@ namespace buckle
      */
     std::pair<double, double>
     wavenumber(const BlockVector &mode) override;
-    double
-    tolerance() const override;
 
   private:
-    Level                          &level;
-    const Scene                    &scene;
-    const LoadParameter            *parameter;
-    const Stability                &analysis;
-    const NewtonSolver::Parameters &newton;
-    double                          current;    // the parameter's value (or the load factor)
-    BlockVector                     derivative; // dF/dlambda
+    Level           &level;
+    const Scene     &scene;
+    const Stability &analysis;
   };
 } // namespace buckle
