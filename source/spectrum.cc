@@ -52,8 +52,9 @@ namespace buckle
       };
 
       /**
-       * The @p wanted eigenpairs nearest to @p target (real part): Krylov-Schur
-       * with shift-and-invert, the shifted matrix factorised by MUMPS (LDL^T).
+       * An eigensolver for the @p wanted eigenpairs nearest to @p target (real
+       * part): Krylov-Schur with shift-and-invert, the shifted matrix
+       * factorised by MUMPS (LDL^T).
        */
       EPS
       make_solver(const Mat          A,
@@ -138,6 +139,7 @@ namespace buckle
         return pairs;
       }
 
+      /** The @p wanted eigenpairs nearest to @p target, by make_solver(). */
       Eigenpairs
       eigenpairs(const Mat          A,
                  const Mat          M,
