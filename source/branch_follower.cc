@@ -92,7 +92,9 @@ namespace buckle
                       "cross within one step, each bifurcation is located in turn. Index "
                       "changes with no room left are listed where they are, not located "
                       "(a location costs about ten stability analyses). False: the first "
-                      "bifurcation of each step is located, and none is switched onto.");
+                      "bifurcation of each step is located, and none is switched onto. "
+                      "Model = axisymmetric: only axisymmetric (m = 0) bifurcations are "
+                      "switched at; the others are located.");
     prm.declare_entry("Switched halves",
                       "both",
                       Patterns::Selection("both|one"),
