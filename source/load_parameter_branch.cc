@@ -6,9 +6,9 @@
 
 namespace buckle
 {
-  LoadParameterBranch::LoadParameterBranch(NonlinearSystem                     &system,
-                                           const LoadParameter                 *parameter,
-                                           const NewtonSolver::Parameters      &newton,
+  LoadParameterBranch::LoadParameterBranch(NonlinearSystem                    &system,
+                                           const LoadParameter                *parameter,
+                                           const NewtonSolver::Parameters     &newton,
                                            const std::function<BlockVector()> &external_force)
     : equations(system)
     , parameter(parameter)

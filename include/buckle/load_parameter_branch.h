@@ -25,9 +25,9 @@ namespace buckle
      * factor; @p external_force: the system's external force at load factor
      * 1 with the loads as they are.
      */
-    LoadParameterBranch(NonlinearSystem                     &system,
-                        const LoadParameter                 *parameter,
-                        const NewtonSolver::Parameters      &newton,
+    LoadParameterBranch(NonlinearSystem                    &system,
+                        const LoadParameter                *parameter,
+                        const NewtonSolver::Parameters     &newton,
                         const std::function<BlockVector()> &external_force);
 
     NonlinearSystem &
