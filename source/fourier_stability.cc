@@ -79,20 +79,6 @@ namespace buckle
         }
       return dF;
     }
-
-    /** A : @p dF, over the (at most four) nonzero entries of @p dF only. */
-    Tensor<2, 3>
-    contract(const Tensor<4, 3> &A, const Tensor<2, 3> &dF)
-    {
-      Tensor<2, 3> result;
-      for (unsigned int k = 0; k < 3; ++k)
-        for (unsigned int L = 0; L < 3; ++L)
-          if (dF[k][L] != 0)
-            for (unsigned int i = 0; i < 3; ++i)
-              for (unsigned int J = 0; J < 3; ++J)
-                result[i][J] += A[i][J][k][L] * dF[k][L];
-      return result;
-    }
   } // namespace
 
   FourierStability::FourierStability(const AxisymmetricSystem    &system,
@@ -152,17 +138,6 @@ namespace buckle
           }
       }
     return base;
-  }
-
-  void
-  FourierStability::assemble(const unsigned int         m,
-                             const BlockVector         &x,
-                             SparseMatrix<double>      &hessian,
-                             SparseMatrix<double>      &mass,
-                             AffineConstraints<double> &constraints,
-                             SparsityPattern           &sparsity) const
-  {
-    assemble_mode(m, base_state(x), hessian, mass, constraints, sparsity);
   }
 
   void
@@ -268,7 +243,7 @@ namespace buckle
                 if (component[i] < 3)
                   {
                     dF[i]       = variation(component[i], m, phi[i], fe_values.shape_grad(i, q), R);
-                    A_dF[i]     = contract(point->A, dF[i]);
+                    A_dF[i]     = double_contract<2, 0, 3, 1>(point->A, dF[i]);
                     coupling[i] = scalar_product(point->JH, dF[i]);
                   }
               }

@@ -75,19 +75,6 @@ namespace buckle
     Result
     analyse(const BlockVector &x) const;
 
-    /**
-     * The second variation (the saddle-point matrix, constraints applied)
-     * and the displacement mass of wavenumber @p m at @p x, and the mode's
-     * constraints (the clamp and the axis's regularity).
-     */
-    void
-    assemble(unsigned int                       m,
-             const BlockVector                 &x,
-             dealii::SparseMatrix<double>      &hessian,
-             dealii::SparseMatrix<double>      &mass,
-             dealii::AffineConstraints<double> &constraints,
-             dealii::SparsityPattern           &sparsity) const;
-
     /** How often the simulated domain counts wavenumber @p m (0: not admitted). */
     unsigned int
     weight(unsigned int m) const;
@@ -105,7 +92,11 @@ namespace buckle
     std::vector<BaseState>
     base_state(const BlockVector &x) const;
 
-    /** assemble() at the base state @p base. */
+    /**
+     * The second variation (the saddle-point matrix, constraints applied)
+     * and the displacement mass of wavenumber @p m at the state @p base, and
+     * the mode's constraints (the clamp and the axis's regularity).
+     */
     void
     assemble_mode(unsigned int                       m,
                   const std::vector<BaseState>      &base,
