@@ -86,17 +86,33 @@ def results(s):
 
 
 def newton_steps(mesh):
-    """(linear its, step s, solve s, assembly s per evaluation) of each Newton step of a
-    meshes[] entry of a summary."""
+    """(linear its, step s, solve s, assembly s) of each Newton step of a meshes[] entry of a
+    summary (assembly: of the Jacobian at the new state)."""
     return [(st["linear_iterations"], st["seconds"], st["solve_seconds"], st["assembly_seconds"])
             for st in mesh.get("newton_steps", [])]
 
 
-def final_mesh_steps(s):
-    """newton_steps() of the final mesh of summary @p s: the Newton steps after the last
-    refinement (none without a refinement: the load path's steps are not listed)."""
+def step_split(mesh):
+    """(set-up s, rest of the solve s, assembly s, line search s) of each Newton step of a
+    meshes[] entry: the AMG set-up or factorisation, the Krylov iterations or substitutions,
+    the Jacobian at the new state, the line search's other evaluations (0 where a summary
+    written before these were recorded lacks them)."""
+    return [(st.get("setup_seconds", 0.0), st["solve_seconds"] - st.get("setup_seconds", 0.0),
+             st["assembly_seconds"], st.get("line_search_seconds", 0.0))
+            for st in mesh.get("newton_steps", [])]
+
+
+def final_mesh(s):
+    """The meshes[] entry of summary @p s with the first solution's last Newton steps: the
+    final mesh of the nested iteration or of the axisymmetric start ({} if only the load
+    path's mesh, whose steps are not listed, was solved)."""
     meshes = s.get("meshes") or []
-    return newton_steps(meshes[-1]) if len(meshes) > 1 else []
+    return meshes[-1] if meshes and meshes[-1].get("newton_steps") else {}
+
+
+def final_mesh_steps(s):
+    """newton_steps() of final_mesh(s)."""
+    return newton_steps(final_mesh(s))
 
 
 def refined_meshes(s):
@@ -193,6 +209,25 @@ def private_copy(executable=EXECUTABLE):
     if os.path.exists(library):
         shutil.copy2(library, folder)
     return os.path.join(folder, os.path.basename(executable))
+
+
+def add_executable_arguments(parser):
+    """--executables (several builds to compare in one go) and --labels (their names)."""
+    parser.add_argument("--executables", nargs="+", default=[EXECUTABLE])
+    parser.add_argument("--labels", nargs="+", help="one name per executable (default exe0, ...)")
+
+
+def labelled_copies(parser, args):
+    """(labels, private copies) of the executables of add_executable_arguments()."""
+    labels = args.labels or [f"exe{k}" for k in range(len(args.executables))]
+    if len(labels) != len(args.executables):
+        parser.error("--labels needs one label per executable")
+    return labels, [private_copy(e) for e in args.executables]
+
+
+def named_executables(labels, executables):
+    """'label: path, ...' for a report's first line."""
+    return ", ".join(f"{l}: {os.path.relpath(e, ROOT)}" for l, e in zip(labels, executables))
 
 
 def run(prm_text, ranks, executable=EXECUTABLE, log_path=None, timeout=None,

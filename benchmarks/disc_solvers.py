@@ -1,27 +1,32 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: LGPL-2.1-or-later
-"""Benchmark prm/disc.prm with each linear solver on 1 and 2 MPI ranks.
+"""Benchmark prm/disc.prm with each linear solver and back end on 1 and 2 MPI ranks.
 
-Runs the Release build (build/buckle, or --executable, e.g. build-petsc/buckle
-for the PETSc back end), parses what the program prints and writes a Markdown
-table to benchmarks/results/disc_solvers.md (and stdout): DoFs, Newton
-iterations, wall time, peak memory, energy, central deflection, and for the
-Newton steps on the final mesh (the solver of the row; the load path runs on
-the coarse mesh with the direct solver) the linear iterations per step, the
-mean wall time of a step and how many Jacobian assemblies it costs (a step's
-time over the time of one residual-and-Jacobian evaluation). Each run's log is
-kept in benchmarks/results/disc_solvers-SOLVER-npRANKS.log (with the back end
-in the name when it is not Trilinos).
+Runs Release builds (build/buckle and, if it exists, build-petsc/buckle, or the
+--executables given), all in one go, each from a private copy, parses the run
+summaries and writes a Markdown table to benchmarks/results/disc_solvers.md (and
+stdout). Solver 'default' runs the prm file as it is (prm/disc.prm: 'automatic',
+which chooses per mesh); 'direct', 'iterative' and 'automatic' override
+'Linear solver/Type'. Columns: DoFs, Newton iterations, wall time, the speed-up
+from 1 rank, the stability analysis's time (part of the wall time), peak memory,
+energy, central deflection, and for the Newton steps on the final mesh (the
+first solution's last mesh) the solver chosen there, the linear iterations per
+step, the mean wall time of a step, its split (set-up: AMG hierarchy or
+factorisation; solve: Krylov iterations or substitutions; assembly: the
+Jacobian at the new state; line search: its other evaluations) and how many
+Jacobian assemblies a step costs (step over assembly). Each run's log is kept
+in benchmarks/results/disc_solvers-SOLVER-npRANKS[-build-petsc].log.
 
     python3 benchmarks/disc_solvers.py [--prm prm/disc.prm] [--ranks 1 2]
-        [--solvers direct iterative] [--executable build/buckle] [--output FILE.md]
-        [--set "Disc/Element size in active region=20" ...] [--tag NAME]
+        [--solvers default direct iterative] [--executables build/buckle build-petsc/buckle]
+        [--output FILE.md] [--set "Disc/Element size in active region=20" ...] [--tag NAME]
 
 --set overrides entries of the prm file (subsection path/entry=value), and
 --tag then names the variant in the log names.
 """
 import argparse
 import os
+import re
 import time
 
 import buckle_runs
@@ -29,12 +34,12 @@ import buckle_runs
 
 def run(prm, solver, ranks, executable, tag, settings):
     output = f"output/benchmark-{solver}-np{ranks}{tag}"
-    text = (f"include {os.path.abspath(prm)}\n"
-            f"set Output directory = {output}\n"
-            f"subsection Linear solver\n  set Type = {solver}\nend\n"
-            + buckle_runs.overrides(settings))
+    text = f"include {os.path.abspath(prm)}\nset Output directory = {output}\n"
+    if solver != "default":
+        text += f"subsection Linear solver\n  set Type = {solver}\nend\n"
+    text += buckle_runs.overrides(settings)
     log_path = os.path.join(buckle_runs.RESULTS, f"disc_solvers-{solver}-np{ranks}{tag}.log")
-    status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path,
+    status, log, elapsed = buckle_runs.run(text, ranks, executable, log_path,
                                            output_directory=output)
     if status != 0:
         return {"failed": status, "elapsed": elapsed}
@@ -43,19 +48,27 @@ def run(prm, solver, ranks, executable, tag, settings):
         return {"failed": "no summary.json" if s is None else s["exit_reason"],
                 "elapsed": elapsed}
     result = buckle_runs.results(s)
-    result["steps"] = buckle_runs.final_mesh_steps(s)
+    mesh = buckle_runs.final_mesh(s)
+    result["steps"] = buckle_runs.newton_steps(mesh)
+    result["split"] = buckle_runs.step_split(mesh)
+    result["final_solver"] = mesh.get("linear_solver", "")
+    result["fallback"] = mesh.get("solver_fallback", "")
+    stability = re.findall(r"stability: .*, ([0-9.]+) s$", log, re.MULTILINE)
+    result["stability"] = sum(float(t) for t in stability)
     return result
 
 
-def step_columns(steps):
-    """Linear its per step (min-max), mean step [s], mean step / mean assembly."""
+def step_columns(r):
+    """Linear its per step (min-max), mean step [s], mean split, mean step / mean assembly."""
+    steps, split = r["steps"], r["split"]
     if not steps:
-        return "", "", ""
+        return "", "", "", ""
     its = [s[0] for s in steps]
     step = sum(s[1] for s in steps) / len(steps)
-    assembly = sum(s[3] for s in steps) / len(steps)
-    ratio = f"{step / assembly:.1f}" if assembly > 0 else ""
-    return f"{min(its)}-{max(its)}", f"{step:.2f}", ratio
+    parts = [sum(s[k] for s in split) / len(split) for k in range(4)]
+    ratio = f"{step / parts[2]:.1f}" if parts[2] > 0 else ""
+    return (f"{min(its)}-{max(its)}", f"{step:.2f}", " / ".join(f"{p:.2f}" for p in parts),
+            ratio)
 
 
 def main():
@@ -63,42 +76,55 @@ def main():
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--prm", default=os.path.join(buckle_runs.ROOT, "prm", "disc.prm"))
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
-    parser.add_argument("--solvers", nargs="+", default=["direct", "iterative"])
-    parser.add_argument("--executable", default=buckle_runs.EXECUTABLE)
+    parser.add_argument("--solvers", nargs="+", default=["default", "direct", "iterative"])
+    petsc = os.path.join(buckle_runs.ROOT, "build-petsc", "buckle")
+    parser.add_argument("--executables", nargs="+",
+                        default=[buckle_runs.EXECUTABLE] + ([petsc] if os.path.exists(petsc)
+                                                             else []))
     parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS,
                                                          "disc_solvers.md"))
     parser.add_argument("--set", dest="settings", nargs="*", default=[])
     parser.add_argument("--tag", default="")
     args = parser.parse_args()
-    build = os.path.basename(os.path.dirname(os.path.abspath(args.executable)))
-    tag = args.tag + ("" if build == "build" else "-" + build)
 
     rows = []
-    for solver in args.solvers:
-        for ranks in args.ranks:
-            print(f"running {solver} on {ranks} rank(s) ...", flush=True)
-            rows.append((solver, ranks, run(args.prm, solver, ranks, args.executable, tag, args.settings)))
+    for executable in args.executables:
+        build = os.path.basename(os.path.dirname(os.path.abspath(executable)))
+        tag = args.tag + ("" if build == "build" else "-" + build)
+        copy = buckle_runs.private_copy(executable)
+        for solver in args.solvers:
+            for ranks in args.ranks:
+                print(f"running {build}, {solver} on {ranks} rank(s) ...", flush=True)
+                rows.append((build, solver, ranks,
+                             run(args.prm, solver, ranks, copy, tag, args.settings)))
 
     lines = [
         f"Benchmark of `{os.path.relpath(args.prm, buckle_runs.ROOT)}` on "
         f"{buckle_runs.machine()}, {time.strftime('%Y-%m-%d')}, command "
         f"`{buckle_runs.command_line()}`.",
         "",
-        "| solver | ranks | DoFs | load steps | Newton its (all / final mesh) | wall time [s] "
-        "| peak memory per rank [MiB] | energy Pi | central deflection "
-        "| final mesh: linear its per step | s per Newton step | step / assembly |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| build | solver | ranks | DoFs | Newton its (all / final mesh) | wall time [s] "
+        "| speed-up from 1 rank | of which stability [s] | peak memory per rank [MiB] "
+        "| energy Pi | central deflection | final mesh: solver | linear its per step "
+        "| s per Newton step | split: set-up / solve / assembly / line search [s] "
+        "| step / assembly |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for solver, ranks, r in rows:
+    one_rank = {(b, s): r["wall"] for b, s, n, r in rows if n == 1 and "failed" not in r}
+    for build, solver, ranks, r in rows:
         if "failed" in r:
-            lines.append(f"| {solver} | {ranks} | failed (status {r['failed']}) "
-                         f"| | | {r['elapsed']:.1f} | | | | | | |")
+            lines.append(f"| {build} | {solver} | {ranks} | failed (status {r['failed']}) "
+                         f"| | {r['elapsed']:.1f} | | | | | | | | | | |")
             continue
-        its, step, ratio = step_columns(r["steps"])
+        its, step, split, ratio = step_columns(r)
+        base = one_rank.get((build, solver))
+        speedup = f"{base / r['wall']:.2f}x" if base and ranks > 1 else ""
+        chosen = r["final_solver"] + (f" (fell back: {r['fallback']})" if r["fallback"] else "")
         lines.append(
-            f"| {r['solver'] or solver} | {ranks} | {r['dofs']} | {r['load_steps']} "
-            f"| {r['newton']} / {r['newton_fine']} | {r['wall']:.1f} | {r['memory']:.0f} "
-            f"| {r['energy']:.6f} | {r['deflection']:.5f} | {its} | {step} | {ratio} |")
+            f"| {build} | {solver} | {ranks} | {r['dofs']} | {r['newton']} / {r['newton_fine']} "
+            f"| {r['wall']:.1f} | {speedup} | {r['stability']:.1f} | {r['memory']:.0f} "
+            f"| {r['energy']:.9f} | {r['deflection']:.5f} | {chosen} | {its} | {step} "
+            f"| {split} | {ratio} |")
     buckle_runs.write_report(args.output, "\n".join(lines) + "\n")
 
 

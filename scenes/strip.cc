@@ -52,6 +52,11 @@ namespace buckle
     create_coarse_mesh(dealii::Triangulation<3> &tria) const override;
     double
     n_coarse_cells() const override;
+    unsigned int
+    coarse_layers() const override
+    {
+      return layers;
+    }
     std::string
     subsection() const override;
     std::vector<DirichletCondition>

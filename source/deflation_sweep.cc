@@ -83,7 +83,8 @@ namespace buckle
                       Patterns::Bool(),
                       "Log every deflated Newton iteration: |F|, the deflation factor m, "
                       "the step scaling 1/(1 - grad m . du / m), |du| and the distance to "
-                      "the nearest known solution.");
+                      "the nearest known solution; then Newton's line of the step (the "
+                      "residual after it, the step length, the time split).");
     prm.declare_entry("Maximum step",
                       "0",
                       Patterns::Double(0.0),
@@ -337,8 +338,9 @@ namespace buckle
     newton_parameters.min_step_length     = parameters.minimum_step;
     newton_parameters.sufficient_decrease = 0;
     newton_parameters.step_tolerance      = 0;
-    const ConditionalOStream silent(log.get_stream(), false);
-    const NewtonSolver       newton(newton_parameters, silent);
+    // With 'Log iterations', also Newton's own line of each step (its time split).
+    const ConditionalOStream steps(log.get_stream(), log.is_active() && parameters.log_iterations);
+    const NewtonSolver       newton(newton_parameters, steps);
 
     const double cap = parameters.residual_cap * system.load_scale(1.0);
     capped           = false;

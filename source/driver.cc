@@ -21,6 +21,22 @@ namespace buckle
 {
   using namespace dealii;
 
+  namespace
+  {
+    /** The summary's record of @p level's mesh, with its Newton @p steps and linear solver. */
+    RunSummary::Mesh
+    mesh_record(const Level &level, const std::vector<NewtonStep> &steps)
+    {
+      return {level.refinements(),
+              level.problem.n_dofs(),
+              level.problem.triangulation.n_global_active_cells(),
+              steps,
+              level.linear_solver().parameters.description(),
+              level.linear_solver().reason,
+              level.system.fallback()};
+    }
+  } // namespace
+
   void
   Driver::declare_parameters(ParameterHandler &prm)
   {
@@ -242,11 +258,9 @@ namespace buckle
                                state);
       level.problem.constraints.distribute(state);
     }
+    pcout << "  " << level.solver_description() << std::endl;
     const NewtonResult result = newton.solve(level.system, state, 1.0);
-    summary.meshes.push_back({level.refinements(),
-                              level.problem.n_dofs(),
-                              level.problem.triangulation.n_global_active_cells(),
-                              result.steps});
+    summary.meshes.push_back(mesh_record(level, result.steps));
     if (!result.converged)
       {
         writer.write_solution(level.problem, level.problem.make_ghosted(state), "last-iterate", 0);
@@ -267,7 +281,7 @@ namespace buckle
                  TimerOutput        &timer,
                  RunSummary         &summary)
   {
-    Level       level(comm, *scene, material, discretisation.degree, timer);
+    Level       level(comm, *scene, material, discretisation.degree, timer, pcout);
     double      residual = 0;
     BlockVector state;
     if (discretisation.start_from_axisymmetric)
@@ -309,7 +323,7 @@ namespace buckle
   {
     LinearSolver::Parameters path = solver_parameters;
     if (path_level() < discretisation.global_refinements &&
-        solver_parameters.direct_on_coarse_meshes)
+        solver_parameters.direct_on_coarse_meshes && solver_parameters.type == "iterative")
       path.type = "direct";
     return path;
   }
@@ -337,18 +351,15 @@ namespace buckle
   {
     const LinearSolver::Parameters solver = path_solver();
     level.build(path_level(), solver);
-    pcout << "  " << level.description() << std::endl;
-    summary.meshes.push_back({path_level(),
-                              level.problem.n_dofs(),
-                              level.problem.triangulation.n_global_active_cells(),
-                              {}});
+    pcout << "  " << level.description() << "\n  " << level.solver_description() << std::endl;
+    summary.meshes.push_back(mesh_record(level, {}));
 
     const LoadPath    path(load_path_parameters, newton, pcout);
     const BlockVector reference = level.problem.reference_state(material.reference_pressure());
     BlockVector       state     = reference;
     double            last_load = 0;
-    pcout << "Load path on mesh level " << path_level() << " (" << solver.type
-          << " solver):" << std::endl;
+    pcout << "Load path on mesh level " << path_level() << " ("
+          << level.linear_solver().parameters.type << " solver):" << std::endl;
     NewtonResult result;
     try
       {
@@ -370,6 +381,7 @@ namespace buckle
           }
         throw;
       }
+    summary.meshes.back().fallback = level.system.fallback();
     summary.load_steps             = summary.load_path.size();
     summary.newton_iterations      = result.iterations;
     summary.fine_newton_iterations = result.iterations;
@@ -389,7 +401,13 @@ namespace buckle
     const Level::Finish fine = level.refine_and_solve(
       state, discretisation.global_refinements, solver_parameters, newton, pcout);
     for (const auto &m : fine.meshes)
-      summary.meshes.push_back({m.level, m.n_dofs, m.n_cells, m.newton.steps});
+      summary.meshes.push_back({m.level,
+                                m.n_dofs,
+                                m.n_cells,
+                                m.newton.steps,
+                                m.linear_solver,
+                                m.solver_reason,
+                                m.fallback});
     if (!fine.converged)
       {
         writer.write_solution(level.problem, level.problem.make_ghosted(state), "last-iterate", 0);
@@ -419,7 +437,8 @@ namespace buckle
     std::unique_ptr<Level> coarse;
     if (path_level() < level.refinements())
       {
-        coarse = std::make_unique<Level>(comm, *scene, material, discretisation.degree, timer);
+        coarse =
+          std::make_unique<Level>(comm, *scene, material, discretisation.degree, timer, pcout);
         coarse->build(path_level(), path_solver());
       }
     std::ostringstream iterates;

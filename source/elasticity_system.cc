@@ -19,9 +19,13 @@ namespace buckle
   void
   ElasticitySystem::use_linear_solver(const LinearSolver::Parameters &parameters)
   {
+    if (linear_solver)
+      earlier_setup_seconds += linear_solver->setup_seconds();
     linear_solver = std::make_unique<LinearSolver>(parameters, problem, material.shear_modulus());
-    direct        = parameters.is_direct();
-    monolithic    = LinearSolver::uses_monolithic_jacobian(parameters);
+    solver_parameters = parameters;
+    fallback_reason.clear();
+    direct                        = parameters.is_direct();
+    monolithic                    = LinearSolver::uses_monolithic_jacobian(parameters);
     problem.use_monolithic_matrix = monolithic;
     problem.use_block_matrix      = !monolithic;
     solver_prepared               = false;
@@ -71,6 +75,11 @@ namespace buckle
     else
       report = assembly.assemble_internal(ghosted, &problem.block_jacobian, residual);
     residual.add(-load, external_force_vector);
+    if (with_jacobian)
+      {
+        last_state = x;
+        last_load  = load;
+      }
     jacobian_ready  = with_jacobian;
     solver_prepared = false;
 
@@ -96,9 +105,53 @@ namespace buckle
     Assert(jacobian_ready, ExcMessage("solve_linear() needs a Jacobian"));
     TimerOutput::Scope scope(timer, "linear solve");
     if (!solver_prepared)
-      linear_solver->prepare();
-    solver_prepared = true;
-    return linear_solver->solve(rhs, x);
+      {
+        try
+          {
+            linear_solver->prepare();
+          }
+        catch (const std::exception &e)
+          {
+            if (!solver_parameters.fall_back_to_direct)
+              throw;
+            fall_back_to_direct(std::string("the AMG could not be built (") + e.what() + ")");
+            linear_solver->prepare();
+          }
+      }
+    solver_prepared         = true;
+    unsigned int iterations = linear_solver->solve(rhs, x);
+    if (!linear_solver->converged() && solver_parameters.fall_back_to_direct)
+      {
+        fall_back_to_direct("FGMRES did not converge in " + std::to_string(iterations) +
+                            " iterations");
+        linear_solver->prepare();
+        solver_prepared = true;
+        iterations += linear_solver->solve(rhs, x);
+      }
+    return iterations;
+  }
+
+  void
+  ElasticitySystem::fall_back_to_direct(const std::string &why)
+  {
+    LinearSolver::Parameters direct_solver = solver_parameters;
+    direct_solver.type                     = "direct";
+    direct_solver.fall_back_to_direct      = false;
+    if (log)
+      *log << "      linear solver: " << why << "; the direct solver from now on on this mesh"
+           << std::endl;
+    const BlockVector state = last_state;
+    linear_solver->reset();
+    use_linear_solver(direct_solver);
+    fallback_reason = why;
+    problem.setup_matrices();
+    evaluate(state, last_load, true);
+  }
+
+  double
+  ElasticitySystem::linear_setup_seconds() const
+  {
+    return earlier_setup_seconds + (linear_solver ? linear_solver->setup_seconds() : 0.0);
   }
 
   double

@@ -9,15 +9,18 @@ namespace buckle
 {
   using namespace dealii;
 
-  Level::Level(MPI_Comm            comm,
-               const Scene        &scene,
-               const MooneyRivlin &material,
-               const unsigned int  degree,
-               TimerOutput        &timer)
+  Level::Level(MPI_Comm                  comm,
+               const Scene              &scene,
+               const MooneyRivlin       &material,
+               const unsigned int        degree,
+               TimerOutput              &timer,
+               const ConditionalOStream &log)
     : problem(comm, scene, degree)
     , system(problem, material, timer)
     , timer(timer)
-  {}
+  {
+    system.log_to(log);
+  }
 
   void
   Level::build(const unsigned int refinements, const LinearSolver::Parameters &solver)
@@ -25,12 +28,21 @@ namespace buckle
     {
       TimerOutput::Scope scope(timer, "mesh");
       system.release();
-      system.use_linear_solver(solver);
       problem.make_mesh(refinements);
-      problem.setup_system();
+      problem.setup_dofs();
+      n_refinements = refinements;
+      choose_solver(solver);
+      problem.setup_matrices();
     }
     system.setup();
-    n_refinements = refinements;
+  }
+
+  void
+  Level::choose_solver(const LinearSolver::Parameters &solver)
+  {
+    const unsigned int layers = problem.scene.coarse_layers() << n_refinements;
+    solver_choice             = solver.choose(problem.n_dofs(), layers);
+    system.use_linear_solver(solver_choice.parameters);
   }
 
   void
@@ -39,11 +51,12 @@ namespace buckle
     {
       TimerOutput::Scope scope(timer, "mesh");
       system.release();
-      system.use_linear_solver(solver);
       problem.refine_and_transfer(state);
+      ++n_refinements;
+      choose_solver(solver);
+      problem.setup_matrices();
     }
     system.setup();
-    ++n_refinements;
   }
 
   Level::Finish
@@ -57,11 +70,16 @@ namespace buckle
     while (n_refinements < final_refinements)
       {
         refine(x, solver);
-        log << "  " << description() << std::endl;
+        log << "  " << description() << "\n  " << solver_description() << std::endl;
         log << "  Newton at full load on mesh level " << n_refinements << ":" << std::endl;
         const NewtonResult step = newton.solve(system, x, 1.0);
-        finish.meshes.push_back(
-          {n_refinements, problem.n_dofs(), problem.triangulation.n_global_active_cells(), step});
+        finish.meshes.push_back({n_refinements,
+                                 problem.n_dofs(),
+                                 problem.triangulation.n_global_active_cells(),
+                                 step,
+                                 solver_choice.parameters.description(),
+                                 solver_choice.reason,
+                                 system.fallback()});
         finish.iterations += step.iterations;
         finish.residual              = step.residual;
         finish.converged             = step.converged;
@@ -74,6 +92,12 @@ namespace buckle
           }
       }
     return finish;
+  }
+
+  std::string
+  Level::solver_description() const
+  {
+    return "linear solver: " + solver_choice.parameters.description() + ": " + solver_choice.reason;
   }
 
   std::string

@@ -2,6 +2,7 @@
 #include <buckle/linear_solver.h>
 #include <buckle/parameters.h>
 
+#include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/solver_cg.h>
@@ -23,12 +24,26 @@ namespace buckle
   {
     prm.enter_subsection("Linear solver");
     prm.declare_entry("Type",
-                      "direct",
-                      Patterns::Selection("direct|iterative"),
+                      "automatic",
+                      Patterns::Selection("automatic|direct|iterative"),
                       "'direct': sparse LU of the whole Jacobian (robust, memory grows "
                       "fast); 'iterative': FGMRES with a block preconditioner (AMG with "
                       "rigid-body and plate-bending modes on the displacement block, "
-                      "pressure mass matrix for the Schur complement).");
+                      "pressure mass matrix for the Schur complement). 'automatic': "
+                      "chosen for each mesh, the direct solver where the mesh has one "
+                      "element layer through the sheet's thickness (there FGMRES needs "
+                      "many times the iterations) or fewer DoFs than 'Automatic "
+                      "crossover', the iterative one elsewhere; and if FGMRES then fails "
+                      "to converge within 'Maximum iterations' (or its preconditioner "
+                      "cannot be built), the direct solver from that Newton step on, for "
+                      "the rest of that mesh. The log names the choice and its reason "
+                      "for each mesh, and any switch.");
+    prm.declare_entry("Automatic crossover",
+                      "30000",
+                      Patterns::Integer(0),
+                      "'Type' = automatic: meshes with fewer DoFs than this get the "
+                      "direct solver (a factorisation costs less than building the AMG "
+                      "there).");
     prm.declare_entry("Direct solver",
                       "Amesos_Mumps",
                       Patterns::Selection("Amesos_Mumps|Amesos_Klu|Amesos_Lapack"),
@@ -42,10 +57,10 @@ namespace buckle
     prm.declare_entry("Direct solver on coarse meshes",
                       "true",
                       Patterns::Bool(),
-                      "With nested iteration, follow the load path on the coarse mesh "
-                      "with the direct solver whatever 'Type' says (the flat, thin sheet "
-                      "is too ill-conditioned for the iterative solver there); 'Type' "
-                      "applies on the finer meshes.");
+                      "With nested iteration and 'Type' = iterative, follow the load path "
+                      "on the coarse mesh with the direct solver (the flat, thin sheet is "
+                      "too ill-conditioned for the iterative solver there); 'Type' applies "
+                      "on the finer meshes. 'automatic' chooses on every mesh itself.");
     prm.declare_entry("Relative tolerance",
                       "1e-3",
                       Patterns::Double(0.0, 1.0),
@@ -149,6 +164,7 @@ namespace buckle
   {
     prm.enter_subsection("Linear solver");
     type                    = prm.get("Type");
+    automatic_crossover     = prm.get_integer("Automatic crossover");
     direct_solver           = prm.get("Direct solver");
     mumps_ordering          = prm.get("MUMPS ordering");
     relative_tolerance      = prm.get_double("Relative tolerance");
@@ -174,13 +190,48 @@ namespace buckle
     return ordering.at(mumps_ordering);
   }
 
+  LinearSolver::Parameters::Choice
+  LinearSolver::Parameters::choose(const types::global_dof_index n_dofs,
+                                   const unsigned int            layers) const
+  {
+    Choice choice{*this, ""};
+    if (type != "automatic")
+      {
+        choice.reason = "as 'Linear solver/Type' says";
+        return choice;
+      }
+    if (layers == 1)
+      {
+        choice.parameters.type = "direct";
+        choice.reason          = "one element layer through the thickness";
+      }
+    else if (n_dofs < automatic_crossover)
+      {
+        choice.parameters.type = "direct";
+        choice.reason          = std::to_string(n_dofs) + " DoFs, below 'Automatic crossover' (" +
+                        std::to_string(automatic_crossover) + ")";
+      }
+    else
+      {
+        choice.parameters.type                = "iterative";
+        choice.parameters.fall_back_to_direct = true;
+        choice.reason                         = std::to_string(n_dofs) + " DoFs" +
+                        (layers > 0 ? ", " + std::to_string(layers) + " element layers" : "") +
+                        "; the direct solver if FGMRES fails";
+      }
+    return choice;
+  }
+
   LinearSolver::LinearSolver(const Parameters &parameters,
                              Problem          &problem,
                              const double      shear_modulus)
     : parameters(parameters)
     , problem(problem)
     , shear_modulus(shear_modulus)
-  {}
+  {
+    AssertThrow(parameters.type == "direct" || parameters.type == "iterative",
+                ExcMessage("LinearSolver needs 'direct' or 'iterative': choose() first"));
+  }
 
   LinearSolver::~LinearSolver() = default;
 
@@ -285,9 +336,11 @@ namespace buckle
   void
   LinearSolver::prepare()
   {
+    Timer timer;
     if (parameters.is_direct())
       {
         prepare_direct();
+        setup_seconds_total += timer.wall_time();
         return;
       }
     // Keep the hierarchy of an earlier Jacobian while it still works (see
@@ -296,6 +349,7 @@ namespace buckle
     if (!reuse)
       prepare_amg();
     amg_is_fresh = !reuse;
+    setup_seconds_total += timer.wall_time();
     if (!mass_jacobi)
       {
         mass_jacobi = std::make_unique<LA::MPI::PreconditionJacobi>();
@@ -409,8 +463,10 @@ namespace buckle
         converged = fgmres(std::min(static_cast<unsigned int>(limit), parameters.max_iterations));
         if (!converged)
           {
+            Timer timer;
             prepare_amg();
             amg_is_fresh = true;
+            setup_seconds_total += timer.wall_time();
           }
       }
     if (!converged)

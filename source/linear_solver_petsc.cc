@@ -252,6 +252,9 @@ namespace buckle
   std::string
   LinearSolver::Parameters::description() const
   {
+    if (type == "automatic")
+      return "automatic (PETSc: MUMPS or FGMRES + " + petsc_amg +
+             " AMG/Schur, chosen for each mesh)";
     return is_direct() ? type + " (PETSc MUMPS)" :
                          type + " (PETSc: FGMRES + " + petsc_amg + " AMG/Schur)";
   }

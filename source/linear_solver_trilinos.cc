@@ -75,6 +75,9 @@ namespace buckle
   std::string
   LinearSolver::Parameters::description() const
   {
+    if (type == "automatic")
+      return "automatic (Trilinos: " + direct_solver +
+             " or FGMRES + ML AMG/Schur, chosen for each mesh)";
     return is_direct() ? type + " (Trilinos " + direct_solver + ")" :
                          type + " (Trilinos: FGMRES + ML AMG/Schur)";
   }

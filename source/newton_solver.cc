@@ -109,6 +109,19 @@ namespace buckle
     }
   } // namespace
 
+  void
+  NewtonSolver::log_step(const NewtonStep &s, const unsigned int iteration) const
+  {
+    log << "      Newton " << std::setw(3) << iteration << "  |R| " << std::scientific
+        << std::setprecision(3) << s.residual << "  step " << std::fixed << std::setprecision(3)
+        << s.step_length << "  linear its " << std::setw(4) << s.linear_iterations << "  min J "
+        << std::setprecision(4) << s.min_J << "  " << std::setprecision(2) << s.seconds
+        << " s (set-up " << s.setup_seconds << ", solve " << s.solve_seconds - s.setup_seconds
+        << ", assembly " << s.assembly_seconds << ", line search " << s.line_search_seconds
+        << " in " << s.evaluations - 1 << ")" << std::endl;
+    log << std::defaultfloat;
+  }
+
   NewtonResult
   NewtonSolver::solve(NonlinearSystem &system, BlockVector &x, const double load) const
   {
@@ -123,6 +136,7 @@ namespace buckle
                             const NonlinearSystem::Evaluation &current,
                             const unsigned int                 iteration,
                             const Hooks                       &hooks,
+                            const bool                         expect_full_step,
                             BlockVector                       &trial) const
   {
     const auto merit = [&hooks](const BlockVector &y, const double residual_norm) {
@@ -130,22 +144,28 @@ namespace buckle
     };
     // Halve the step until the merit decreases (Armijo: by the factor
     // 1 - c s), never accepting an inadmissible state; or, if asked, take
-    // the shortest admissible step when none decreases it.
+    // the shortest admissible step when none decreases it. The full step is
+    // evaluated with the Jacobian when it is expected to be taken (the
+    // Jacobian is then the next step's); shorter ones with the residual only,
+    // and solve() assembles the Jacobian at the one accepted.
     LineSearch                  search;
     Timer                       evaluation_timer; // starts on construction
     const double                bound = merit(x, current.residual_norm);
-    double                      step = 1.0, last = 0.0;
+    double                      step = 1.0, last = 0.0, all_seconds = 0.0, last_seconds = 0.0;
     bool                        decreased = false;
     NonlinearSystem::Evaluation next, full_step;
-    evaluation_timer.reset();
+    bool                        last_with_jacobian = false;
     for (; step >= parameters.min_step_length; step *= 0.5)
       {
         trial = x;
         trial.add(step, dx);
-        evaluation_timer.start();
-        next = system.evaluate(trial, load, true);
-        evaluation_timer.stop();
+        last_with_jacobian = expect_full_step && step == 1.0;
+        evaluation_timer.restart();
+        next         = system.evaluate(trial, load, last_with_jacobian);
+        last_seconds = evaluation_timer.wall_time();
+        all_seconds += last_seconds;
         ++search.evaluations;
+        search.jacobians += last_with_jacobian ? 1 : 0;
         last = step;
         if (step == 1.0)
           full_step = next;
@@ -167,9 +187,13 @@ namespace buckle
             break;
           }
       }
-    search.assembly_seconds = evaluation_timer.wall_time() / search.evaluations;
-    search.accepted         = decreased || search.step > 0.0;
-    search.last_evaluated   = search.accepted && last == search.step;
+    search.accepted       = decreased || search.step > 0.0;
+    search.last_evaluated = search.accepted && last == search.step && last_with_jacobian;
+    // The accepted state's evaluation is the next step's assembly; the
+    // others are the cost of the line search. (When the accepted state was
+    // not the last evaluated, solve() evaluates it again.)
+    search.accepted_seconds = search.last_evaluated ? last_seconds : 0.0;
+    search.other_seconds    = all_seconds - search.accepted_seconds;
     if (!search.accepted)
       {
         // Diverging: even the shortest step makes |R| grow, or leaves the
@@ -238,7 +262,8 @@ namespace buckle
         // (preconditioner or factorisation included) and the evaluations of
         // the line search (residual and Jacobian assembly).
         timer.restart();
-        unsigned int linear = 0;
+        const double setup_before = system.linear_setup_seconds();
+        unsigned int linear       = 0;
         try
           {
             linear = system.solve_for_update(dx);
@@ -251,6 +276,7 @@ namespace buckle
             return result;
           }
         const double solve_time = timer.wall_time();
+        const double setup_time = system.linear_setup_seconds() - setup_before;
         result.linear_iterations += linear;
         if (!std::isfinite(dx.l2_norm()))
           {
@@ -261,8 +287,10 @@ namespace buckle
         if (hooks.transform_update)
           hooks.transform_update(x, dx, current, result.iterations);
 
-        const LineSearch search =
-          line_search(system, x, dx, load, current, result.iterations, hooks, trial);
+        const bool expect_full_step =
+          result.steps.empty() || result.steps.back().step_length == 1.0;
+        const LineSearch search = line_search(
+          system, x, dx, load, current, result.iterations, hooks, expect_full_step, trial);
         if (!search.accepted)
           {
             result.reason = search.failure;
@@ -270,25 +298,33 @@ namespace buckle
           }
         const double step = search.step;
         x.add(step, dx);
+        NewtonStep record;
+        record.assembly_seconds    = search.accepted_seconds;
+        record.line_search_seconds = search.other_seconds;
+        record.evaluations         = search.evaluations;
+        record.jacobians           = search.jacobians;
         // The system keeps the Jacobian of its last evaluation: that of x.
-        current = search.last_evaluated ? search.evaluation : system.evaluate(x, load, true);
+        if (search.last_evaluated)
+          current = search.evaluation;
+        else
+          {
+            Timer assembly_timer;
+            current                 = system.evaluate(x, load, true);
+            record.assembly_seconds = assembly_timer.wall_time();
+            ++record.evaluations;
+            ++record.jacobians;
+          }
         ++result.iterations;
-        result.residual = current.residual_norm;
-        result.steps.push_back({current.residual_norm,
-                                step,
-                                linear,
-                                current.min_J,
-                                timer.wall_time(),
-                                solve_time,
-                                search.assembly_seconds,
-                                search.evaluations});
-        log << "      Newton " << std::setw(3) << result.iterations << "  |R| " << std::scientific
-            << std::setprecision(3) << current.residual_norm << "  step " << std::fixed
-            << std::setprecision(3) << step << "  linear its " << std::setw(4) << linear
-            << "  min J " << std::setprecision(4) << current.min_J << "  " << std::setprecision(2)
-            << timer.wall_time() << " s (solve " << solve_time << ", assembly "
-            << search.assembly_seconds << " x " << search.evaluations << ")" << std::endl;
-        log << std::defaultfloat;
+        result.residual          = current.residual_norm;
+        record.residual          = current.residual_norm;
+        record.step_length       = step;
+        record.linear_iterations = linear;
+        record.min_J             = current.min_J;
+        record.seconds           = timer.wall_time();
+        record.solve_seconds     = solve_time;
+        record.setup_seconds     = setup_time;
+        result.steps.push_back(record);
+        log_step(record, result.iterations);
 
         const double update = step * dx.block(Problem::u_block).l2_norm();
         if (parameters.step_tolerance > 0 && update > 0 &&

@@ -141,6 +141,13 @@ namespace buckle
   void
   Problem::setup_system()
   {
+    setup_dofs();
+    setup_matrices();
+  }
+
+  void
+  Problem::setup_dofs()
+  {
     dof_handler.distribute_dofs(fe);
     const std::vector<unsigned int> block_component = {0, 0, 0, 1};
     DoFRenumbering::component_wise(dof_handler, block_component);
@@ -166,7 +173,11 @@ namespace buckle
           mapping, dof_handler, condition.id, Functions::ZeroFunction<3>(4), constraints, mask);
       }
     constraints.close();
+  }
 
+  void
+  Problem::setup_matrices()
+  {
     [[maybe_unused]] const unsigned int this_rank = Utilities::MPI::this_mpi_process(comm);
     Table<2, DoFTools::Coupling>        coupling(4, 4);
     for (unsigned int c = 0; c < 4; ++c)
@@ -233,7 +244,7 @@ namespace buckle
     triangulation.prepare_coarsening_and_refinement();
     transfer.prepare_for_coarsening_and_refinement(ghosted);
     triangulation.execute_coarsening_and_refinement();
-    setup_system();
+    setup_dofs();
     state = make_vector();
     transfer.interpolate(state);
     constraints.distribute(state);

@@ -128,9 +128,29 @@ namespace buckle
           .entry("min_J", s.min_J)
           .entry("seconds", s.seconds)
           .entry("solve_seconds", s.solve_seconds)
+          .entry("setup_seconds", s.setup_seconds)
           .entry("assembly_seconds", s.assembly_seconds)
+          .entry("line_search_seconds", s.line_search_seconds)
           .entry("evaluations", s.evaluations)
+          .entry("jacobian_evaluations", s.jacobians)
           .close('}');
+      json.close(']');
+    }
+
+    /** The "meshes" array: each mesh, its linear solver and Newton steps. */
+    void
+    write_meshes(Json &json, const std::vector<RunSummary::Mesh> &meshes)
+    {
+      json.key("meshes").open('[');
+      for (const auto &m : meshes)
+        {
+          json.open('{').entry("level", m.level).entry("dofs", m.n_dofs).entry("cells", m.n_cells);
+          json.entry("linear_solver", m.linear_solver)
+            .entry("solver_reason", m.solver_reason)
+            .entry("solver_fallback", m.fallback);
+          write_newton_steps(json, m.newton_steps);
+          json.close('}');
+        }
       json.close(']');
     }
 
@@ -216,14 +236,7 @@ namespace buckle
         .entry("residual", s.residual)
         .close('}');
     json.close(']');
-    json.key("meshes").open('[');
-    for (const auto &m : meshes)
-      {
-        json.open('{').entry("level", m.level).entry("dofs", m.n_dofs).entry("cells", m.n_cells);
-        write_newton_steps(json, m.newton_steps);
-        json.close('}');
-      }
-    json.close(']');
+    write_meshes(json, meshes);
     if (!solutions.empty())
       {
         json.key("solution");

@@ -183,7 +183,7 @@ namespace buckle
     if (on_coarse_mesh)
       {
         coarse = std::make_unique<Level>(
-          context.comm, context.scene, context.material, context.degree, context.timer);
+          context.comm, context.scene, context.material, context.degree, context.timer, log);
         coarse->build(context.path_level, context.path_solver);
         search       = coarse.get();
         search_first = first_on_path_mesh; // a rebuilt mesh numbers its DoFs the same

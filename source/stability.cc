@@ -140,6 +140,28 @@ namespace buckle
      * @p m. Never steps an iterator past the row's end: deal.II's end(r) and
      * the step beyond a row visit row r + 1, which another rank may own.
      */
+#ifndef BUCKLE_USE_PETSC
+    /**
+     * The same for a Trilinos matrix, through Epetra's view of the row:
+     * deal.II's iterator over a Trilinos row fills a cache for every row it
+     * starts (most of the analysis's time on the default disc).
+     */
+    template <typename Visit>
+    void
+    for_each_in_row(const TrilinosWrappers::SparseMatrix &m,
+                    const types::global_dof_index         r,
+                    const Visit                          &f)
+    {
+      const Epetra_CrsMatrix &matrix = m.trilinos_matrix();
+      int                     n      = 0;
+      double                 *values = nullptr;
+      int                    *local  = nullptr;
+      matrix.ExtractMyRowView(matrix.LRID(static_cast<int>(r)), n, values, local);
+      for (int k = 0; k < n; ++k)
+        f(static_cast<types::global_dof_index>(matrix.GCID(local[k])), values[k]);
+    }
+#endif
+
     template <typename Matrix, typename Visit>
     void
     for_each_in_row(const Matrix &m, const types::global_dof_index r, const Visit &f)

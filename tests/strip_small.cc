@@ -140,6 +140,7 @@ main(int argc, char **argv)
   path_parameters.parse_parameters(prm);
   buckle::LinearSolver::Parameters solver_parameters;
   solver_parameters.parse_parameters(prm);
+  solver_parameters.type = "direct";
 
   std::ostringstream       log;
   const ConditionalOStream quiet(log, false);

@@ -5,6 +5,7 @@
 #include <buckle/linear_solver.h>
 #include <buckle/nonlinear_system.h>
 
+#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 
 #include <memory>
@@ -27,6 +28,13 @@ namespace buckle
      */
     void
     use_linear_solver(const LinearSolver::Parameters &parameters);
+
+    /** Where to say that the solver switched (default: nowhere); kept by reference. */
+    void
+    log_to(const dealii::ConditionalOStream &stream)
+    {
+      log = &stream;
+    }
 
     /** Call after Problem::setup_system() (and after every refinement). */
     void
@@ -51,6 +59,8 @@ namespace buckle
     solve_linear(const BlockVector &rhs, BlockVector &x) override;
     double
     load_scale(double load) const override;
+    double
+    linear_setup_seconds() const override;
 
     /** The external force at full load (dead loads of the scene's current loads). */
     const BlockVector &
@@ -65,18 +75,42 @@ namespace buckle
       return assembly;
     }
 
+    /**
+     * Why the iterative solver gave way to the direct one on this mesh (see
+     * LinearSolver::Parameters::choose()); empty if it did not.
+     */
+    const std::string &
+    fallback() const
+    {
+      return fallback_reason;
+    }
+
   private:
-    Problem                      &problem;
-    const MooneyRivlin           &material;
-    Assembler                     assembly;
-    std::unique_ptr<LinearSolver> linear_solver;
-    bool                          direct     = true;
-    bool                          monolithic = true; // assemble the monolithic Jacobian
-    dealii::TimerOutput          &timer;
-    BlockVector                   residual;
-    BlockVector                   external_force_vector; // F_ext at full load, once per mesh
-    double                        external_force_norm = 0;
-    bool                          jacobian_ready      = false;
-    bool                          solver_prepared     = false; // for the current Jacobian
+    /**
+     * Switch to the direct solver for the rest of this mesh, saying @p why
+     * in the log, and evaluate the Jacobian of the last evaluation again for
+     * it (the Trilinos direct solver needs the monolithic matrix).
+     */
+    void
+    fall_back_to_direct(const std::string &why);
+
+    Problem                          &problem;
+    const MooneyRivlin               &material;
+    Assembler                         assembly;
+    std::unique_ptr<LinearSolver>     linear_solver;
+    LinearSolver::Parameters          solver_parameters;
+    const dealii::ConditionalOStream *log = nullptr;
+    BlockVector                       last_state; // of the last evaluation with the Jacobian
+    double                            last_load = 0;
+    std::string                       fallback_reason;
+    double                            earlier_setup_seconds = 0; // of solvers given up
+    bool                              direct                = true;
+    bool                              monolithic = true; // assemble the monolithic Jacobian
+    dealii::TimerOutput              &timer;
+    BlockVector                       residual;
+    BlockVector                       external_force_vector; // F_ext at full load, once per mesh
+    double                            external_force_norm = 0;
+    bool                              jacobian_ready      = false;
+    bool                              solver_prepared     = false; // for the current Jacobian
   };
 } // namespace buckle

@@ -26,11 +26,13 @@ namespace buckle
   class Level
   {
   public:
-    Level(MPI_Comm             comm,
-          const Scene         &scene,
-          const MooneyRivlin  &material,
-          unsigned int         degree,
-          dealii::TimerOutput &timer);
+    /** @p log: where the system says that its linear solver switched. */
+    Level(MPI_Comm                          comm,
+          const Scene                      &scene,
+          const MooneyRivlin               &material,
+          unsigned int                      degree,
+          dealii::TimerOutput              &timer,
+          const dealii::ConditionalOStream &log);
 
     /** (Re)build the scene's mesh refined @p refinements times, solving with @p solver. */
     void
@@ -56,6 +58,9 @@ namespace buckle
         dealii::types::global_dof_index n_dofs;
         unsigned int                    n_cells;
         NewtonResult                    newton;
+        std::string                     linear_solver; // its description
+        std::string                     solver_reason; // why it was chosen
+        std::string                     fallback;      // why it switched, if it did
       };
       std::vector<Mesh> meshes;
     };
@@ -83,11 +88,27 @@ namespace buckle
     std::string
     description() const;
 
+    /** One line: "linear solver: <description>: <reason of the choice>". */
+    std::string
+    solver_description() const;
+
+    /** The linear solver of the current mesh and why it was chosen. */
+    const LinearSolver::Parameters::Choice &
+    linear_solver() const
+    {
+      return solver_choice;
+    }
+
     Problem          problem;
     ElasticitySystem system;
 
   private:
-    dealii::TimerOutput &timer;
-    unsigned int         n_refinements = 0;
+    /** Choose the solver for the current mesh (after Problem::setup_dofs()). */
+    void
+    choose_solver(const LinearSolver::Parameters &solver);
+
+    dealii::TimerOutput             &timer;
+    unsigned int                     n_refinements = 0;
+    LinearSolver::Parameters::Choice solver_choice;
   };
 } // namespace buckle

@@ -27,7 +27,10 @@ namespace buckle
   public:
     struct Parameters
     {
-      std::string  type                    = "direct";
+      std::string  type                = "automatic";
+      unsigned int automatic_crossover = 30000;
+      /** Set by choose(): on a failed FGMRES solve, switch to the direct solver. */
+      bool         fall_back_to_direct     = false;
       std::string  direct_solver           = "Amesos_Mumps";
       std::string  mumps_ordering          = "metis";
       double       relative_tolerance      = 1e-3;
@@ -48,11 +51,26 @@ namespace buckle
       void
       parse_parameters(dealii::ParameterHandler &prm);
 
+      /** After choose(): whether the direct solver is the one. */
       bool
       is_direct() const
       {
         return type == "direct";
       }
+
+      /** The solver for one mesh, and why: what choose() returns. */
+      struct Choice;
+
+      /**
+       * The solver for a mesh with @p n_dofs DoFs and @p layers element
+       * layers through the sheet's thickness (0: not a sheet). 'direct' and
+       * 'iterative' are taken as they are; 'automatic' is the direct solver
+       * on one element layer (where FGMRES with the AMG converges poorly) and
+       * below 'Automatic crossover' DoFs, else the iterative solver with a
+       * fall-back to the direct one.
+       */
+      Choice
+      choose(dealii::types::global_dof_index n_dofs, unsigned int layers) const;
 
       /** MUMPS's ICNTL(7) for the 'MUMPS ordering'. */
       int
@@ -62,6 +80,16 @@ namespace buckle
       std::string
       description() const;
     };
+
+    /**
+     * Whether the last solve() converged (the direct solver always does, or
+     * throws).
+     */
+    bool
+    converged() const
+    {
+      return parameters.is_direct() || last_solve_converged;
+    }
 
     /**
      * Whether the solver with @p parameters works on Problem's monolithic
@@ -90,6 +118,17 @@ namespace buckle
     /** Forget everything that depends on the mesh (call before it changes). */
     void
     reset();
+
+    /**
+     * Wall time of all AMG set-ups and numeric factorisations so far (the
+     * PETSc back end's MUMPS factorises inside its first solve with a new
+     * matrix, which counts as solve time).
+     */
+    double
+    setup_seconds() const
+    {
+      return setup_seconds_total;
+    }
 
   private:
     /**
@@ -150,8 +189,16 @@ namespace buckle
     // For 'AMG reuse factor': whether the hierarchy was built for the
     // current Jacobian, the FGMRES iterations with it when it was, and
     // whether the last solve converged.
+    double       setup_seconds_total  = 0;
     bool         amg_is_fresh         = false;
     unsigned int fresh_iterations     = 0;
     bool         last_solve_converged = false;
+  };
+
+  /** The linear solver chosen for one mesh, and the reason, for the log and summary. */
+  struct LinearSolver::Parameters::Choice
+  {
+    Parameters  parameters;
+    std::string reason;
   };
 } // namespace buckle

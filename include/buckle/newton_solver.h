@@ -15,14 +15,17 @@ namespace buckle
   /** One accepted Newton step, as the log shows it. */
   struct NewtonStep
   {
-    double       residual          = 0; // |R| after the step
-    double       step_length       = 1;
-    unsigned int linear_iterations = 0;
-    double       min_J             = 1;
-    double       seconds           = 0; // the whole step
-    double       solve_seconds     = 0; // the linear solve (with its preconditioner)
-    double       assembly_seconds  = 0; // per evaluation of the line search
-    unsigned int evaluations       = 0; // of the line search
+    double       residual            = 0; // |R| after the step
+    double       step_length         = 1;
+    unsigned int linear_iterations   = 0;
+    double       min_J               = 1;
+    double       seconds             = 0; // the whole step
+    double       solve_seconds       = 0; // the linear solve (with its set-up)
+    double       setup_seconds       = 0; // of which AMG set-up or factorisation
+    double       assembly_seconds    = 0; // the Jacobian (and residual) at the new state
+    double       line_search_seconds = 0; // the other evaluations of the line search
+    unsigned int evaluations         = 0; // of the line search, all
+    unsigned int jacobians           = 0; // of which with the Jacobian
   };
 
   /** How one Newton solve ended. */
@@ -120,11 +123,26 @@ namespace buckle
       NonlinearSystem::Evaluation evaluation;   // at the accepted state
       bool         last_evaluated   = false;    // the system holds the accepted state's Jacobian
       unsigned int evaluations      = 0;
-      double       assembly_seconds = 0; // per evaluation
+      unsigned int jacobians        = 0; // evaluations with the Jacobian
+      double       accepted_seconds = 0; // the evaluation at the accepted state
+      double       other_seconds    = 0; // all the others
       std::string  failure;              // why, if none was accepted
     };
 
-    /** The step along @p dx from @p x (@p trial: scratch), as solve() takes it. */
+    /**
+     * One line of the log for step @p s: residual, step length, linear
+     * iterations, min J and the time split (set-up of the linear solver, the
+     * rest of the solve, the assembly at the new state, the other
+     * evaluations of the line search).
+     */
+    void
+    log_step(const NewtonStep &s, unsigned int iteration) const;
+
+    /**
+     * The step along @p dx from @p x (@p trial: scratch), as solve() takes
+     * it; the full step with the Jacobian if @p expect_full_step (the last
+     * step was full), every other trial with the residual only.
+     */
     LineSearch
     line_search(NonlinearSystem                   &system,
                 const BlockVector                 &x,
@@ -133,6 +151,7 @@ namespace buckle
                 const NonlinearSystem::Evaluation &current,
                 unsigned int                       iteration,
                 const Hooks                       &hooks,
+                bool                               expect_full_step,
                 BlockVector                       &trial) const;
 
     const Parameters                 &parameters;

@@ -39,6 +39,17 @@ namespace buckle
     virtual unsigned int
     solve_linear(const BlockVector &rhs, BlockVector &x) = 0;
 
+    /**
+     * Wall time spent so far in building preconditioners or factorisations
+     * for solve_linear() (the AMG set-up, the numeric factorisation), for the
+     * time split of a Newton step; 0 if the system does not know.
+     */
+    virtual double
+    linear_setup_seconds() const
+    {
+      return 0;
+    }
+
     /** Norm of the external force at load factor @p load. */
     virtual double
     load_scale(double load) const = 0;

@@ -71,9 +71,20 @@ namespace buckle
     void
     make_mesh(unsigned int refinements);
 
-    /** Distribute DoFs and build constraints, sparsity patterns and matrices. */
+    /** setup_dofs() and setup_matrices(). */
     void
     setup_system();
+
+    /** Distribute DoFs (numbered block by block) and build the constraints. */
+    void
+    setup_dofs();
+
+    /**
+     * Build the sparsity patterns and matrices that use_monolithic_matrix
+     * and use_block_matrix ask for (after setup_dofs()); drops the others.
+     */
+    void
+    setup_matrices();
 
     /**
      * Give @p matrix the block (u, p) sparsity of the component couplings in
@@ -90,7 +101,10 @@ namespace buckle
                         const dealii::Table<2, dealii::DoFTools::Coupling> &coupling,
                         bool keep_constrained_entries = false) const;
 
-    /** Refine globally once and interpolate @p state onto the new mesh. */
+    /**
+     * Refine globally once and interpolate @p state onto the new mesh (DoFs
+     * and constraints; call setup_matrices() afterwards).
+     */
     void
     refine_and_transfer(BlockVector &state);
 

@@ -32,7 +32,10 @@ namespace buckle
       unsigned int                    level   = 0;
       dealii::types::global_dof_index n_dofs  = 0;
       unsigned int                    n_cells = 0;
-      std::vector<NewtonStep>         newton_steps; // on a refined mesh (the load path's: none)
+      std::vector<NewtonStep>         newton_steps;  // on a refined mesh (the load path's: none)
+      std::string                     linear_solver; // the one chosen for this mesh
+      std::string                     solver_reason; // why
+      std::string                     fallback;      // why it gave way to the direct one, if it did
     };
 
     std::string  scene;

@@ -68,6 +68,17 @@ namespace buckle
     virtual double
     n_coarse_cells() const = 0;
 
+    /**
+     * Element layers through the sheet's thickness on the coarse mesh (each
+     * refinement doubles them), for the automatic choice of the linear
+     * solver; 0 if the scene is not a thin sheet.
+     */
+    virtual unsigned int
+    coarse_layers() const
+    {
+      return 0;
+    }
+
     /** The prm subsection with the scene's geometry and mesh entries. */
     virtual std::string
     subsection() const = 0;

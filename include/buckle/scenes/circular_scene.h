@@ -30,6 +30,11 @@ namespace buckle
     create_meridian_mesh(dealii::Triangulation<2> &tria) const;
     double
     n_coarse_cells() const override;
+    unsigned int
+    coarse_layers() const override
+    {
+      return layers;
+    }
     std::string
     subsection() const override;
     std::vector<DirichletCondition>

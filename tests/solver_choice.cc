@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// 'Linear solver/Type = automatic': the choice for a mesh (one element layer
+// or few DoFs: direct; else iterative), and the switch to the direct solver
+// when FGMRES fails. On the small disc refined once (the load path on the
+// coarse mesh of one layer, Newton on the refined one of two layers) with
+// the crossover below its DoFs, the refined mesh gets FGMRES; with FGMRES
+// allowed only 2 iterations it must give way to the direct solver at the
+// first Newton step and still reach the same solution.
+#include "test_tools.h"
+
+namespace
+{
+  /** The first word of a solver's description: 'direct' or 'iterative'. */
+  std::string
+  kind(const std::string &description)
+  {
+    return description.substr(0, description.find(' '));
+  }
+
+  buckle::RunSummary
+  run_small_disc(const std::string &solver)
+  {
+    return buckle_test::run(buckle_test::small_disc(
+      "subsection Discretisation\n  set Global refinements = 1\nend\n"
+      "subsection Stability\n  set Enabled = false\nend\n"
+      "subsection Linear solver\n  set Type = automatic\n  set Automatic crossover = 1000\n" +
+      solver + "end\n"));
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ostream                            &out = buckle_test::output();
+
+  buckle::LinearSolver::Parameters automatic;
+  automatic.automatic_crossover = 30000;
+  for (const auto &[dofs, layers] : std::vector<std::pair<unsigned int, unsigned int>>{
+         {99162, 2}, {99162, 1}, {15323, 2}, {40000, 0}})
+    {
+      const auto choice = automatic.choose(dofs, layers);
+      out << dofs << " DoFs, " << layers << " layers: " << choice.parameters.type
+          << (choice.parameters.fall_back_to_direct ? " (falls back)" : "") << ": " << choice.reason
+          << std::endl;
+    }
+  buckle::LinearSolver::Parameters direct = automatic;
+  direct.type                             = "direct";
+  out << "Type = direct, 99162 DoFs, 2 layers: " << direct.choose(99162, 2).parameters.type
+      << std::endl;
+
+  const buckle::RunSummary plain  = run_small_disc("");
+  const buckle::RunSummary failed = run_small_disc("  set Maximum iterations = 2\n");
+  for (const auto *s : {&plain, &failed})
+    {
+      out << (s == &plain ? "automatic:" : "automatic, FGMRES at most 2 iterations:") << std::endl;
+      for (const auto &mesh : s->meshes)
+        out << "  mesh level " << mesh.level << " (" << mesh.n_dofs
+            << " DoFs): " << kind(mesh.linear_solver)
+            << (mesh.fallback.empty() ? "" : ", fell back: " + mesh.fallback) << "; "
+            << mesh.newton_steps.size() << " Newton steps" << std::endl;
+    }
+  const double a = plain.solution.energy.total(), b = failed.solution.energy.total();
+  out << "Pi = " << buckle_test::round(a, 6) << "; the same after the switch to within 1e-9: "
+      << (std::abs(a - b) <= 1e-9 * std::abs(a) ? "yes" : "NO") << std::endl;
+}
