@@ -16,6 +16,9 @@ benchmarks/results/deflated_iterations-CASE-LABEL.log.
 
     python3 benchmarks/deflated_iterations.py --executables OLD/buckle build/buckle
         [--labels before after] [--cases annulus-l0-53 strip] [--ranks 2] [--iterations 20]
+        [--reuse] [--output FILE.md]
+
+--reuse tabulates the logs and summaries an earlier run kept (same labels).
 """
 import argparse
 import os
@@ -49,23 +52,29 @@ end
 """
 
 
-def run(case, label, executable, ranks, iterations):
+def run(case, label, executable, ranks, iterations, reuse):
     output = f"output/deflated-{case}-{label}"
     text = (f"include {os.path.join(buckle_runs.ROOT, CASES[case])}\n"
             f"set Output directory = {output}\n" + SWEEP.format(iterations=iterations))
     log_path = os.path.join(buckle_runs.RESULTS, f"deflated_iterations-{case}-{label}.log")
-    status, log, elapsed = buckle_runs.run(text, ranks, executable, log_path,
-                                           output_directory=output)
+    if reuse and os.path.exists(log_path):
+        with open(log_path) as f:
+            status, log, elapsed = 0, f.read(), 0.0
+    else:
+        status, log, elapsed = buckle_runs.run(text, ranks, executable, log_path,
+                                               output_directory=output)
     s = buckle_runs.read_summary(output)
     if status != 0 or not buckle_runs.completed(s):
         return {"failed": status, "elapsed": elapsed}
     solves = [d for d in buckle_runs.deflated_solves(s) if not d.get("replayed")]
     its = sum(d["iterations"] for d in solves)
     seconds = sum(d["seconds"] for d in solves)
-    # The deflated Newton steps' lines of the log: "... 0.41 s (set-up a, solve b,
-    # assembly c, line search d in n)" (a build before the split logs "(solve b, assembly c x n)").
-    split = re.findall(r"^\s+Newton.* s \(set-up ([0-9.]+), solve ([0-9.]+), assembly ([0-9.]+), "
-                       r"line search ([0-9.]+) in (\d+)\)", log, re.MULTILINE)
+    # The deflated Newton steps' lines of the log, each right after its "deflated Newton"
+    # line: "... 0.41 s (set-up a, solve b, assembly c, line search d in n)" (a build
+    # before the split does not log them).
+    split = re.findall(r"^\s+deflated Newton .*\n\s+Newton.* s \(set-up ([0-9.]+), "
+                       r"solve ([0-9.]+), assembly ([0-9.]+), line search ([0-9.]+) in (\d+)\)",
+                       log, re.MULTILINE)
     return {"solves": len(solves), "iterations": its, "seconds": seconds,
             "wall": s.get("wall_time"), "dofs": s.get("dofs"), "split": split}
 
@@ -77,6 +86,8 @@ def main():
     parser.add_argument("--cases", nargs="+", default=list(CASES))
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--iterations", type=int, default=20)
+    parser.add_argument("--reuse", action="store_true",
+                        help="tabulate the kept logs and summaries of an earlier run")
     parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS,
                                                          "deflated_iterations.md"))
     args = parser.parse_args()
@@ -85,7 +96,8 @@ def main():
     for case in args.cases:
         for label, executable in zip(labels, copies):
             print(f"running {case} with {label} ...", flush=True)
-            rows.append((case, label, run(case, label, executable, args.ranks, args.iterations)))
+            rows.append((case, label, run(case, label, executable, args.ranks, args.iterations,
+                                          args.reuse)))
 
     lines = [
         f"Deflated Newton iterations on {buckle_runs.machine()}, {args.ranks} rank(s), "
@@ -111,6 +123,9 @@ def main():
             split = " / ".join(f"{m:.3f}" for m in means) + f" ({evals} in {n} steps)"
         lines.append(f"| {case} | {label} | {r['dofs']} | {r['solves']} | {r['iterations']} "
                      f"| {r['seconds']:.1f} | {per:.3f} | {split} | {r['wall']:.1f} |")
+    lines.append("")
+    lines.append("The split is the mean over the deflated Newton steps (a build that does not log "
+                 "it: empty); set-up is the factorisation (or AMG set-up) of the step's Jacobian.")
     buckle_runs.write_report(args.output, "\n".join(lines) + "\n")
 
 

@@ -4,7 +4,7 @@
 
 Runs prm/disc-nested.prm (the load path on the coarse mesh, then Newton at full
 load on the mesh refined once: 99,162 DoFs; with --refinements 2 also twice:
-the 8x problem, 766,000 DoFs) with each executable given (e.g. a build before a
+the 8x problem, 702,800 DoFs) with each executable given (e.g. a build before a
 change and one after, in one go, each from a private copy) and each linear
 solver, and splits the Newton steps on the final mesh from the log's lines:
 set-up (AMG hierarchy or numeric factorisation), solve (Krylov iterations or
