@@ -75,7 +75,8 @@ namespace buckle
     else
       report = assembly.assemble_internal(ghosted, &problem.block_jacobian, residual);
     residual.add(-load, external_force_vector);
-    if (with_jacobian)
+    // Kept only where a switch to the direct solver may need it again.
+    if (with_jacobian && solver_parameters.fall_back_to_direct)
       {
         last_state = x;
         last_load  = load;
