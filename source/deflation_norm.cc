@@ -7,6 +7,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <array>
 #include <sstream>
 
 namespace buckle
@@ -66,6 +67,11 @@ namespace buckle
     FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
     std::vector<types::global_dof_index> dof_indices(n_dofs);
     double                               volume = 0;
+    // The cell's displacement DoFs by component: only DoFs of one component couple.
+    std::array<std::vector<unsigned int>, 3> component_dofs;
+    for (unsigned int i = 0; i < n_dofs; ++i)
+      if (const unsigned int c = fe.system_to_component_index(i).first; c < 3)
+        component_dofs[c].push_back(i);
     for (const auto &cell : problem.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -73,21 +79,17 @@ namespace buckle
           cell_matrix = 0;
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              volume += fe_values.JxW(q);
-              for (unsigned int i = 0; i < n_dofs; ++i)
-                {
-                  const unsigned int ci = fe.system_to_component_index(i).first;
-                  if (ci == 3)
-                    continue;
-                  for (unsigned int j = 0; j < n_dofs; ++j)
-                    if (fe.system_to_component_index(j).first == ci)
-                      {
-                        double v = fe_values.shape_value(i, q) * fe_values.shape_value(j, q);
-                        if (with_gradient)
-                          v += fe_values.shape_grad(i, q) * fe_values.shape_grad(j, q);
-                        cell_matrix(i, j) += v * fe_values.JxW(q);
-                      }
-                }
+              const double JxW = fe_values.JxW(q);
+              volume += JxW;
+              for (const auto &dofs : component_dofs)
+                for (const unsigned int i : dofs)
+                  for (const unsigned int j : dofs)
+                    {
+                      double v = fe_values.shape_value(i, q) * fe_values.shape_value(j, q);
+                      if (with_gradient)
+                        v += fe_values.shape_grad(i, q) * fe_values.shape_grad(j, q);
+                      cell_matrix(i, j) += v * JxW;
+                    }
             }
           cell->get_dof_indices(dof_indices);
           problem.constraints.distribute_local_to_global(cell_matrix, dof_indices, matrix);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/elasticity_system.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <cmath>
 
 namespace buckle
@@ -75,8 +77,9 @@ namespace buckle
     else
       report = assembly.assemble_internal(ghosted, &problem.block_jacobian, residual);
     residual.add(-load, external_force_vector);
-    // Kept only where a switch to the direct solver may need it again.
-    if (with_jacobian && solver_parameters.fall_back_to_direct)
+    // For a switch to the direct solver and for has_jacobian_at() (a copy
+    // costs a thousandth of the assembly).
+    if (with_jacobian)
       {
         last_state = x;
         last_load  = load;
@@ -153,6 +156,30 @@ namespace buckle
   ElasticitySystem::linear_setup_seconds() const
   {
     return earlier_setup_seconds + (linear_solver ? linear_solver->setup_seconds() : 0.0);
+  }
+
+  double
+  ElasticitySystem::linear_tolerance() const
+  {
+    return direct ? 0.0 : solver_parameters.relative_tolerance;
+  }
+
+  void
+  ElasticitySystem::set_linear_tolerance(const double relative)
+  {
+    if (linear_solver)
+      linear_solver->set_relative_tolerance(relative);
+  }
+
+  bool
+  ElasticitySystem::has_jacobian_at(const BlockVector &x) const
+  {
+    if (Utilities::MPI::min(jacobian_ready ? 1 : 0, problem.comm) == 0 ||
+        last_state.size() != x.size())
+      return false;
+    difference = x;
+    difference -= last_state;
+    return difference.linfty_norm() == 0.0;
   }
 
   double

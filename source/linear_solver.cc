@@ -65,7 +65,9 @@ namespace buckle
                       "1e-3",
                       Patterns::Double(0.0, 1.0),
                       "Iterative solver: stop when the residual has dropped by this factor "
-                      "(an inexact Newton step; Newton's own tolerance decides convergence).");
+                      "(an inexact Newton step; Newton's own tolerance decides convergence). "
+                      "With 'Newton/Adaptive linear tolerance' the step predicted to be "
+                      "the last of a Newton solve is solved tighter.");
     prm.declare_entry("Maximum iterations",
                       "1000",
                       Patterns::Integer(1),
@@ -228,6 +230,7 @@ namespace buckle
     : parameters(parameters)
     , problem(problem)
     , shear_modulus(shear_modulus)
+    , relative_tolerance(parameters.relative_tolerance)
   {
     AssertThrow(parameters.type == "direct" || parameters.type == "iterative",
                 ExcMessage("LinearSolver needs 'direct' or 'iterative': choose() first"));
@@ -425,7 +428,7 @@ namespace buckle
         return 1;
       }
 
-    const double                   target = parameters.relative_tolerance * b.l2_norm();
+    const double                   target = relative_tolerance * b.l2_norm();
     const BlockPreconditioner::AMG amg = [this](LA::MPI::Vector &dst, const LA::MPI::Vector &src) {
       apply_amg(dst, src);
     };
@@ -456,10 +459,14 @@ namespace buckle
     if (!amg_is_fresh)
       {
         // A kept hierarchy gets the iterations a fresh one needed, times the
-        // reuse factor; then it is built anew for this Jacobian, and FGMRES
-        // goes on from where the kept one left x.
+        // reuse factor (and times the ratio of the digits asked for, when
+        // the tolerance is now tighter); then it is built anew for this
+        // Jacobian, and FGMRES goes on from where the kept one left x.
+        const double digits = relative_tolerance < fresh_tolerance && fresh_tolerance < 1 ?
+                                std::log(relative_tolerance) / std::log(fresh_tolerance) :
+                                1.0;
         const double limit =
-          std::max(1.0, parameters.amg_reuse_factor * std::max(fresh_iterations, 10u));
+          std::max(1.0, parameters.amg_reuse_factor * digits * std::max(fresh_iterations, 10u));
         converged = fgmres(std::min(static_cast<unsigned int>(limit), parameters.max_iterations));
         if (!converged)
           {
@@ -479,6 +486,7 @@ namespace buckle
           x = 0;
         converged        = fgmres(parameters.max_iterations);
         fresh_iterations = std::max(iterations - before, before > 0 ? fresh_iterations : 0u);
+        fresh_tolerance  = relative_tolerance;
       }
     last_solve_converged = converged;
     problem.constraints.distribute(x);

@@ -44,6 +44,18 @@ namespace buckle
                       "1e-4",
                       Patterns::Double(0.0, 1.0),
                       "Armijo constant c: accept step s if |R_new| <= (1 - c s) |R|.");
+    prm.declare_entry(
+      "Adaptive linear tolerance",
+      "true",
+      Patterns::Bool(),
+      "Iterative linear solver: the Newton step that quadratic convergence predicts to "
+      "reach the Newton tolerance (|R_k+1| ~ |R_k|^3 / |R_k-1|^2 after a full step) is "
+      "solved tight enough that its linearised |R| is a tenth of that tolerance, so that "
+      "it can be the last step; every other step to 'Linear solver/Relative tolerance'. "
+      "With a constant tolerance of 1e-3 every step reduces |R| by at most 1e-3 and the "
+      "last step is often one more. The log gives each step's tolerance after its linear "
+      "iterations. Deflated iterations keep the constant tolerance. The direct solver "
+      "ignores it.");
     prm.leave_subsection();
   }
 
@@ -51,12 +63,13 @@ namespace buckle
   NewtonSolver::Parameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Newton");
-    absolute_tolerance  = prm.get_double("Absolute tolerance");
-    relative_tolerance  = prm.get_double("Relative tolerance");
-    max_iterations      = prm.get_integer("Maximum iterations");
-    min_step_length     = prm.get_double("Minimum step length");
-    sufficient_decrease = prm.get_double("Sufficient decrease");
-    step_tolerance      = prm.get_double("Step tolerance");
+    absolute_tolerance        = prm.get_double("Absolute tolerance");
+    relative_tolerance        = prm.get_double("Relative tolerance");
+    max_iterations            = prm.get_integer("Maximum iterations");
+    min_step_length           = prm.get_double("Minimum step length");
+    sufficient_decrease       = prm.get_double("Sufficient decrease");
+    step_tolerance            = prm.get_double("Step tolerance");
+    adaptive_linear_tolerance = prm.get_bool("Adaptive linear tolerance");
     prm.leave_subsection();
     ParameterTools::require(min_step_length > 0,
                             "Newton",
@@ -84,6 +97,43 @@ namespace buckle
       return "det F = " + to_string(e.min_J) + " <= 0 at a quadrature point";
     return "not admissible";
   }
+
+  namespace
+  {
+    /**
+     * The relative tolerance of the linear solve of a Newton step from
+     * |R| = @p residual: @p eta_max, but where quadratic convergence,
+     * |R_k+1| ~ |R_k|^3 / |R_k-1|^2 from the last full step (from
+     * @p last_residual; 0: none), predicts that this step reaches the Newton
+     * @p tolerance, tight enough that the linearised |R| is a tenth of it,
+     * so that the step can be the last.
+     */
+    double
+    forcing_term(const double eta_max,
+                 const double residual,
+                 const double last_residual,
+                 const double tolerance)
+    {
+      if (!(last_residual > 0))
+        return eta_max;
+      const double predicted = residual * residual * residual / (last_residual * last_residual);
+      if (!(predicted < tolerance))
+        return eta_max;
+      return std::min(eta_max, std::max(0.1 * tolerance / residual, 1e-12));
+    }
+
+    /** Gives the system back its configured linear tolerance when a solve ends. */
+    struct LinearToleranceScope
+    {
+      NonlinearSystem &system;
+      const double     configured;
+      ~LinearToleranceScope()
+      {
+        if (configured > 0)
+          system.set_linear_tolerance(configured);
+      }
+    };
+  } // namespace
 
   NewtonSolver::NewtonSolver(const Parameters &parameters, const ConditionalOStream &log)
     : parameters(parameters)
@@ -114,11 +164,14 @@ namespace buckle
   {
     log << "      Newton " << std::setw(3) << iteration << "  |R| " << std::scientific
         << std::setprecision(3) << s.residual << "  step " << std::fixed << std::setprecision(3)
-        << s.step_length << "  linear its " << std::setw(4) << s.linear_iterations << "  min J "
-        << std::setprecision(4) << s.min_J << "  " << std::setprecision(2) << s.seconds
-        << " s (set-up " << s.setup_seconds << ", solve " << s.solve_seconds - s.setup_seconds
-        << ", assembly " << s.assembly_seconds << ", line search " << s.line_search_seconds
-        << " in " << s.evaluations - 1 << ")" << std::endl;
+        << s.step_length << "  linear its " << std::setw(4) << s.linear_iterations;
+    if (s.linear_tolerance > 0)
+      log << " to " << std::scientific << std::setprecision(1) << s.linear_tolerance << std::fixed;
+    log << "  min J " << std::setprecision(4) << s.min_J << "  " << std::setprecision(2)
+        << s.seconds << " s (set-up " << s.setup_seconds << ", solve "
+        << s.solve_seconds - s.setup_seconds << ", assembly " << s.assembly_seconds
+        << ", line search " << s.line_search_seconds << " in " << s.evaluations - 1 << ")"
+        << std::endl;
     log << std::defaultfloat;
   }
 
@@ -236,6 +289,12 @@ namespace buckle
     BlockVector dx(x);
     BlockVector trial(x);
     Timer       timer;
+    // The forcing term of plain Newton iterations with an iterative solver.
+    const double eta_max = system.linear_tolerance();
+    const bool   adapt =
+      parameters.adaptive_linear_tolerance && eta_max > 0 && !hooks.transform_update;
+    const LinearToleranceScope restore{system, adapt ? eta_max : 0.0};
+    double                     eta = eta_max, last_residual = current.residual_norm;
     while (true)
       {
         if (current.residual_norm <= tolerance)
@@ -261,6 +320,16 @@ namespace buckle
         // Wall time of the step, and of its parts: the linear solve
         // (preconditioner or factorisation included) and the evaluations of
         // the line search (residual and Jacobian assembly).
+        if (adapt)
+          {
+            const bool full_step = !result.steps.empty() && result.steps.back().step_length == 1.0;
+            eta                  = forcing_term(eta_max,
+                               current.residual_norm,
+                               full_step ? last_residual : 0.0,
+                               tolerance);
+            system.set_linear_tolerance(eta);
+          }
+        last_residual = current.residual_norm;
         timer.restart();
         const double setup_before = system.linear_setup_seconds();
         unsigned int linear       = 0;
@@ -303,6 +372,7 @@ namespace buckle
         record.line_search_seconds = search.other_seconds;
         record.evaluations         = search.evaluations;
         record.jacobians           = search.jacobians;
+        record.linear_tolerance    = eta;
         // The system keeps the Jacobian of its last evaluation: that of x.
         if (search.last_evaluated)
           current = search.evaluation;

@@ -133,6 +133,7 @@ namespace buckle
           .entry("line_search_seconds", s.line_search_seconds)
           .entry("evaluations", s.evaluations)
           .entry("jacobian_evaluations", s.jacobians)
+          .entry("linear_tolerance", s.linear_tolerance)
           .close('}');
       json.close(']');
     }

@@ -135,95 +135,155 @@ namespace buckle
       BlockVector index;
     };
 
-    /**
-     * Call @p f(column, value) for every entry of row @p r (locally owned) of
-     * @p m. Never steps an iterator past the row's end: deal.II's end(r) and
-     * the step beyond a row visit row r + 1, which another rank may own.
-     */
 #ifndef BUCKLE_USE_PETSC
     /**
-     * The same for a Trilinos matrix, through Epetra's view of the row:
-     * deal.II's iterator over a Trilinos row fills a cache for every row it
-     * starts (most of the analysis's time on the default disc).
+     * Call @p f(row, column, value) for the entries of the rank's @p rows of
+     * @p m, a block of the Jacobian whose rows and columns start at
+     * @p offset[0] and @p offset[1] of the whole numbering, with the row and
+     * column in @p numbering, leaving out the columns @p keep (given the
+     * whole numbering's index) rejects. Through Epetra's view of each row,
+     * each of the rank's columns translated once: deal.II's iterator over a
+     * Trilinos row fills a cache for every row it starts.
      */
-    template <typename Visit>
+    template <typename Keep, typename Visit>
     void
-    for_each_in_row(const TrilinosWrappers::SparseMatrix &m,
-                    const types::global_dof_index         r,
-                    const Visit                          &f)
+    for_each_in_rows(const TrilinosWrappers::SparseMatrix &m,
+                     const IndexSet                       &rows,
+                     const types::global_dof_index (&offset)[2],
+                     const ContiguousNumbering &numbering,
+                     const Keep                &keep,
+                     const Visit               &f)
     {
       const Epetra_CrsMatrix &matrix = m.trilinos_matrix();
-      int                     n      = 0;
-      double                 *values = nullptr;
-      int                    *local  = nullptr;
-      matrix.ExtractMyRowView(matrix.LRID(static_cast<int>(r)), n, values, local);
-      for (int k = 0; k < n; ++k)
-        f(static_cast<types::global_dof_index>(matrix.GCID(local[k])), values[k]);
+      std::vector<PetscInt>   column(matrix.NumMyCols());
+      for (int k = 0; k < matrix.NumMyCols(); ++k)
+        {
+          const types::global_dof_index c = offset[1] + matrix.GCID(k);
+          column[k]                       = keep(c) ? numbering(c) : -1;
+        }
+      for (const auto r : rows)
+        {
+          int     n      = 0;
+          double *values = nullptr;
+          int    *local  = nullptr;
+          matrix.ExtractMyRowView(matrix.LRID(static_cast<int>(r)), n, values, local);
+          const PetscInt row = numbering(offset[0] + r);
+          for (int k = 0; k < n; ++k)
+            if (column[local[k]] >= 0)
+              f(row, column[local[k]], values[k]);
+        }
+    }
+#else
+    /** The same for a PETSc matrix, through MatGetRow. */
+    template <typename Keep, typename Visit>
+    void
+    for_each_in_rows(const PETScWrappers::MPI::SparseMatrix &m,
+                     const IndexSet                         &rows,
+                     const types::global_dof_index (&offset)[2],
+                     const ContiguousNumbering &numbering,
+                     const Keep                &keep,
+                     const Visit               &f)
+    {
+      const Mat matrix = m;
+      for (const auto r : rows)
+        {
+          PetscInt           n       = 0;
+          const PetscInt    *columns = nullptr;
+          const PetscScalar *values  = nullptr;
+          const PetscInt     i       = static_cast<PetscInt>(r);
+          check(MatGetRow(matrix, i, &n, &columns, &values));
+          const PetscInt row = numbering(offset[0] + r);
+          for (PetscInt k = 0; k < n; ++k)
+            {
+              const types::global_dof_index c = offset[1] + columns[k];
+              if (keep(c))
+                f(row, numbering(c), values[k]);
+            }
+          check(MatRestoreRow(matrix, i, &n, &columns, &values));
+        }
     }
 #endif
 
-    template <typename Matrix, typename Visit>
-    void
-    for_each_in_row(const Matrix &m, const types::global_dof_index r, const Visit &f)
-    {
-      const unsigned int n = m.row_length(r);
-      if (n == 0)
-        return;
-      auto it = m.begin(r);
-      for (unsigned int k = 0; k < n; ++k)
-        {
-          f(it->column(), it->value());
-          if (k + 1 < n)
-            ++it;
-        }
-    }
-
-    /** Call @p f(row, column, value) for every entry of the rank's rows of the Jacobian. */
+    /**
+     * Call @p f(row, column, value) for every entry of the rank's rows of the
+     * Jacobian, in @p numbering.
+     */
     template <typename Visit>
     void
-    for_each_jacobian_entry(const Problem &problem, const Visit &f)
+    for_each_jacobian_entry(const Problem             &problem,
+                            const ContiguousNumbering &numbering,
+                            const Visit               &f)
     {
+      const auto every = [](const types::global_dof_index) { return true; };
       if (problem.use_monolithic_matrix)
         {
-          for (const auto r : problem.owned_dofs)
-            for_each_in_row(problem.monolithic_jacobian, r, [&](const auto c, const double v) {
-              f(r, c, v);
-            });
+          const types::global_dof_index none[2] = {0, 0};
+          for_each_in_rows(
+            problem.monolithic_jacobian, problem.owned_dofs, none, numbering, every, f);
           return;
         }
-      const types::global_dof_index offset[2] = {0, problem.dofs_per_block[0]};
+      const types::global_dof_index start[2] = {0, problem.dofs_per_block[0]};
       for (unsigned int b = 0; b < 2; ++b)
-        for (const auto r : problem.owned_partitioning[b])
-          for (unsigned int c = 0; c < 2; ++c)
-            {
-              for_each_in_row(problem.block_jacobian.block(b, c),
-                              r,
-                              [&](const auto column, const double v) {
-                                f(offset[b] + r, offset[c] + column, v);
-                              });
-            }
+        for (unsigned int c = 0; c < 2; ++c)
+          {
+            const types::global_dof_index offset[2] = {start[b], start[c]};
+            for_each_in_rows(problem.block_jacobian.block(b, c),
+                             problem.owned_partitioning[b],
+                             offset,
+                             numbering,
+                             every,
+                             f);
+          }
     }
 
     /**
-     * A PETSc matrix in @p numbering of the entries @p visit gives, each
-     * row's entries in turn (@p visit(f) calls f(row, column, value)).
+     * A PETSc matrix in @p numbering of the entries @p visit gives
+     * (@p visit(f) calls f(row, column, value), both in @p numbering, the
+     * rank's rows only), each row's entries in the order visited; about
+     * @p expected_entries of them.
      */
     template <typename Entries>
     Mat
-    make_petsc_matrix(const ContiguousNumbering &numbering, const Entries &visit)
+    make_petsc_matrix(const ContiguousNumbering &numbering,
+                      const std::size_t          expected_entries,
+                      const Entries             &visit)
     {
-      std::vector<std::vector<std::pair<PetscInt, PetscScalar>>> rows(numbering.n_local);
-      visit([&](const types::global_dof_index r, const types::global_dof_index c, const double v) {
-        rows[numbering(r) - numbering.first].emplace_back(numbering(c), v);
+      std::vector<PetscInt>    entry_row, entry_column;
+      std::vector<PetscScalar> entry_value;
+      entry_row.reserve(expected_entries);
+      entry_column.reserve(expected_entries);
+      entry_value.reserve(expected_entries);
+      visit([&](const PetscInt r, const PetscInt c, const double v) {
+        entry_row.push_back(r - numbering.first);
+        entry_column.push_back(c);
+        entry_value.push_back(v);
       });
-      std::vector<PetscInt> diagonal(numbering.n_local, 0), off(numbering.n_local, 0);
-      for (PetscInt i = 0; i < numbering.n_local; ++i)
-        for (const auto &[c, v] : rows[i])
-          (c >= numbering.first && c < numbering.first + numbering.n_local ? diagonal : off)[i]++;
+      // By row (a counting sort, each row's entries kept in their order), and
+      // each row's entries in the diagonal block (the rank's columns) and out.
+      const PetscInt        n = numbering.n_local;
+      std::vector<PetscInt> start(n + 1, 0), diagonal(n, 0), off(n, 0);
+      for (std::size_t k = 0; k < entry_row.size(); ++k)
+        {
+          const PetscInt i = entry_row[k], c = entry_column[k];
+          ++start[i + 1];
+          (c >= numbering.first && c < numbering.first + n ? diagonal : off)[i]++;
+        }
+      std::partial_sum(start.begin(), start.end(), start.begin());
+      std::vector<PetscInt>    columns(entry_row.size());
+      std::vector<PetscScalar> values(entry_row.size());
+      {
+        std::vector<PetscInt> next(start.begin(), start.end() - 1);
+        for (std::size_t k = 0; k < entry_row.size(); ++k)
+          {
+            const PetscInt at = next[entry_row[k]]++;
+            columns[at]       = entry_column[k];
+            values[at]        = entry_value[k];
+          }
+      }
       Mat A;
       check(MatCreateAIJ(numbering.comm,
-                         numbering.n_local,
-                         numbering.n_local,
+                         n,
+                         n,
                          numbering.n_global,
                          numbering.n_global,
                          0,
@@ -231,20 +291,16 @@ namespace buckle
                          0,
                          off.data(),
                          &A));
-      std::vector<PetscInt>    columns;
-      std::vector<PetscScalar> values;
-      for (PetscInt i = 0; i < numbering.n_local; ++i)
+      for (PetscInt i = 0; i < n; ++i)
         {
-          columns.clear();
-          values.clear();
-          for (const auto &[c, v] : rows[i])
-            {
-              columns.push_back(c);
-              values.push_back(v);
-            }
           const PetscInt row = numbering.first + i;
-          check(
-            MatSetValues(A, 1, &row, columns.size(), columns.data(), values.data(), ADD_VALUES));
+          check(MatSetValues(A,
+                             1,
+                             &row,
+                             start[i + 1] - start[i],
+                             columns.data() + start[i],
+                             values.data() + start[i],
+                             ADD_VALUES));
         }
       check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
       check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
@@ -262,10 +318,16 @@ namespace buckle
       return result;
     Timer          timer;
     const Problem &problem = level.problem;
-    level.system.evaluate(x, 1.0, true); // the Jacobian at x
+    if (!level.system.has_jacobian_at(x)) // as after a converged Newton solve
+      level.system.evaluate(x, 1.0, true);
     const ContiguousNumbering numbering(problem);
+    const std::size_t         entries = problem.use_monolithic_matrix ?
+                                          problem.monolithic_jacobian.n_nonzero_elements() :
+                                          problem.block_jacobian.n_nonzero_elements();
     Mat                       A =
-      make_petsc_matrix(numbering, [&](const auto &f) { for_each_jacobian_entry(problem, f); });
+      make_petsc_matrix(numbering,
+                        entries / Utilities::MPI::n_mpi_processes(problem.comm),
+                        [&](const auto &f) { for_each_jacobian_entry(problem, numbering, f); });
 
     result.computed          = true;
     result.pressure_unknowns = problem.dofs_per_block[Problem::p_block];
@@ -276,15 +338,28 @@ namespace buckle
       l2.type      = "L2";
       l2.normalise = false;
       const DeflationNorm norm(l2, problem);
-      return make_petsc_matrix(numbering, [&](const auto &f) {
-        const auto &m = norm.gram_matrix().block(0, 0);
-        for (const auto r : problem.owned_partitioning[0])
-          if (!problem.constraints.is_constrained(r))
-            for_each_in_row(m, r, [&](const auto c, const double v) {
-              if (!problem.constraints.is_constrained(c))
-                f(r, c, v);
-            });
-      });
+      const auto         &m = norm.gram_matrix().block(0, 0);
+      return make_petsc_matrix(numbering,
+                               m.n_nonzero_elements() /
+                                 Utilities::MPI::n_mpi_processes(problem.comm),
+                               [&](const auto &f) {
+                                 const types::global_dof_index none[2] = {0, 0};
+                                 IndexSet                      rows = problem.owned_partitioning[0];
+                                 IndexSet                      constrained(rows.size());
+                                 for (const auto r : rows)
+                                   if (problem.constraints.is_constrained(r))
+                                     constrained.add_index(r);
+                                 rows.subtract_set(constrained);
+                                 for_each_in_rows(
+                                   m,
+                                   rows,
+                                   none,
+                                   numbering,
+                                   [&](const types::global_dof_index c) {
+                                     return !problem.constraints.is_constrained(c);
+                                   },
+                                   f);
+                               });
     };
     const Spectrum::Result spectrum =
       Spectrum::analyse(A, mass, result.pressure_unknowns, parameters);

@@ -22,6 +22,8 @@ namespace
     const auto s = buckle_test::run(
       buckle_test::small_disc("subsection Disc\n  set Layers through thickness = 2\nend\n"
                               "subsection Discretisation\n  set Global refinements = 1\nend\n"
+                              // the preconditioner's counts at the one tolerance
+                              "subsection Newton\n  set Adaptive linear tolerance = false\nend\n"
                               "subsection Linear solver\n  set Type = iterative\n" +
                               linear_solver + "end\n"));
     std::ostream &out = buckle_test::output();

@@ -12,6 +12,7 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const auto                               s = buckle_test::run(
     buckle_test::small_disc("subsection Discretisation\n  set Global refinements = 1\nend\n"
+                                                          "subsection Newton\n  set Adaptive linear tolerance = false\nend\n"
                                                           "subsection Linear solver\n  set Type = iterative\n"
                                                           "  set AMG reuse factor = 0\nend\n"));
   std::ostream &out = buckle_test::output();

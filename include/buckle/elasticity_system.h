@@ -61,6 +61,18 @@ namespace buckle
     load_scale(double load) const override;
     double
     linear_setup_seconds() const override;
+    double
+    linear_tolerance() const override;
+    void
+    set_linear_tolerance(double relative) override;
+
+    /**
+     * True if the last evaluation assembled the Jacobian at exactly @p x
+     * (the Jacobian does not depend on the load factor: the loads are dead).
+     * Collective: the same answer on every rank.
+     */
+    bool
+    has_jacobian_at(const BlockVector &x) const;
 
     /** The external force at full load (dead loads of the scene's current loads). */
     const BlockVector &
@@ -101,6 +113,7 @@ namespace buckle
     LinearSolver::Parameters          solver_parameters;
     const dealii::ConditionalOStream *log = nullptr;
     BlockVector                       last_state; // of the last evaluation with the Jacobian
+    mutable BlockVector               difference; // has_jacobian_at()'s work vector
     double                            last_load = 0;
     std::string                       fallback_reason;
     double                            earlier_setup_seconds = 0; // of solvers given up

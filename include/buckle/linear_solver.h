@@ -115,6 +115,17 @@ namespace buckle
     unsigned int
     solve(const BlockVector &b, BlockVector &x);
 
+    /**
+     * The relative tolerance of the iterative solves from now on (Newton's
+     * forcing term); 'Relative tolerance' until set. The direct solver
+     * ignores it.
+     */
+    void
+    set_relative_tolerance(double relative)
+    {
+      relative_tolerance = relative;
+    }
+
     /** Forget everything that depends on the mesh (call before it changes). */
     void
     reset();
@@ -182,16 +193,18 @@ namespace buckle
     const Parameters parameters;
     Problem         &problem;
     double           shear_modulus;
+    double           relative_tolerance; // of the next solves
 
     std::unique_ptr<BackEnd, BackEndDeleter>     back_end;
     std::unique_ptr<LA::MPI::PreconditionJacobi> mass_jacobi;
 
     // For 'AMG reuse factor': whether the hierarchy was built for the
-    // current Jacobian, the FGMRES iterations with it when it was, and
-    // whether the last solve converged.
+    // current Jacobian, the FGMRES iterations with it when it was (and to
+    // which tolerance), and whether the last solve converged.
     double       setup_seconds_total  = 0;
     bool         amg_is_fresh         = false;
     unsigned int fresh_iterations     = 0;
+    double       fresh_tolerance      = 0;
     bool         last_solve_converged = false;
   };
 

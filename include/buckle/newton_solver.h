@@ -26,6 +26,7 @@ namespace buckle
     double       line_search_seconds = 0; // the other evaluations of the line search
     unsigned int evaluations         = 0; // of the line search, all
     unsigned int jacobians           = 0; // of which with the Jacobian
+    double       linear_tolerance    = 0; // the relative one of its solve (0: exact)
   };
 
   /** How one Newton solve ended. */
@@ -53,12 +54,13 @@ namespace buckle
   public:
     struct Parameters
     {
-      double       absolute_tolerance  = 1e-10;
-      double       relative_tolerance  = 1e-8;
-      unsigned int max_iterations      = 30;
-      double       min_step_length     = 1.0 / 64;
-      double       sufficient_decrease = 1e-4;
-      double       step_tolerance      = 1e-10;
+      double       absolute_tolerance        = 1e-10;
+      double       relative_tolerance        = 1e-8;
+      unsigned int max_iterations            = 30;
+      double       min_step_length           = 1.0 / 64;
+      double       sufficient_decrease       = 1e-4;
+      double       step_tolerance            = 1e-10;
+      bool         adaptive_linear_tolerance = true;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -50,6 +50,25 @@ namespace buckle
       return 0;
     }
 
+    /**
+     * The relative tolerance of the iterative linear solver as configured
+     * (the loosest a Newton step may ask for); 0 if the system solves exactly
+     * (a direct solver), and then set_linear_tolerance() does nothing.
+     */
+    virtual double
+    linear_tolerance() const
+    {
+      return 0;
+    }
+
+    /**
+     * The relative tolerance of the next linear solves (Newton's forcing
+     * term), until set again.
+     */
+    virtual void
+    set_linear_tolerance(double /*relative*/)
+    {}
+
     /** Norm of the external force at load factor @p load. */
     virtual double
     load_scale(double load) const = 0;
