@@ -17,12 +17,13 @@ Jacobian at the new state; line search: its other evaluations) and how many
 Jacobian assemblies a step costs (step over assembly). Each run's log is kept
 in benchmarks/results/disc_solvers-SOLVER-npRANKS[-build-petsc].log.
 
-    python3 benchmarks/disc_solvers.py [--prm prm/disc.prm] [--ranks 1 2]
+    python3 benchmarks/disc_solvers.py [--prm prm/disc.prm] [--ranks 1 2] [--repeat 1]
         [--solvers default direct iterative] [--executables build/buckle build-petsc/buckle]
         [--output FILE.md] [--set "Disc/Element size in active region=20" ...] [--tag NAME]
 
 --set overrides entries of the prm file (subsection path/entry=value), and
---tag then names the variant in the log names.
+--tag then names the variant in the log names. --repeat N runs each case N
+times and reports the fastest (all its wall times in an extra column).
 """
 import argparse
 import os
@@ -85,6 +86,9 @@ def main():
                                                          "disc_solvers.md"))
     parser.add_argument("--set", dest="settings", nargs="*", default=[])
     parser.add_argument("--tag", default="")
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="run each case this many times, one after the other, and report "
+                             "the fastest (for a machine whose speed varies)")
     args = parser.parse_args()
 
     rows = []
@@ -95,20 +99,29 @@ def main():
         for solver in args.solvers:
             for ranks in args.ranks:
                 print(f"running {build}, {solver} on {ranks} rank(s) ...", flush=True)
-                rows.append((build, solver, ranks,
-                             run(args.prm, solver, ranks, copy, tag, args.settings)))
+                runs = [run(args.prm, solver, ranks, copy, tag, args.settings)
+                        for _ in range(args.repeat)]
+                done = [r for r in runs if "failed" not in r]
+                best = min(done, key=lambda r: r["wall"]) if done else runs[0]
+                if args.repeat > 1 and done:
+                    best["walls"] = sorted(r["wall"] for r in done)
+                rows.append((build, solver, ranks, best))
 
     lines = [
         f"Benchmark of `{os.path.relpath(args.prm, buckle_runs.ROOT)}` on "
         f"{buckle_runs.machine()}, {time.strftime('%Y-%m-%d')}, command "
         f"`{buckle_runs.command_line()}`.",
         "",
+    ] + ([f"Each case ran {args.repeat} times; the row is its fastest run (all wall times "
+          "in the last column; the log kept is the last run's).", ""]
+         if args.repeat > 1 else []) + [
         "| build | solver | ranks | DoFs | Newton its (all / final mesh) | wall time [s] "
         "| speed-up from 1 rank | of which stability [s] | peak memory per rank [MiB] "
         "| energy Pi | central deflection | final mesh: solver | linear its per step "
         "| s per Newton step | split: set-up / solve / assembly / line search [s] "
-        "| step / assembly |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| step / assembly |" + (" wall times of the runs [s] |" if args.repeat > 1 else ""),
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        + ("---|" if args.repeat > 1 else ""),
     ]
     one_rank = {(b, s): r["wall"] for b, s, n, r in rows if n == 1 and "failed" not in r}
     for build, solver, ranks, r in rows:
@@ -124,7 +137,9 @@ def main():
             f"| {build} | {solver} | {ranks} | {r['dofs']} | {r['newton']} / {r['newton_fine']} "
             f"| {r['wall']:.1f} | {speedup} | {r['stability']:.1f} | {r['memory']:.0f} "
             f"| {r['energy']:.9f} | {r['deflection']:.5f} | {chosen} | {its} | {step} "
-            f"| {split} | {ratio} |")
+            f"| {split} | {ratio} |"
+            + (" " + ", ".join(f"{w:.1f}" for w in r.get("walls", [])) + " |"
+               if args.repeat > 1 else ""))
     buckle_runs.write_report(args.output, "\n".join(lines) + "\n")
 
 
