@@ -31,6 +31,7 @@ namespace buckle
     problem.use_monolithic_matrix = monolithic;
     problem.use_block_matrix      = !monolithic;
     solver_prepared               = false;
+    jacobian_ready                = false; // the matrices it needs are yet to be assembled
   }
 
   void
