@@ -16,9 +16,12 @@ benchmarks/results/deflated_iterations-CASE-LABEL.log.
 
     python3 benchmarks/deflated_iterations.py --executables OLD/buckle build/buckle
         [--labels before after] [--cases annulus-l0-53 strip] [--ranks 2] [--iterations 20]
-        [--reuse] [--output FILE.md]
+        [--jacobian-reuse 0 0.5] [--reuse] [--output FILE.md]
 
---reuse tabulates the logs and summaries an earlier run kept (same labels).
+--jacobian-reuse runs each case with each value of 'Deflation/Jacobian reuse'
+(modified Newton; labels get a suffix -reuseX); without it the entry is not set
+(builds before it exist run too). --reuse tabulates the logs and summaries an
+earlier run kept (same labels).
 """
 import argparse
 import os
@@ -52,10 +55,12 @@ end
 """
 
 
-def run(case, label, executable, ranks, iterations, reuse):
+def run(case, label, executable, ranks, iterations, reuse, jacobian_reuse=None):
     output = f"output/deflated-{case}-{label}"
     text = (f"include {os.path.join(buckle_runs.ROOT, CASES[case])}\n"
             f"set Output directory = {output}\n" + SWEEP.format(iterations=iterations))
+    if jacobian_reuse is not None:
+        text += buckle_runs.overrides([f"Deflation/Jacobian reuse={jacobian_reuse}"])
     log_path = os.path.join(buckle_runs.RESULTS, f"deflated_iterations-{case}-{label}.log")
     if reuse and os.path.exists(log_path):
         with open(log_path) as f:
@@ -75,8 +80,12 @@ def run(case, label, executable, ranks, iterations, reuse):
     split = re.findall(r"^\s+deflated Newton .*\n\s+Newton.* s \(set-up ([0-9.]+), "
                        r"solve ([0-9.]+), assembly ([0-9.]+), line search ([0-9.]+) in (\d+)\)",
                        log, re.MULTILINE)
+    # "deflation: alpha A, N iterations (K with an earlier Jacobian), ..." (modified Newton)
+    kept = sum(int(k) for k in re.findall(r"deflation: alpha .*, \d+ iterations "
+                                          r"\((\d+) with an earlier Jacobian\)", log))
     return {"solves": len(solves), "iterations": its, "seconds": seconds,
-            "wall": s.get("wall_time"), "dofs": s.get("dofs"), "split": split}
+            "wall": s.get("wall_time"), "dofs": s.get("dofs"), "split": split, "kept": kept,
+            "outcomes": ", ".join(d.get("outcome", "") for d in solves)}
 
 
 def main():
@@ -86,6 +95,8 @@ def main():
     parser.add_argument("--cases", nargs="+", default=list(CASES))
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--iterations", type=int, default=20)
+    parser.add_argument("--jacobian-reuse", type=float, nargs="+", default=[None],
+                        help="values of 'Deflation/Jacobian reuse' to run (default: not set)")
     parser.add_argument("--reuse", action="store_true",
                         help="tabulate the kept logs and summaries of an earlier run")
     parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS,
@@ -95,9 +106,11 @@ def main():
     rows = []
     for case in args.cases:
         for label, executable in zip(labels, copies):
-            print(f"running {case} with {label} ...", flush=True)
-            rows.append((case, label, run(case, label, executable, args.ranks, args.iterations,
-                                          args.reuse)))
+            for value in args.jacobian_reuse:
+                name = label if value is None else f"{label}-reuse{value:g}"
+                print(f"running {case} with {name} ...", flush=True)
+                rows.append((case, name, run(case, name, executable, args.ranks, args.iterations,
+                                             args.reuse, value)))
 
     lines = [
         f"Deflated Newton iterations on {buckle_runs.machine()}, {args.ranks} rank(s), "
@@ -105,13 +118,14 @@ def main():
         f"({buckle_runs.named_executables(labels, args.executables)}).",
         "",
         "| case | build | DoFs (search mesh) | deflated solves | deflated Newton its "
-        "| their time [s] | s per deflated iteration | mean split per step: set-up / solve "
-        "/ assembly / line search [s] (line-search evaluations) | run wall time [s] |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| their time [s] | s per deflated iteration | of which with an earlier Jacobian "
+        "| mean split per step: set-up / solve / assembly / line search [s] (line-search "
+        "evaluations) | outcome | run wall time [s] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for case, label, r in rows:
         if "failed" in r:
-            lines.append(f"| {case} | {label} | failed (status {r['failed']}) | | | | | | "
+            lines.append(f"| {case} | {label} | failed (status {r['failed']}) | | | | | | | | "
                          f"{r['elapsed']:.1f} |")
             continue
         per = r["seconds"] / r["iterations"] if r["iterations"] else float("nan")
@@ -122,7 +136,8 @@ def main():
             evals = sum(int(s[4]) for s in r["split"])
             split = " / ".join(f"{m:.3f}" for m in means) + f" ({evals} in {n} steps)"
         lines.append(f"| {case} | {label} | {r['dofs']} | {r['solves']} | {r['iterations']} "
-                     f"| {r['seconds']:.1f} | {per:.3f} | {split} | {r['wall']:.1f} |")
+                     f"| {r['seconds']:.1f} | {per:.3f} | {r['kept']} | {split} | {r['outcomes']} "
+                     f"| {r['wall']:.1f} |")
     lines.append("")
     lines.append("The split is the mean over the deflated Newton steps (a build that does not log "
                  "it: empty); set-up is the factorisation (or AMG set-up) of the step's Jacobian.")

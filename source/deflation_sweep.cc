@@ -91,6 +91,17 @@ namespace buckle
                       "Largest deflated Newton step, in the deflation norm (with 'Normalise "
                       "norm': a root-mean-square displacement in D0); longer steps are "
                       "shortened to it. 0: no limit (the paper's method).");
+    prm.declare_entry("Jacobian reuse",
+                      "0",
+                      Patterns::Double(0.0, 1.0),
+                      "Modified Newton in the deflated iterations, with the direct solver: "
+                      "after a full step that reduced the deflated residual |G| to at most "
+                      "this fraction of what it was, the next step solves with the same "
+                      "factorisation instead of assembling and factorising the Jacobian at "
+                      "the new state (steps that do not reduce |G| as much get a new one). "
+                      "The log's line of each deflated solve counts the steps that did. 0: "
+                      "a new Jacobian at every step. Changes the iterates, and with them "
+                      "which solutions a sweep finds.");
     prm.declare_entry("Time limit",
                       "0",
                       Patterns::Double(0.0),
@@ -121,6 +132,7 @@ namespace buckle
     time_limit         = prm.get_double("Time limit");
     maximum_step       = prm.get_double("Maximum step");
     log_iterations     = prm.get_bool("Log iterations");
+    jacobian_reuse     = prm.get_double("Jacobian reuse");
     norm.parse_parameters(prm);
     ParameterTools::require(power > 0, "Deflation", "Power", "must be positive");
     ParameterTools::require(initial_shift > 0, "Deflation", "Initial shift", "must be positive");
@@ -338,6 +350,7 @@ namespace buckle
     newton_parameters.min_step_length     = parameters.minimum_step;
     newton_parameters.sufficient_decrease = 0;
     newton_parameters.step_tolerance      = 0;
+    newton_parameters.jacobian_reuse      = parameters.jacobian_reuse;
     // With 'Log iterations', also Newton's own line of each step (its time split).
     const ConditionalOStream steps(log.get_stream(), log.is_active() && parameters.log_iterations);
     const NewtonSolver       newton(newton_parameters, steps);
@@ -378,6 +391,9 @@ namespace buckle
     const NewtonResult result = newton.solve(system, x, 1.0, hooks);
     found.iterations          = result.iterations;
     found.residual            = result.residual;
+    found.kept_jacobians      = std::count_if(result.steps.begin(),
+                                         result.steps.end(),
+                                         [](const NewtonStep &s) { return s.kept_jacobian; });
     return result.converged;
   }
 
@@ -492,7 +508,7 @@ namespace buckle
                 }
               timer.restart();
               BlockVector x;
-              Found       found{alpha, 0, 0};
+              Found       found{alpha, 0, 0, 0};
               bool        capped = false, converged = false;
               const bool  from_journal = replayed < journal.size();
               if (from_journal)
@@ -530,9 +546,13 @@ namespace buckle
                                        problem);
                 }
               log << "  deflation: alpha " << std::setprecision(4) << alpha << ", "
-                  << found.iterations << " iterations, |F| " << std::scientific
-                  << std::setprecision(3) << found.residual << std::defaultfloat << ", "
-                  << std::setprecision(3) << timer.wall_time() << " s: "
+                  << found.iterations << " iterations"
+                  << (found.kept_jacobians > 0 ?
+                        " (" + std::to_string(found.kept_jacobians) + " with an earlier Jacobian)" :
+                        std::string())
+                  << ", |F| " << std::scientific << std::setprecision(3) << found.residual
+                  << std::defaultfloat << ", " << std::setprecision(3) << timer.wall_time()
+                  << " s: "
                   << (converged ? "converged" :
                       capped    ? "residual cap, reset" :
                                   "failed")

@@ -85,8 +85,9 @@ namespace buckle
         last_state = x;
         last_load  = load;
       }
-    jacobian_ready  = with_jacobian;
-    solver_prepared = false;
+    jacobian_ready = with_jacobian;
+    if (with_jacobian)
+      solver_prepared = false; // a residual alone leaves the matrix as it was
 
     Evaluation e;
     e.residual_norm = residual.l2_norm();
@@ -151,6 +152,22 @@ namespace buckle
     fallback_reason = why;
     problem.setup_matrices();
     evaluate(state, last_load, true);
+  }
+
+  bool
+  ElasticitySystem::can_solve_with_earlier_jacobian() const
+  {
+    return direct && solver_prepared;
+  }
+
+  unsigned int
+  ElasticitySystem::solve_with_earlier_jacobian(BlockVector &dx)
+  {
+    Assert(can_solve_with_earlier_jacobian(), ExcMessage("no factorised Jacobian kept"));
+    TimerOutput::Scope scope(timer, "linear solve");
+    BlockVector        rhs(residual);
+    rhs *= -1.0;
+    return linear_solver->solve(rhs, dx);
   }
 
   double

@@ -171,7 +171,7 @@ namespace buckle
         << s.seconds << " s (set-up " << s.setup_seconds << ", solve "
         << s.solve_seconds - s.setup_seconds << ", assembly " << s.assembly_seconds
         << ", line search " << s.line_search_seconds << " in " << s.evaluations - 1 << ")"
-        << std::endl;
+        << (s.kept_jacobian ? " with an earlier Jacobian" : "") << std::endl;
     log << std::defaultfloat;
   }
 
@@ -227,25 +227,29 @@ namespace buckle
         const double m = merit(trial, next.residual_norm);
         if (hooks.take_shortest_admissible)
           {
-            search.step       = step;
-            search.evaluation = next;
+            search.step        = step;
+            search.evaluation  = next;
+            search.merit_after = m;
           }
         if (hooks.take_shortest_admissible ?
               m < bound :
               m <= (1.0 - parameters.sufficient_decrease * step) * bound)
           {
-            search.step       = step;
-            search.evaluation = next;
-            decreased         = true;
+            search.step        = step;
+            search.evaluation  = next;
+            search.merit_after = m;
+            decreased          = true;
             break;
           }
       }
     search.accepted       = decreased || search.step > 0.0;
-    search.last_evaluated = search.accepted && last == search.step && last_with_jacobian;
+    search.accepted_last  = search.accepted && last == search.step;
+    search.last_evaluated = search.accepted_last && last_with_jacobian;
+    search.merit_before   = bound;
     // The accepted state's evaluation is the next step's assembly; the
     // others are the cost of the line search. (When the accepted state was
     // not the last evaluated, solve() evaluates it again.)
-    search.accepted_seconds = search.last_evaluated ? last_seconds : 0.0;
+    search.accepted_seconds = search.accepted_last ? last_seconds : 0.0;
     search.other_seconds    = all_seconds - search.accepted_seconds;
     if (!search.accepted)
       {
@@ -266,6 +270,34 @@ namespace buckle
         search.failure = why.str();
       }
     return search;
+  }
+
+  bool
+  NewtonSolver::ends_before_step(const NonlinearSystem::Evaluation &current,
+                                 const double                       tolerance,
+                                 const Hooks                       &hooks,
+                                 NewtonResult                      &result) const
+  {
+    if (current.residual_norm <= tolerance)
+      {
+        result.converged = true;
+        return true;
+      }
+    if (result.iterations == parameters.max_iterations)
+      {
+        std::ostringstream why;
+        why << "iteration limit reached (" << result.iterations << " iterations, |R| "
+            << std::scientific << std::setprecision(3) << current.residual_norm
+            << " above the tolerance " << tolerance << ")";
+        result.reason = why.str();
+        return true;
+      }
+    if (hooks.stop && hooks.stop(current, result.reason))
+      {
+        result.stopped = true;
+        return true;
+      }
+    return false;
   }
 
   NewtonResult
@@ -295,27 +327,13 @@ namespace buckle
       parameters.adaptive_linear_tolerance && eta_max > 0 && !hooks.transform_update;
     const LinearToleranceScope restore{system, adapt ? eta_max : 0.0};
     double                     eta = eta_max, last_residual = current.residual_norm;
+    // Modified Newton: this step solves with the factorisation of an earlier
+    // Jacobian (the last full step reduced the merit enough).
+    bool kept_jacobian = false;
     while (true)
       {
-        if (current.residual_norm <= tolerance)
-          {
-            result.converged = true;
-            return result;
-          }
-        if (result.iterations == parameters.max_iterations)
-          {
-            std::ostringstream why;
-            why << "iteration limit reached (" << result.iterations << " iterations, |R| "
-                << std::scientific << std::setprecision(3) << current.residual_norm
-                << " above the tolerance " << tolerance << ")";
-            result.reason = why.str();
-            return result;
-          }
-        if (hooks.stop && hooks.stop(current, result.reason))
-          {
-            result.stopped = true;
-            return result;
-          }
+        if (ends_before_step(current, tolerance, hooks, result))
+          return result;
 
         // Wall time of the step, and of its parts: the linear solve
         // (preconditioner or factorisation included) and the evaluations of
@@ -335,7 +353,8 @@ namespace buckle
         unsigned int linear       = 0;
         try
           {
-            linear = system.solve_for_update(dx);
+            linear =
+              kept_jacobian ? system.solve_with_earlier_jacobian(dx) : system.solve_for_update(dx);
           }
         catch (const std::exception &e)
           {
@@ -358,8 +377,20 @@ namespace buckle
 
         const bool expect_full_step =
           result.steps.empty() || result.steps.back().step_length == 1.0;
-        const LineSearch search = line_search(
-          system, x, dx, load, current, result.iterations, hooks, expect_full_step, trial);
+        // With Jacobian reuse, the full step is evaluated without the
+        // Jacobian: if it is taken and reduces the merit enough, the next
+        // step keeps this step's factorisation.
+        const bool may_keep = parameters.jacobian_reuse > 0 && expect_full_step &&
+                              system.can_solve_with_earlier_jacobian();
+        const LineSearch search = line_search(system,
+                                              x,
+                                              dx,
+                                              load,
+                                              current,
+                                              result.iterations,
+                                              hooks,
+                                              expect_full_step && !may_keep,
+                                              trial);
         if (!search.accepted)
           {
             result.reason = search.failure;
@@ -373,11 +404,17 @@ namespace buckle
         record.evaluations         = search.evaluations;
         record.jacobians           = search.jacobians;
         record.linear_tolerance    = eta;
-        // The system keeps the Jacobian of its last evaluation: that of x.
-        if (search.last_evaluated)
+        record.kept_jacobian       = kept_jacobian;
+        kept_jacobian              = may_keep && step == 1.0 && search.accepted_last &&
+                        search.merit_after <= parameters.jacobian_reuse * search.merit_before;
+        // The system keeps the Jacobian of its last evaluation: that of x
+        // (or, for a kept one, of an earlier state).
+        if (search.last_evaluated || kept_jacobian)
           current = search.evaluation;
         else
           {
+            // The accepted state's residual, if evaluated, was the search's.
+            record.line_search_seconds += record.assembly_seconds;
             Timer assembly_timer;
             current                 = system.evaluate(x, load, true);
             record.assembly_seconds = assembly_timer.wall_time();

@@ -47,6 +47,7 @@ namespace buckle
       double                    time_limit         = 0;
       double                    maximum_step       = 0;
       bool                      log_iterations     = false;
+      double                    jacobian_reuse     = 0; // modified Newton's contraction bound
       DeflationNorm::Parameters norm;
 
       /**
@@ -72,6 +73,7 @@ namespace buckle
       double       shift;
       unsigned int iterations;
       double       residual;
+      unsigned int kept_jacobians = 0; // steps with an earlier Jacobian (modified Newton)
     };
 
     DeflationSweep(const Parameters                 &parameters,

@@ -59,6 +59,10 @@ namespace buckle
     solve_linear(const BlockVector &rhs, BlockVector &x) override;
     double
     load_scale(double load) const override;
+    bool
+    can_solve_with_earlier_jacobian() const override;
+    unsigned int
+    solve_with_earlier_jacobian(BlockVector &dx) override;
     double
     linear_setup_seconds() const override;
     double
@@ -124,6 +128,8 @@ namespace buckle
     BlockVector                       external_force_vector; // F_ext at full load, once per mesh
     double                            external_force_norm = 0;
     bool                              jacobian_ready      = false;
-    bool                              solver_prepared     = false; // for the current Jacobian
+    // The linear solver is prepared for the matrix (the Jacobian at
+    // last_state); evaluations of the residual only keep it.
+    bool solver_prepared = false;
   };
 } // namespace buckle

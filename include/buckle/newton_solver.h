@@ -19,14 +19,15 @@ namespace buckle
     double       step_length         = 1;
     unsigned int linear_iterations   = 0;
     double       min_J               = 1;
-    double       seconds             = 0; // the whole step
-    double       solve_seconds       = 0; // the linear solve (with its set-up)
-    double       setup_seconds       = 0; // of which AMG set-up or factorisation
-    double       assembly_seconds    = 0; // the Jacobian (and residual) at the new state
-    double       line_search_seconds = 0; // the other evaluations of the line search
-    unsigned int evaluations         = 0; // of the line search, all
-    unsigned int jacobians           = 0; // of which with the Jacobian
-    double       linear_tolerance    = 0; // the relative one of its solve (0: exact)
+    double       seconds             = 0;     // the whole step
+    double       solve_seconds       = 0;     // the linear solve (with its set-up)
+    double       setup_seconds       = 0;     // of which AMG set-up or factorisation
+    double       assembly_seconds    = 0;     // the Jacobian (and residual) at the new state
+    double       line_search_seconds = 0;     // the other evaluations of the line search
+    unsigned int evaluations         = 0;     // of the line search, all
+    unsigned int jacobians           = 0;     // of which with the Jacobian
+    double       linear_tolerance    = 0;     // the relative one of its solve (0: exact)
+    bool         kept_jacobian       = false; // solved with an earlier Jacobian (modified Newton)
   };
 
   /** How one Newton solve ended. */
@@ -61,6 +62,13 @@ namespace buckle
       double       sufficient_decrease       = 1e-4;
       double       step_tolerance            = 1e-10;
       bool         adaptive_linear_tolerance = true;
+      /**
+       * Modified Newton: after a full step that reduced the merit to at most
+       * this fraction of what it was, the next step reuses the Jacobian's
+       * factorisation (if the system keeps one); 0: a new Jacobian at every
+       * step. Set by the deflation sweep for its deflated iterations.
+       */
+      double jacobian_reuse = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -124,6 +132,9 @@ namespace buckle
       double                      step     = 0; // the accepted length
       NonlinearSystem::Evaluation evaluation;   // at the accepted state
       bool         last_evaluated   = false;    // the system holds the accepted state's Jacobian
+      bool         accepted_last    = false;    // the accepted state was the last evaluated
+      double       merit_before     = 0;        // at the step's start
+      double       merit_after      = 0;        // at the accepted state
       unsigned int evaluations      = 0;
       unsigned int jacobians        = 0; // evaluations with the Jacobian
       double       accepted_seconds = 0; // the evaluation at the accepted state
@@ -139,6 +150,17 @@ namespace buckle
      */
     void
     log_step(const NewtonStep &s, unsigned int iteration) const;
+
+    /**
+     * True if the iteration ends at @p current, before another step:
+     * converged (|R| <= @p tolerance), at the iteration limit or stopped by
+     * @p hooks; @p result says which (and why).
+     */
+    bool
+    ends_before_step(const NonlinearSystem::Evaluation &current,
+                     double                             tolerance,
+                     const Hooks                       &hooks,
+                     NewtonResult                      &result) const;
 
     /**
      * The step along @p dx from @p x (@p trial: scratch), as solve() takes

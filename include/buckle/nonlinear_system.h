@@ -33,6 +33,32 @@ namespace buckle
     solve_for_update(BlockVector &dx) = 0;
 
     /**
+     * True if solve_with_earlier_jacobian() can be called: the system keeps
+     * the factorisation of the last Jacobian it evaluated, also after
+     * evaluations of the residual only (a direct solver; an iterative one
+     * would also need the matrix and its fall-back re-evaluates the state).
+     * The same answer on every rank.
+     */
+    virtual bool
+    can_solve_with_earlier_jacobian() const
+    {
+      return false;
+    }
+
+    /**
+     * Solve J_0 dx = -R for R of the last evaluation, with or without the
+     * Jacobian, and J_0 the last Jacobian evaluated (its factorisation
+     * reused): a step of the modified Newton method. Returns linear
+     * iterations.
+     */
+    virtual unsigned int
+    solve_with_earlier_jacobian(BlockVector & /*dx*/)
+    {
+      AssertThrow(false, dealii::ExcMessage("this system keeps no Jacobian"));
+      return 0;
+    }
+
+    /**
      * Solve J x = @p rhs with the Jacobian of the last evaluation (reusing
      * its factorisation or preconditioner); returns linear iterations.
      */
