@@ -32,6 +32,7 @@ set(BUCKLE_SOURCES
   source/problem.cc
   source/profile_fit.cc
   source/linear_solver.cc
+  source/petsc_matrix_copy.cc
   source/linear_solver_${BACK_END}.cc
   source/elasticity_system.cc
   source/axisymmetric_system.cc

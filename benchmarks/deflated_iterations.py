@@ -16,11 +16,12 @@ benchmarks/results/deflated_iterations-CASE-LABEL.log.
 
     python3 benchmarks/deflated_iterations.py --executables OLD/buckle build/buckle
         [--labels before after] [--cases annulus-l0-53 strip] [--ranks 2] [--iterations 20]
-        [--jacobian-reuse 0 0.5] [--reuse] [--output FILE.md]
+        [--variants "NAME:Section/entry=value;..." ...] [--reuse] [--output FILE.md]
 
---jacobian-reuse runs each case with each value of 'Deflation/Jacobian reuse'
-(modified Newton; labels get a suffix -reuseX); without it the entry is not set
-(builds before it exist run too). --reuse tabulates the logs and summaries an
+--variants runs each case with each executable once per variant: its entries
+set (e.g. "lu:Linear solver/Direct solver=Amesos_Mumps" or
+"reuse0.5:Deflation/Jacobian reuse=0.5"), its name appended to the label;
+without it the prm file as it is. --reuse tabulates the logs and summaries an
 earlier run kept (same labels).
 """
 import argparse
@@ -55,12 +56,11 @@ end
 """
 
 
-def run(case, label, executable, ranks, iterations, reuse, jacobian_reuse=None):
+def run(case, label, executable, ranks, iterations, reuse, settings=()):
     output = f"output/deflated-{case}-{label}"
     text = (f"include {os.path.join(buckle_runs.ROOT, CASES[case])}\n"
             f"set Output directory = {output}\n" + SWEEP.format(iterations=iterations))
-    if jacobian_reuse is not None:
-        text += buckle_runs.overrides([f"Deflation/Jacobian reuse={jacobian_reuse}"])
+    text += buckle_runs.overrides(settings)
     log_path = os.path.join(buckle_runs.RESULTS, f"deflated_iterations-{case}-{label}.log")
     if reuse and os.path.exists(log_path):
         with open(log_path) as f:
@@ -95,8 +95,8 @@ def main():
     parser.add_argument("--cases", nargs="+", default=list(CASES))
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--iterations", type=int, default=20)
-    parser.add_argument("--jacobian-reuse", type=float, nargs="+", default=[None],
-                        help="values of 'Deflation/Jacobian reuse' to run (default: not set)")
+    parser.add_argument("--variants", nargs="+", default=[":"],
+                        help='"NAME:Section/entry=value;..." (default: the prm file as it is)')
     parser.add_argument("--reuse", action="store_true",
                         help="tabulate the kept logs and summaries of an earlier run")
     parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS,
@@ -106,11 +106,13 @@ def main():
     rows = []
     for case in args.cases:
         for label, executable in zip(labels, copies):
-            for value in args.jacobian_reuse:
-                name = label if value is None else f"{label}-reuse{value:g}"
+            for variant in args.variants:
+                suffix, _, entries = variant.partition(":")
+                name = f"{label}-{suffix}" if suffix else label
+                settings = [e for e in entries.split(";") if e]
                 print(f"running {case} with {name} ...", flush=True)
                 rows.append((case, name, run(case, name, executable, args.ranks, args.iterations,
-                                             args.reuse, value)))
+                                             args.reuse, settings)))
 
     lines = [
         f"Deflated Newton iterations on {buckle_runs.machine()}, {args.ranks} rank(s), "

@@ -45,10 +45,13 @@ namespace buckle
                       "direct solver (a factorisation costs less than building the AMG "
                       "there).");
     prm.declare_entry("Direct solver",
-                      "Amesos_Mumps",
-                      Patterns::Selection("Amesos_Mumps|Amesos_Klu|Amesos_Lapack"),
-                      "Trilinos Amesos package used by the direct solver (Trilinos back "
-                      "end only; the PETSc back end always uses MUMPS).");
+                      "MUMPS LDL^T",
+                      Patterns::Selection("MUMPS LDL^T|Amesos_Mumps|Amesos_Klu|Amesos_Lapack"),
+                      "The direct solver of the Trilinos back end: 'MUMPS LDL^T' copies the "
+                      "(symmetric) Jacobian into PETSc and factorises it by MUMPS's LDL^T, "
+                      "about half the work and memory of an LU factorisation; the Amesos "
+                      "packages factorise it by LU. The PETSc back end always uses MUMPS's "
+                      "LDL^T.");
     prm.declare_entry("MUMPS ordering",
                       "metis",
                       Patterns::Selection("auto|metis|scotch|amd|pord"),

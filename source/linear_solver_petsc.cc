@@ -224,7 +224,11 @@ namespace buckle
     explicit BackEnd(MPI_Comm comm)
       : monolithic(comm)
       , mumps(control, comm)
-    {}
+    {
+      // The Jacobian is symmetric (dead loads, a hyperelastic energy): MUMPS's
+      // LDL^T, half the work and memory of LU.
+      mumps.set_symmetric_mode(true);
+    }
 
     ~BackEnd()
     {

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-// The Trilinos half of LinearSolver: Amesos for the direct solver, ML for the
-// AMG of the displacement block.
+// The Trilinos half of LinearSolver: MUMPS's LDL^T through PETSc (or Amesos)
+// for the direct solver, ML for the AMG of the displacement block.
 #include <buckle/linear_solver.h>
 #include <buckle/parameters.h>
+#include <buckle/petsc_matrix_copy.h>
+
+#include <petscksp.h>
 
 #include <Amesos.h>
 #include <Amesos_BaseSolver.h>
@@ -64,10 +67,94 @@ namespace buckle
 
   struct LinearSolver::BackEnd
   {
+    ~BackEnd()
+    {
+      KSPDestroy(&ldlt); // before the matrix it factorises
+      VecDestroy(&rhs);
+      VecDestroy(&solution);
+    }
+
     // Direct solver: the analysis (ordering, symbolic factorisation) is kept
     // while the sparsity pattern stays; each Jacobian is factorised anew.
+    // 'MUMPS LDL^T': the Jacobian copied into PETSc (in place after the first
+    // copy) and factorised by MUMPS's LDL^T through a PETSc KSP; Amesos: LU.
+    std::unique_ptr<ContiguousNumbering>  numbering;
+    PetscMatrixCopy                       jacobian;
+    KSP                                   ldlt     = nullptr;
+    Vec                                   rhs      = nullptr;
+    Vec                                   solution = nullptr;
     std::unique_ptr<Epetra_LinearProblem> direct_problem;
     std::unique_ptr<Amesos_BaseSolver>    direct;
+
+    /**
+     * Copy the Jacobian into the PETSc matrix (the first time: build it
+     * and the KSP) and factorise it by MUMPS's LDL^T.
+     */
+    void
+    factorise_ldlt(const Problem &problem, const int icntl_7)
+    {
+      const auto visit = [&](const auto &f) { for_each_jacobian_entry(problem, *numbering, f); };
+      if (!ldlt)
+        {
+          numbering             = std::make_unique<ContiguousNumbering>(problem);
+          const std::size_t nnz = problem.use_monolithic_matrix ?
+                                    problem.monolithic_jacobian.n_nonzero_elements() :
+                                    problem.block_jacobian.n_nonzero_elements();
+          jacobian.build(*numbering, nnz / Utilities::MPI::n_mpi_processes(problem.comm), visit);
+          const Mat A = jacobian.matrix();
+          check_petsc(KSPCreate(problem.comm, &ldlt));
+          check_petsc(KSPSetType(ldlt, KSPPREONLY));
+          check_petsc(KSPSetOperators(ldlt, A, A));
+          PC pc;
+          check_petsc(KSPGetPC(ldlt, &pc));
+          check_petsc(PCSetType(pc, PCCHOLESKY));
+          check_petsc(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+          check_petsc(PCFactorSetUpMatSolverType(pc));
+          Mat F;
+          check_petsc(PCFactorGetMatrix(pc, &F));
+          check_petsc(MatMumpsSetIcntl(F, 7, icntl_7));
+          check_petsc(MatCreateVecs(A, &solution, &rhs));
+        }
+      else
+        {
+          jacobian.update(visit);
+          // New values: factorise in KSPSetUp (not in the next solve).
+          check_petsc(KSPSetOperators(ldlt, jacobian.matrix(), jacobian.matrix()));
+        }
+      // A singular or non-finite Jacobian is a failure of the iteration
+      // (status 1), not of the program.
+      PC pc;
+      check_petsc(KSPGetPC(ldlt, &pc));
+      PCFailedReason failed = PC_NOERROR;
+      if (KSPSetUp(ldlt) != 0 || PCGetFailedReason(pc, &failed) != 0 || failed != PC_NOERROR)
+        throw ConvergenceFailure("the direct solver's LDL^T factorisation (MUMPS) failed "
+                                 "(singular or non-finite Jacobian?)");
+    }
+
+    /** Solve with the factorisation of factorise_ldlt(). */
+    void
+    solve_ldlt(const Problem &problem, const BlockVector &b, BlockVector &x)
+    {
+      PetscScalar *values;
+      check_petsc(VecGetArray(rhs, &values));
+      std::size_t k = 0;
+      for (const auto i : problem.owned_dofs)
+        values[k++] = b(i);
+      check_petsc(VecRestoreArray(rhs, &values));
+      check_petsc(KSPSolve(ldlt, rhs, solution));
+      KSPConvergedReason reason;
+      check_petsc(KSPGetConvergedReason(ldlt, &reason));
+      if (reason < 0)
+        throw ConvergenceFailure("the direct solve (MUMPS LDL^T) failed");
+      const PetscScalar *result;
+      check_petsc(VecGetArrayRead(solution, &result));
+      k = 0;
+      for (const auto i : problem.owned_dofs)
+        x(i) = result[k++];
+      check_petsc(VecRestoreArrayRead(solution, &result));
+      x.compress(VectorOperation::insert);
+    }
+
     NearNullSpace near_null_space; // ML keeps pointers into it: declared before amg
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
   };
@@ -75,12 +162,14 @@ namespace buckle
   std::string
   LinearSolver::Parameters::description() const
   {
+    const std::string direct =
+      direct_solver == "MUMPS LDL^T" ? "MUMPS LDL^T through PETSc" : direct_solver;
     if (type == "automatic")
-      return "automatic (Trilinos: " + direct_solver +
-             " or FGMRES + ML AMG/Schur, chosen for each mesh)";
-    return is_direct() ? type + " (Trilinos " + direct_solver + ")" :
+      return "automatic (Trilinos: " + direct + " or FGMRES + ML AMG/Schur, chosen for each mesh)";
+    return is_direct() ? type + " (Trilinos back end, " + direct + ")" :
                          type + " (Trilinos: FGMRES + ML AMG/Schur)";
   }
+
 
   bool
   LinearSolver::uses_monolithic_jacobian(const Parameters &parameters)
@@ -91,6 +180,13 @@ namespace buckle
   void
   LinearSolver::prepare_direct()
   {
+    if (parameters.direct_solver == "MUMPS LDL^T")
+      {
+        if (!back_end)
+          back_end.reset(new BackEnd());
+        back_end->factorise_ldlt(problem, parameters.mumps_icntl_7());
+        return;
+      }
     if (!back_end)
       {
         back_end.reset(new BackEnd());
@@ -117,6 +213,11 @@ namespace buckle
   void
   LinearSolver::solve_direct(const BlockVector &b, BlockVector &x)
   {
+    if (back_end->ldlt)
+      {
+        back_end->solve_ldlt(problem, b, x);
+        return;
+      }
     LA::MPI::Vector rhs(problem.owned_dofs, problem.comm);
     LA::MPI::Vector solution(problem.owned_dofs, problem.comm);
     for (const auto i : problem.owned_dofs)

@@ -2,6 +2,7 @@
 #include <buckle/deflation_norm.h>
 #include <buckle/level.h>
 #include <buckle/parameters.h>
+#include <buckle/petsc_matrix_copy.h>
 #include <buckle/spectrum.h>
 #include <buckle/stability.h>
 
@@ -94,221 +95,6 @@ namespace buckle
     , log(log)
   {}
 
-  namespace
-  {
-    using Spectrum::check;
-
-    /**
-     * The DoFs in a numbering PETSc can take: each rank's owned DoFs one
-     * contiguous range, in the order of Problem::owned_dofs; the new index of
-     * every locally relevant DoF through a ghosted vector.
-     */
-    struct ContiguousNumbering
-    {
-      explicit ContiguousNumbering(const Problem &problem)
-        : comm(problem.comm)
-        , n_local(problem.owned_dofs.n_elements())
-      {
-        PetscInt local = n_local;
-        check(MPI_Exscan(&local, &first, 1, MPIU_INT, MPI_SUM, comm));
-        if (Utilities::MPI::this_mpi_process(comm) == 0)
-          first = 0;
-        n_global          = problem.n_dofs();
-        BlockVector  next = problem.make_vector();
-        unsigned int k    = 0;
-        for (const auto i : problem.owned_dofs)
-          next(i) = first + k++;
-        next.compress(VectorOperation::insert);
-        index = problem.make_ghosted(next);
-      }
-
-      PetscInt
-      operator()(const types::global_dof_index i) const
-      {
-        return static_cast<PetscInt>(std::llround(index(i)));
-      }
-
-      MPI_Comm    comm;
-      PetscInt    n_local;
-      PetscInt    first = 0;
-      PetscInt    n_global;
-      BlockVector index;
-    };
-
-#ifndef BUCKLE_USE_PETSC
-    /**
-     * Call @p f(row, column, value) for the entries of the rank's @p rows of
-     * @p m, a block of the Jacobian whose rows and columns start at
-     * @p offset[0] and @p offset[1] of the whole numbering, with the row and
-     * column in @p numbering, leaving out the columns @p keep (given the
-     * whole numbering's index) rejects. Through Epetra's view of each row,
-     * each of the rank's columns translated once: deal.II's iterator over a
-     * Trilinos row fills a cache for every row it starts.
-     */
-    template <typename Keep, typename Visit>
-    void
-    for_each_in_rows(const TrilinosWrappers::SparseMatrix &m,
-                     const IndexSet                       &rows,
-                     const types::global_dof_index (&offset)[2],
-                     const ContiguousNumbering &numbering,
-                     const Keep                &keep,
-                     const Visit               &f)
-    {
-      const Epetra_CrsMatrix &matrix = m.trilinos_matrix();
-      std::vector<PetscInt>   column(matrix.NumMyCols());
-      for (int k = 0; k < matrix.NumMyCols(); ++k)
-        {
-          const types::global_dof_index c = offset[1] + matrix.GCID(k);
-          column[k]                       = keep(c) ? numbering(c) : -1;
-        }
-      for (const auto r : rows)
-        {
-          int     n      = 0;
-          double *values = nullptr;
-          int    *local  = nullptr;
-          matrix.ExtractMyRowView(matrix.LRID(static_cast<int>(r)), n, values, local);
-          const PetscInt row = numbering(offset[0] + r);
-          for (int k = 0; k < n; ++k)
-            if (column[local[k]] >= 0)
-              f(row, column[local[k]], values[k]);
-        }
-    }
-#else
-    /** The same for a PETSc matrix, through MatGetRow. */
-    template <typename Keep, typename Visit>
-    void
-    for_each_in_rows(const PETScWrappers::MPI::SparseMatrix &m,
-                     const IndexSet                         &rows,
-                     const types::global_dof_index (&offset)[2],
-                     const ContiguousNumbering &numbering,
-                     const Keep                &keep,
-                     const Visit               &f)
-    {
-      const Mat matrix = m;
-      for (const auto r : rows)
-        {
-          PetscInt           n       = 0;
-          const PetscInt    *columns = nullptr;
-          const PetscScalar *values  = nullptr;
-          const PetscInt     i       = static_cast<PetscInt>(r);
-          check(MatGetRow(matrix, i, &n, &columns, &values));
-          const PetscInt row = numbering(offset[0] + r);
-          for (PetscInt k = 0; k < n; ++k)
-            {
-              const types::global_dof_index c = offset[1] + columns[k];
-              if (keep(c))
-                f(row, numbering(c), values[k]);
-            }
-          check(MatRestoreRow(matrix, i, &n, &columns, &values));
-        }
-    }
-#endif
-
-    /**
-     * Call @p f(row, column, value) for every entry of the rank's rows of the
-     * Jacobian, in @p numbering.
-     */
-    template <typename Visit>
-    void
-    for_each_jacobian_entry(const Problem             &problem,
-                            const ContiguousNumbering &numbering,
-                            const Visit               &f)
-    {
-      const auto every = [](const types::global_dof_index) { return true; };
-      if (problem.use_monolithic_matrix)
-        {
-          const types::global_dof_index none[2] = {0, 0};
-          for_each_in_rows(
-            problem.monolithic_jacobian, problem.owned_dofs, none, numbering, every, f);
-          return;
-        }
-      const types::global_dof_index start[2] = {0, problem.dofs_per_block[0]};
-      for (unsigned int b = 0; b < 2; ++b)
-        for (unsigned int c = 0; c < 2; ++c)
-          {
-            const types::global_dof_index offset[2] = {start[b], start[c]};
-            for_each_in_rows(problem.block_jacobian.block(b, c),
-                             problem.owned_partitioning[b],
-                             offset,
-                             numbering,
-                             every,
-                             f);
-          }
-    }
-
-    /**
-     * A PETSc matrix in @p numbering of the entries @p visit gives
-     * (@p visit(f) calls f(row, column, value), both in @p numbering, the
-     * rank's rows only), each row's entries in the order visited; about
-     * @p expected_entries of them.
-     */
-    template <typename Entries>
-    Mat
-    make_petsc_matrix(const ContiguousNumbering &numbering,
-                      const std::size_t          expected_entries,
-                      const Entries             &visit)
-    {
-      std::vector<PetscInt>    entry_row, entry_column;
-      std::vector<PetscScalar> entry_value;
-      entry_row.reserve(expected_entries);
-      entry_column.reserve(expected_entries);
-      entry_value.reserve(expected_entries);
-      visit([&](const PetscInt r, const PetscInt c, const double v) {
-        entry_row.push_back(r - numbering.first);
-        entry_column.push_back(c);
-        entry_value.push_back(v);
-      });
-      // By row (a counting sort, each row's entries kept in their order), and
-      // each row's entries in the diagonal block (the rank's columns) and out.
-      const PetscInt        n = numbering.n_local;
-      std::vector<PetscInt> start(n + 1, 0), diagonal(n, 0), off(n, 0);
-      for (std::size_t k = 0; k < entry_row.size(); ++k)
-        {
-          const PetscInt i = entry_row[k], c = entry_column[k];
-          ++start[i + 1];
-          (c >= numbering.first && c < numbering.first + n ? diagonal : off)[i]++;
-        }
-      std::partial_sum(start.begin(), start.end(), start.begin());
-      std::vector<PetscInt>    columns(entry_row.size());
-      std::vector<PetscScalar> values(entry_row.size());
-      {
-        std::vector<PetscInt> next(start.begin(), start.end() - 1);
-        for (std::size_t k = 0; k < entry_row.size(); ++k)
-          {
-            const PetscInt at = next[entry_row[k]]++;
-            columns[at]       = entry_column[k];
-            values[at]        = entry_value[k];
-          }
-      }
-      Mat A;
-      check(MatCreateAIJ(numbering.comm,
-                         n,
-                         n,
-                         numbering.n_global,
-                         numbering.n_global,
-                         0,
-                         diagonal.data(),
-                         0,
-                         off.data(),
-                         &A));
-      for (PetscInt i = 0; i < n; ++i)
-        {
-          const PetscInt row = numbering.first + i;
-          check(MatSetValues(A,
-                             1,
-                             &row,
-                             start[i + 1] - start[i],
-                             columns.data() + start[i],
-                             values.data() + start[i],
-                             ADD_VALUES));
-        }
-      check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
-      check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
-      check(MatSetOption(A, MAT_SYMMETRIC, PETSC_TRUE));
-      return A;
-    }
-
-  } // namespace
 
   Stability::Result
   Stability::analyse(Level &level, const BlockVector &x) const
@@ -324,10 +110,11 @@ namespace buckle
     const std::size_t         entries = problem.use_monolithic_matrix ?
                                           problem.monolithic_jacobian.n_nonzero_elements() :
                                           problem.block_jacobian.n_nonzero_elements();
-    Mat                       A =
-      make_petsc_matrix(numbering,
-                        entries / Utilities::MPI::n_mpi_processes(problem.comm),
-                        [&](const auto &f) { for_each_jacobian_entry(problem, numbering, f); });
+    PetscMatrixCopy           jacobian;
+    jacobian.build(numbering,
+                   entries / Utilities::MPI::n_mpi_processes(problem.comm),
+                   [&](const auto &f) { for_each_jacobian_entry(problem, numbering, f); });
+    Mat A = jacobian.release();
 
     result.computed          = true;
     result.pressure_unknowns = problem.dofs_per_block[Problem::p_block];
@@ -339,31 +126,32 @@ namespace buckle
       l2.normalise = false;
       const DeflationNorm norm(l2, problem);
       const auto         &m = norm.gram_matrix().block(0, 0);
-      return make_petsc_matrix(numbering,
-                               m.n_nonzero_elements() /
-                                 Utilities::MPI::n_mpi_processes(problem.comm),
-                               [&](const auto &f) {
-                                 const types::global_dof_index none[2] = {0, 0};
-                                 IndexSet                      rows = problem.owned_partitioning[0];
-                                 IndexSet                      constrained(rows.size());
-                                 for (const auto r : rows)
-                                   if (problem.constraints.is_constrained(r))
-                                     constrained.add_index(r);
-                                 rows.subtract_set(constrained);
-                                 for_each_in_rows(
-                                   m,
-                                   rows,
-                                   none,
-                                   numbering,
-                                   [&](const types::global_dof_index c) {
-                                     return !problem.constraints.is_constrained(c);
-                                   },
-                                   f);
-                               });
+      PetscMatrixCopy     copy;
+      copy.build(numbering,
+                 m.n_nonzero_elements() / Utilities::MPI::n_mpi_processes(problem.comm),
+                 [&](const auto &f) {
+                   const types::global_dof_index none[2] = {0, 0};
+                   IndexSet                      rows    = problem.owned_partitioning[0];
+                   IndexSet                      constrained(rows.size());
+                   for (const auto r : rows)
+                     if (problem.constraints.is_constrained(r))
+                       constrained.add_index(r);
+                   rows.subtract_set(constrained);
+                   for_each_in_rows(
+                     m,
+                     rows,
+                     none,
+                     numbering,
+                     [&](const types::global_dof_index c) {
+                       return !problem.constraints.is_constrained(c);
+                     },
+                     f);
+                 });
+      return copy.release();
     };
     const Spectrum::Result spectrum =
       Spectrum::analyse(A, mass, result.pressure_unknowns, parameters);
-    check(MatDestroy(&A));
+    check_petsc(MatDestroy(&A));
     result.negative_pivots      = spectrum.negative_pivots;
     result.index                = spectrum.index;
     result.eigenvalues          = spectrum.eigenvalues;

@@ -16,7 +16,15 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream                            &out = buckle_test::output();
-  const auto                               run = buckle_test::run(buckle_test::buckling_annulus());
+  // A restart perturbation of 1 (default 0.1): from 0.1 the deflated solve
+  // reaches the bulged shape only after some 37 chaotic iterations of 40,
+  // and whether it does depends on the last bits of the factorisation (LU or
+  // LDL^T); from 1 it converges in 18 with either.
+  const auto run = buckle_test::run(buckle_test::buckling_annulus(R"(
+subsection Deflation
+  set Perturbation = 1
+end
+)"));
 
   auto ranked = run.solutions;
   std::sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) {

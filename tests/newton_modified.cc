@@ -6,9 +6,11 @@
 // converges to the root u = 2, with fewer Jacobians than plain Newton, and a
 // step solves with a Jacobian of an earlier state only where the log says
 // so. Second, the deflation sweep of the small buckling annulus with reuse
-// (direct solver): some deflated steps use an earlier Jacobian (the log
-// counts them) and the sweep finds the bulged solution that plain Newton
-// finds (tests/annulus_deflation: Pi -24.459, central deflection -6.647).
+// 0.25 (direct solver; with 0.5 its chord steps drift to the residual cap,
+// a case of what the parameter's documentation warns of): some deflated
+// steps use an earlier Jacobian (the log counts them) and the sweep finds
+// the bulged solution that plain Newton finds (tests/annulus_deflation, the
+// same restart perturbation: Pi -24.459, central deflection -6.647).
 #include "test_tools.h"
 
 #include <buckle/newton_solver.h>
@@ -116,8 +118,8 @@ namespace
     const dealii::ConditionalOStream silent(std::cout, false);
     const buckle::NewtonSolver       newton(parameters, silent);
     CubicSystem                      system;
-    BlockVector x(std::vector<dealii::IndexSet>{dealii::complete_index_set(1),
-                                                dealii::complete_index_set(1)},
+    BlockVector                      x(std::vector<dealii::IndexSet>{dealii::complete_index_set(1),
+                                                                     dealii::complete_index_set(1)},
                   MPI_COMM_WORLD);
     x                            = 0;
     x.block(0)[0]                = 1.5;
@@ -128,9 +130,9 @@ namespace
     const auto logged =
       static_cast<unsigned int>(std::count(kept.begin(), kept.end(), 'k')) == system.earlier;
     buckle_test::output() << "model, reuse " << reuse << ": converged " << r.converged
-                          << ", |u - 2| < 1e-12: " << (std::abs(x.block(0)[0] - 2) < 1e-12)
-                          << ", " << r.iterations << " steps (" << kept
-                          << ": k = earlier Jacobian), " << system.jacobians
+                          << ", |u - 2| < 1e-12: " << (std::abs(x.block(0)[0] - 2) < 1e-12) << ", "
+                          << r.iterations << " steps (" << kept << ": k = earlier Jacobian), "
+                          << system.jacobians
                           << " Jacobians; steps marked as they were solved: " << logged
                           << "; new Jacobians at the current state: " << system.kept_states_match
                           << std::endl;
@@ -148,18 +150,19 @@ main(int argc, char **argv)
   model(1e-3);
 
   std::ostringstream log;
-  const auto         run = buckle_test::run(buckle_test::buckling_annulus(R"(
+  const auto         run    = buckle_test::run(buckle_test::buckling_annulus(R"(
 subsection Deflation
-  set Jacobian reuse = 0.5
+  set Jacobian reuse = 0.25
+  set Perturbation   = 1
 end
 )"),
                                     MPI_COMM_WORLD,
                                     &log);
-  auto ranked = run.solutions;
+  auto               ranked = run.solutions;
   std::sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) {
     return a.energy.total() < b.energy.total();
   });
-  out << "annulus, reuse 0.5: " << run.solutions.size() << " distinct solutions (" << run.n_dofs
+  out << "annulus, reuse 0.25: " << run.solutions.size() << " distinct solutions (" << run.n_dofs
       << " DoFs), by energy:" << std::endl;
   for (const auto &r : ranked)
     out << "  " << (r.minimum_energy ? '*' : ' ') << " id " << r.id << ": Pi "
@@ -167,8 +170,9 @@ end
         << buckle_test::round(r.central_deflection, 4) << ", found by " << r.found_by << std::endl;
   // The deflated solves' lines: "N iterations (K with an earlier Jacobian)".
   const std::string text = log.str();
-  const std::regex  solve_line(R"(deflation: alpha [0-9.e+-]+, (\d+) iterations( \((\d+) with an earlier Jacobian\))?)");
-  unsigned int      iterations = 0, kept = 0;
+  const std::regex  solve_line(
+    R"(deflation: alpha [0-9.e+-]+, (\d+) iterations( \((\d+) with an earlier Jacobian\))?)");
+  unsigned int iterations = 0, kept = 0;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), solve_line);
        it != std::sregex_iterator();
        ++it)

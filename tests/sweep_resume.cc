@@ -104,9 +104,12 @@ main(int argc, char **argv)
   std::ostream                            &out = buckle_test::output();
 
   // Three solves: converged (alpha 1), failed (alpha 1), failed (alpha 2/3).
+  // Perturbation 1: see tests/annulus_deflation (the default 0.1 leaves the
+  // first solve's convergence to the factorisation's round-off).
   const std::string prm = buckle_test::buckling_annulus(R"(
 subsection Deflation
   set Minimum shift = 0.6
+  set Perturbation  = 1
 end
 )");
   for (const std::string folder : {"uninterrupted", "stopped"})

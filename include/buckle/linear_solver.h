@@ -31,7 +31,7 @@ namespace buckle
       unsigned int automatic_crossover = 30000;
       /** Set by choose(): on a failed FGMRES solve, switch to the direct solver. */
       bool         fall_back_to_direct     = false;
-      std::string  direct_solver           = "Amesos_Mumps";
+      std::string  direct_solver           = "MUMPS LDL^T";
       std::string  mumps_ordering          = "metis";
       double       relative_tolerance      = 1e-3;
       unsigned int max_iterations          = 1000;
