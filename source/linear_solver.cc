@@ -39,7 +39,7 @@ namespace buckle
                       "the rest of that mesh. The log names the choice and its reason "
                       "for each mesh, and any switch.");
     prm.declare_entry("Automatic crossover",
-                      "30000",
+                      "80000",
                       Patterns::Integer(0),
                       "'Type' = automatic: meshes with fewer DoFs than this get the "
                       "direct solver (a factorisation costs less than building the AMG "

@@ -100,7 +100,10 @@ namespace buckle
           const std::size_t nnz = problem.use_monolithic_matrix ?
                                     problem.monolithic_jacobian.n_nonzero_elements() :
                                     problem.block_jacobian.n_nonzero_elements();
-          jacobian.build(*numbering, nnz / Utilities::MPI::n_mpi_processes(problem.comm), visit);
+          jacobian.build(*numbering,
+                         nnz / Utilities::MPI::n_mpi_processes(problem.comm),
+                         visit,
+                         true);
           const Mat A = jacobian.matrix();
           check_petsc(KSPCreate(problem.comm, &ldlt));
           check_petsc(KSPSetType(ldlt, KSPPREONLY));

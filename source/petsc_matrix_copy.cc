@@ -42,6 +42,11 @@ namespace buckle
   {
     Mat matrix = A;
     A          = nullptr;
+    // No update() after this: the copies of the entries go before the
+    // caller factorises the matrix.
+    for (auto *v : {&start, &position, &columns})
+      std::vector<PetscInt>().swap(*v);
+    std::vector<PetscScalar>().swap(values);
     return matrix;
   }
 

@@ -28,7 +28,7 @@ namespace buckle
     struct Parameters
     {
       std::string  type                = "automatic";
-      unsigned int automatic_crossover = 30000;
+      unsigned int automatic_crossover = 80000;
       /** Set by choose(): on a failed FGMRES solve, switch to the direct solver. */
       bool         fall_back_to_direct     = false;
       std::string  direct_solver           = "MUMPS LDL^T";

@@ -49,18 +49,22 @@ namespace buckle
   class PetscMatrixCopy
   {
   public:
-    PetscMatrixCopy() = default;
+    PetscMatrixCopy()                        = default;
     PetscMatrixCopy(const PetscMatrixCopy &) = delete;
     PetscMatrixCopy &
     operator=(const PetscMatrixCopy &) = delete;
     ~PetscMatrixCopy();
 
-    /** Make the matrix of the entries @p visit gives, about @p expected_entries. */
+    /**
+     * Make the matrix of the entries @p visit gives, about
+     * @p expected_entries; with @p updatable, keep what update() needs.
+     */
     template <typename Entries>
     void
     build(const ContiguousNumbering &numbering,
           std::size_t                expected_entries,
-          const Entries             &visit);
+          const Entries             &visit,
+          bool                       updatable = false);
 
     /** Overwrite the values with those @p visit gives now (the same entries). */
     template <typename Entries>
@@ -74,7 +78,7 @@ namespace buckle
       return A;
     }
 
-    /** Give the matrix away (the caller destroys it). */
+    /** Give the matrix away (the caller destroys it), and free the rest. */
     Mat
     release();
 
@@ -83,7 +87,7 @@ namespace buckle
     void
     set_rows(InsertMode mode);
 
-    Mat                      A = nullptr;
+    Mat                      A         = nullptr;
     PetscInt                 first_row = 0;
     std::vector<PetscInt>    start;    // of each local row in columns and values
     std::vector<PetscInt>    position; // of the k-th visited entry
@@ -170,7 +174,8 @@ namespace buckle
     if (problem.use_monolithic_matrix)
       {
         const dealii::types::global_dof_index none[2] = {0, 0};
-        for_each_in_rows(problem.monolithic_jacobian, problem.owned_dofs, none, numbering, every, f);
+        for_each_in_rows(
+          problem.monolithic_jacobian, problem.owned_dofs, none, numbering, every, f);
         return;
       }
     const dealii::types::global_dof_index start[2] = {0, problem.dofs_per_block[0]};
@@ -191,7 +196,8 @@ namespace buckle
   void
   PetscMatrixCopy::build(const ContiguousNumbering &numbering,
                          const std::size_t          expected_entries,
-                         const Entries             &visit)
+                         const Entries             &visit,
+                         const bool                 updatable)
   {
     Assert(A == nullptr, dealii::ExcMessage("built already"));
     std::vector<PetscInt>    entry_row, entry_column;
@@ -218,15 +224,16 @@ namespace buckle
     std::partial_sum(start.begin(), start.end(), start.begin());
     columns.resize(entry_row.size());
     values.resize(entry_row.size());
-    position.resize(entry_row.size());
+    position.resize(updatable ? entry_row.size() : 0);
     {
       std::vector<PetscInt> next(start.begin(), start.end() - 1);
       for (std::size_t k = 0; k < entry_row.size(); ++k)
         {
           const PetscInt at = next[entry_row[k]]++;
-          position[k]       = at;
-          columns[at]       = entry_column[k];
-          values[at]        = entry_value[k];
+          if (updatable)
+            position[k] = at;
+          columns[at] = entry_column[k];
+          values[at]  = entry_value[k];
         }
     }
     first_row = numbering.first;
@@ -247,7 +254,7 @@ namespace buckle
   void
   PetscMatrixCopy::update(const Entries &visit)
   {
-    Assert(A != nullptr, dealii::ExcMessage("build() first"));
+    Assert(A != nullptr && !position.empty(), dealii::ExcMessage("build(..., true) first"));
     std::size_t k = 0;
     visit([&](const PetscInt, const PetscInt, const double v) {
       Assert(k < position.size(), dealii::ExcMessage("more entries than built"));
