@@ -173,7 +173,6 @@ namespace buckle
                          type + " (Trilinos: FGMRES + ML AMG/Schur)";
   }
 
-
   bool
   LinearSolver::uses_monolithic_jacobian(const Parameters &parameters)
   {
