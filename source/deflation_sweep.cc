@@ -99,7 +99,8 @@ namespace buckle
                       "this fraction of what it was, the next step solves with the same "
                       "factorisation instead of assembling and factorising the Jacobian at "
                       "the new state (steps that do not reduce |G| as much get a new one). "
-                      "The log's line of each deflated solve counts the steps that did. 0: "
+                      "The log's line of each deflated solve and summary.json's "
+                      "search.deflated_solves[].earlier_jacobians count the steps that did. 0: "
                       "a new Jacobian at every step. Changes the iterates, and with them "
                       "which solutions a sweep finds.");
     prm.declare_entry("Time limit",
@@ -565,7 +566,8 @@ namespace buckle
                                            capped    ? "residual cap" :
                                                        "failed",
                                            timer.wall_time(),
-                                           from_journal});
+                                           from_journal,
+                                           found.kept_jacobians});
               if (!converged)
                 {
                   if (capped && base_id != home_id)

@@ -204,6 +204,7 @@ namespace buckle
           .entry("outcome", s.outcome)
           .entry("seconds", s.seconds)
           .entry("replayed", s.replayed)
+          .entry("earlier_jacobians", s.earlier_jacobians)
           .close('}');
       json.close(']').close('}');
     }

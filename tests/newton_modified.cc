@@ -8,9 +8,10 @@
 // so. Second, the deflation sweep of the small buckling annulus with reuse
 // 0.25 (direct solver; with 0.5 its chord steps drift to the residual cap,
 // a case of what the parameter's documentation warns of): some deflated
-// steps use an earlier Jacobian (the log counts them) and the sweep finds
-// the bulged solution that plain Newton finds (tests/annulus_deflation, the
-// same restart perturbation: Pi -24.459, central deflection -6.647).
+// steps use an earlier Jacobian (the log and the run summary count them,
+// alike) and the sweep finds the bulged solution that plain Newton finds
+// (tests/annulus_deflation, the same restart perturbation: Pi -24.459,
+// central deflection -6.647).
 #include "test_tools.h"
 
 #include <buckle/newton_solver.h>
@@ -180,6 +181,11 @@ end
       iterations += std::stoi((*it)[1]);
       kept += (*it)[3].matched ? std::stoi((*it)[3]) : 0;
     }
+  unsigned int summarised = 0;
+  for (const auto &solve : run.search->sweep.solves)
+    summarised += solve.earlier_jacobians;
   out << "deflated steps with an earlier Jacobian: " << (kept > 0 ? "some" : "none")
-      << ", fewer than all: " << (kept < iterations ? "yes" : "no") << std::endl;
+      << ", fewer than all: " << (kept < iterations ? "yes" : "no")
+      << ", the run summary's count as the log's: " << (summarised == kept ? "yes" : "no")
+      << std::endl;
 }

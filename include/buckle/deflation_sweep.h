@@ -91,7 +91,8 @@ namespace buckle
         double       residual;
         std::string  outcome; // converged, residual cap, failed
         double       seconds;
-        bool         replayed; // from the checkpoint's journal
+        bool         replayed;              // from the checkpoint's journal
+        unsigned int earlier_jacobians = 0; // steps with an earlier Jacobian (modified Newton)
       };
       std::vector<Solve> solves;
       bool               time_limited = false;
