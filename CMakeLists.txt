@@ -21,56 +21,20 @@ deal_ii_initialize_cached_variables()
 project(buckle CXX)
 
 string(TOLOWER "${BUCKLE_LINEAR_ALGEBRA}" BACK_END)
-set(BUCKLE_SOURCES
-  source/parameters.cc
-  source/atomic_file.cc
-  source/material.cc
-  source/electrode_loads.cc
-  source/scene.cc
-  source/load_parameter.cc
-  source/assembler.cc
-  source/problem.cc
-  source/profile_fit.cc
-  source/linear_solver.cc
-  source/petsc_matrix_copy.cc
-  source/linear_solver_${BACK_END}.cc
-  source/elasticity_system.cc
-  source/axisymmetric_system.cc
-  source/axisymmetric_model.cc
-  source/axisymmetric_branch.cc
-  source/fourier_stability.cc
-  source/level.cc
-  source/newton_solver.cc
-  source/load_path.cc
-  source/deflation_norm.cc
-  source/deflation_sweep.cc
-  source/sweep_checkpoint.cc
-  source/parameter_continuation.cc
-  source/solution_measures.cc
-  source/solution_set.cc
-  source/solution_recorder.cc
-  source/solution_search.cc
-  source/spectrum.cc
-  source/stability.cc
-  source/branch_follower.cc
-  source/load_parameter_branch.cc
-  source/elasticity_branch.cc
-  source/voltage_series.cc
-  source/symmetry_images.cc
-  source/output_writer.cc
-  source/run_summary.cc
-  source/driver.cc
-  mesh_generators/grading.cc
-  mesh_generators/polar_sheet.cc
-  )
+# The components, one folder a subsystem (doc/architecture.md): every .cc below
+# source/ but main.cc and the linear algebra back end not chosen. The scenes and
+# models register themselves (static Registration objects): a new scene is a
+# new file in scenes/, a new model a new folder. The library is shared so that
+# every registration runs, referenced or not.
+file(GLOB_RECURSE BUCKLE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/*/*.cc
+  ${CMAKE_SOURCE_DIR}/scenes/*.cc
+  ${CMAKE_SOURCE_DIR}/mesh_generators/*.cc)
+list(FILTER BUCKLE_SOURCES EXCLUDE REGEX "/linear_solver_(petsc|trilinos|petsc_columns)\\.cc$")
+list(APPEND BUCKLE_SOURCES source/solvers/linear_solver_${BACK_END}.cc)
 if(BUCKLE_LINEAR_ALGEBRA STREQUAL "PETSc")
-  list(APPEND BUCKLE_SOURCES source/linear_solver_petsc_columns.cc)
+  list(APPEND BUCKLE_SOURCES source/solvers/linear_solver_petsc_columns.cc)
 endif()
-# The scenes register themselves (static Scene::Registration objects): a new
-# scene is a new file in scenes/. The library is shared so that every scene's
-# registration runs, referenced or not.
-file(GLOB BUCKLE_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.cc)
-list(APPEND BUCKLE_SOURCES ${BUCKLE_SCENES})
 
 add_library(buckle_lib SHARED ${BUCKLE_SOURCES})
 target_include_directories(buckle_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)

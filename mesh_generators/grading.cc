@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/core/parameter_tools.h>
 #include <buckle/mesh_generators/grading.h>
-#include <buckle/parameters.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/electrode_loads.h>
+#include <buckle/core/electrode_loads.h>
+#include <buckle/core/parameter_tools.h>
 #include <buckle/mesh_generators/polar_sheet.h>
-#include <buckle/parameters.h>
 
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>

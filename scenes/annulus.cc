@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/parameters.h>
+#include <buckle/core/parameter_tools.h>
 #include <buckle/scenes/circular_scene.h>
 
 #include <algorithm>
@@ -20,10 +20,14 @@ namespace buckle
   class AnnulusScene : public CircularScene
   {
   public:
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    explicit AnnulusScene(const ElectrodeLoads &loads);
 
-    AnnulusScene(dealii::ParameterHandler &prm, const ElectrodeLoads &loads);
+    void
+    add_parameters(dealii::ParameterHandler &prm) override;
+
+    /** Check the entries against each other and the loads, and plan the rings. */
+    void
+    set_up() override;
 
     std::string
     description() const override;
@@ -45,6 +49,7 @@ namespace buckle
     edge_distance(const dealii::Point<3> &X, dealii::Tensor<1, 3> &normal) const override;
 
     double inner_radius;           // r0
+    double electrode_width;        // l0 = R0 - r0
     double outer_electrode_radius; // R0
     double active_size;
     double inner_size;
@@ -60,42 +65,44 @@ namespace buckle
     const std::string section = "Annulus";
   }
 
+  AnnulusScene::AnnulusScene(const ElectrodeLoads &loads)
+    : CircularScene(loads, section)
+  {}
+
   void
-  AnnulusScene::declare_parameters(ParameterHandler &prm)
+  AnnulusScene::add_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection(section);
-    CircularScene::declare_parameters(prm);
-    prm.declare_entry("Electrode outer radius",
-                      "166.6666666666667",
-                      Patterns::Double(0.0),
-                      "Outer radius R0 of the annular electrode.");
-    prm.declare_entry("Electrode width",
-                      "53.33333333333333",
-                      Patterns::Double(0.0),
-                      "Width l0 = R0 - r0 of the annular electrode.");
-    prm.declare_entry("Element size in active region",
-                      "8",
-                      Patterns::Double(0.0),
-                      "Coarse in-plane element size over the electrode (along the arc at "
-                      "R0 and across the annulus); set it from the expected ripple "
-                      "wavelength (at least 6-8 elements per wavelength after refinement).");
-    prm.declare_entry("Element size inside",
-                      "16",
-                      Patterns::Double(0.0),
-                      "Coarse radial element size inside the inner edge.");
-    prm.leave_subsection();
+    ParameterTools::Section entries(prm, section);
+    CircularScene::add_circular_parameters(entries);
+    entries.add("Electrode outer radius",
+                outer_electrode_radius,
+                "166.6666666666667",
+                Patterns::Double(0.0),
+                "Outer radius R0 of the annular electrode.");
+    entries.add("Electrode width",
+                electrode_width,
+                "53.33333333333333",
+                Patterns::Double(0.0),
+                "Width l0 = R0 - r0 of the annular electrode.");
+    entries.add("Element size in active region",
+                active_size,
+                "8",
+                Patterns::Double(0.0),
+                "Coarse in-plane element size over the electrode (along the arc at "
+                "R0 and across the annulus); set it from the expected ripple "
+                "wavelength (at least 6-8 elements per wavelength after refinement).");
+    entries.add("Element size inside",
+                inner_size,
+                "16",
+                Patterns::Double(0.0),
+                "Coarse radial element size inside the inner edge.");
   }
 
-  AnnulusScene::AnnulusScene(ParameterHandler &prm, const ElectrodeLoads &loads)
-    : CircularScene(loads, section)
+  void
+  AnnulusScene::set_up()
   {
-    prm.enter_subsection(section);
-    parse_parameters(prm);
-    outer_electrode_radius = prm.get_double("Electrode outer radius");
-    inner_radius           = outer_electrode_radius - prm.get_double("Electrode width");
-    active_size            = prm.get_double("Element size in active region");
-    inner_size             = prm.get_double("Element size inside");
-    prm.leave_subsection();
+    ElectrodeScene::set_up();
+    inner_radius = outer_electrode_radius - electrode_width;
 
     ParameterTools::require(outer_radius > 0, section, "Diameter", "must be positive");
     ParameterTools::require(outer_electrode_radius > 0,
@@ -230,9 +237,6 @@ namespace buckle
     const Scene::Registration registration(
       "annulus",
       "annular electrode on a clamped disc, subsection 'Annulus'",
-      &AnnulusScene::declare_parameters,
-      [](dealii::ParameterHandler &prm, const ElectrodeLoads &loads) -> std::unique_ptr<Scene> {
-        return std::make_unique<AnnulusScene>(prm, loads);
-      });
+      [](const ElectrodeLoads &loads) { return std::make_unique<AnnulusScene>(loads); });
   } // namespace
 } // namespace buckle

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/parameters.h>
-#include <buckle/scene.h>
+#include <buckle/core/parameter_tools.h>
+#include <buckle/core/scene.h>
 
 #include <deal.II/base/parsed_function.h>
 #include <deal.II/base/utilities.h>
@@ -26,10 +26,17 @@ namespace buckle
   class BoxScene : public Scene
   {
   public:
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    /**
+     * Bind the entries of subsection 'Box' and declare its expression
+     * subsections (deal.II's ParsedFunction, which reads them itself from
+     * @p prm when the scene is set up).
+     */
+    void
+    add_parameters(dealii::ParameterHandler &prm) override;
 
-    explicit BoxScene(dealii::ParameterHandler &prm);
+    /** Check the sizes and the face conditions, and read and probe the expressions. */
+    void
+    set_up() override;
 
     std::string
     description() const override;
@@ -59,6 +66,14 @@ namespace buckle
     exact_solution() const override;
 
   private:
+    /** A ParsedFunction with @p n_components read from subsection Box/@p name, probed. */
+    std::unique_ptr<dealii::Functions::ParsedFunction<3>>
+    parse_function(const std::string &name, unsigned int n_components) const;
+
+    dealii::ParameterHandler                                            *parameters = nullptr;
+    std::string                                                          size_entry;
+    std::string                                                          subdivisions_entry;
+    bool                                                                 compare_exact = false;
     dealii::Point<3>                                                     size;
     std::array<unsigned int, 3>                                          subdivisions;
     std::array<std::string, 6>                                           condition;
@@ -80,27 +95,31 @@ namespace buckle
   } // namespace
 
   void
-  BoxScene::declare_parameters(ParameterHandler &prm)
+  BoxScene::add_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection(section);
-    prm.declare_entry("Size",
-                      "1, 1, 1",
-                      Patterns::List(Patterns::Double(0.0), 3, 3),
-                      "Edge lengths Lx, Ly, Lz of the block [0,Lx] x [0,Ly] x [0,Lz].");
-    prm.declare_entry("Subdivisions",
-                      "2, 2, 2",
-                      Patterns::List(Patterns::Integer(1, 1024), 3, 3),
-                      "Coarse cells along x, y and z.");
+    parameters = &prm;
+    ParameterTools::Section entries(prm, section);
+    entries.add("Size",
+                size_entry,
+                "1, 1, 1",
+                Patterns::List(Patterns::Double(0.0), 3, 3),
+                "Edge lengths Lx, Ly, Lz of the block [0,Lx] x [0,Ly] x [0,Lz].");
+    entries.add("Subdivisions",
+                subdivisions_entry,
+                "2, 2, 2",
+                Patterns::List(Patterns::Integer(1, 1024), 3, 3),
+                "Coarse cells along x, y and z.");
     for (unsigned int f = 0; f < 6; ++f)
       {
-        prm.declare_entry("Face " + face_names[f],
-                          "free",
-                          Patterns::Selection("clamped|symmetry|free|traction"),
-                          "Condition on the face " + face_names[f] +
-                            ": clamped (u = 0), symmetry (normal displacement 0, "
-                            "no shear traction), free, or traction (see the "
-                            "subsection 'Traction on " +
-                            face_names[f] + "').");
+        entries.add("Face " + face_names[f],
+                    condition[f],
+                    "free",
+                    Patterns::Selection("clamped|symmetry|free|traction"),
+                    "Condition on the face " + face_names[f] +
+                      ": clamped (u = 0), symmetry (normal displacement 0, "
+                      "no shear traction), free, or traction (see the "
+                      "subsection 'Traction on " +
+                      face_names[f] + "').");
         prm.enter_subsection("Traction on " + face_names[f]);
         Functions::ParsedFunction<3>::declare_parameters(prm, 3);
         prm.leave_subsection();
@@ -108,88 +127,33 @@ namespace buckle
     prm.enter_subsection("Body force");
     Functions::ParsedFunction<3>::declare_parameters(prm, 3);
     prm.leave_subsection();
-    prm.declare_entry("Compare with exact solution",
-                      "false",
-                      Patterns::Bool(),
-                      "If true, print the L2 and H1 errors of u and the L2 error of p "
-                      "against the subsection 'Exact solution'.");
+    entries.add("Compare with exact solution",
+                compare_exact,
+                "false",
+                Patterns::Bool(),
+                "If true, print the L2 and H1 errors of u and the L2 error of p "
+                "against the subsection 'Exact solution'.");
     prm.enter_subsection("Exact solution");
     Functions::ParsedFunction<3>::declare_parameters(prm, 4);
     prm.leave_subsection();
-    prm.leave_subsection();
   }
 
-  BoxScene::BoxScene(ParameterHandler &prm)
+  void
+  BoxScene::set_up()
   {
-    prm.enter_subsection(section);
-    const auto l = Utilities::split_string_list(prm.get("Size"));
-    const auto n = Utilities::split_string_list(prm.get("Subdivisions"));
+    const auto l = Utilities::split_string_list(size_entry);
+    const auto n = Utilities::split_string_list(subdivisions_entry);
     for (unsigned int d = 0; d < 3; ++d)
       {
         size[d]         = Utilities::string_to_double(l[d]);
         subdivisions[d] = Utilities::string_to_int(n[d]);
         ParameterTools::require(size[d] > 0, section, "Size", "lengths must be positive");
       }
-    // muparser reads an expression only when it is first evaluated (and
-    // deal.II then prints the parser's complaint to std::cerr): evaluate each
-    // one at the corners and the centre of the block here, quietly, so that
-    // a bad or non-finite expression is an input error before anything runs.
-    std::vector<Point<3>> probes = {size * 0.5};
-    for (unsigned int v = 0; v < 8; ++v)
-      probes.emplace_back((v & 1) * size[0], ((v >> 1) & 1) * size[1], ((v >> 2) & 1) * size[2]);
-    auto parse = [&](const std::string &name, const unsigned int n_components) {
-      auto f = std::make_unique<Functions::ParsedFunction<3>>(n_components);
-      prm.enter_subsection(name);
-      std::ostringstream quiet;
-      std::streambuf    *cerr_buffer = std::cerr.rdbuf(quiet.rdbuf());
-      try
-        {
-          f->parse_parameters(prm);
-          Vector<double> values(n_components);
-          for (const auto &X : probes)
-            {
-              f->vector_value(X, values);
-              for (unsigned int c = 0; c < n_components; ++c)
-                if (!std::isfinite(values[c]))
-                  {
-                    std::ostringstream where;
-                    where << "Function expression: component " << c << " is not finite at (" << X
-                          << ")";
-                    throw InputError(where.str());
-                  }
-            }
-        }
-      catch (const ExceptionBase &e)
-        {
-          std::cerr.rdbuf(cerr_buffer);
-          prm.leave_subsection();
-          std::ostringstream info;
-          e.print_info(info);
-          std::istringstream words(info.str());
-          std::string        text, word;
-          while (words >> word)
-            text += (text.empty() ? "" : " ") + word;
-          throw InputError(section + "/" + name + ": " + text);
-        }
-      catch (const InputError &e)
-        {
-          std::cerr.rdbuf(cerr_buffer);
-          prm.leave_subsection();
-          throw InputError(section + "/" + name + "/" + e.what());
-        }
-      std::cerr.rdbuf(cerr_buffer);
-      prm.leave_subsection();
-      return f;
-    };
     for (unsigned int f = 0; f < 6; ++f)
-      {
-        condition[f] = prm.get("Face " + face_names[f]);
-        traction[f]  = parse("Traction on " + face_names[f], 3);
-      }
-    body = parse("Body force", 3);
-    if (prm.get_bool("Compare with exact solution"))
-      exact = parse("Exact solution", 4);
-    prm.leave_subsection();
+      traction[f] = parse_function("Traction on " + face_names[f], 3);
+    body = parse_function("Body force", 3);
+    if (compare_exact)
+      exact = parse_function("Exact solution", 4);
 
     bool held[3] = {false, false, false};
     for (unsigned int f = 0; f < 6; ++f)
@@ -202,6 +166,65 @@ namespace buckle
                             "Face xmin",
                             "the face conditions leave a rigid translation free; clamp a "
                             "face or set symmetry planes in all three directions");
+  }
+
+  std::unique_ptr<Functions::ParsedFunction<3>>
+  BoxScene::parse_function(const std::string &name, const unsigned int n_components) const
+  {
+    ParameterHandler &prm = *parameters;
+    prm.enter_subsection(section);
+    // muparser reads an expression only when it is first evaluated (and
+    // deal.II then prints the parser's complaint to std::cerr): evaluate each
+    // one at the corners and the centre of the block here, quietly, so that
+    // a bad or non-finite expression is an input error before anything runs.
+    std::vector<Point<3>> probes = {size * 0.5};
+    for (unsigned int v = 0; v < 8; ++v)
+      probes.emplace_back((v & 1) * size[0], ((v >> 1) & 1) * size[1], ((v >> 2) & 1) * size[2]);
+    auto f = std::make_unique<Functions::ParsedFunction<3>>(n_components);
+    prm.enter_subsection(name);
+    std::ostringstream quiet;
+    std::streambuf    *cerr_buffer = std::cerr.rdbuf(quiet.rdbuf());
+    try
+      {
+        f->parse_parameters(prm);
+        Vector<double> values(n_components);
+        for (const auto &X : probes)
+          {
+            f->vector_value(X, values);
+            for (unsigned int c = 0; c < n_components; ++c)
+              if (!std::isfinite(values[c]))
+                {
+                  std::ostringstream where;
+                  where << "Function expression: component " << c << " is not finite at (" << X
+                        << ")";
+                  throw InputError(where.str());
+                }
+          }
+      }
+    catch (const ExceptionBase &e)
+      {
+        std::cerr.rdbuf(cerr_buffer);
+        prm.leave_subsection();
+        prm.leave_subsection();
+        std::ostringstream info;
+        e.print_info(info);
+        std::istringstream words(info.str());
+        std::string        text, word;
+        while (words >> word)
+          text += (text.empty() ? "" : " ") + word;
+        throw InputError(section + "/" + name + ": " + text);
+      }
+    catch (const InputError &e)
+      {
+        std::cerr.rdbuf(cerr_buffer);
+        prm.leave_subsection();
+        prm.leave_subsection();
+        throw InputError(section + "/" + name + "/" + e.what());
+      }
+    std::cerr.rdbuf(cerr_buffer);
+    prm.leave_subsection();
+    prm.leave_subsection();
+    return f;
   }
 
   std::string
@@ -317,9 +340,6 @@ namespace buckle
     const Scene::Registration registration(
       "box",
       "verification block with expression loads and an optional exact solution, subsection 'Box'",
-      &BoxScene::declare_parameters,
-      [](dealii::ParameterHandler &prm, const ElectrodeLoads &) -> std::unique_ptr<Scene> {
-        return std::make_unique<BoxScene>(prm);
-      });
+      [](const ElectrodeLoads &) { return std::make_unique<BoxScene>(); });
   } // namespace
 } // namespace buckle

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/parameters.h>
+#include <buckle/core/parameter_tools.h>
 #include <buckle/scenes/circular_scene.h>
 
 #include <algorithm>
@@ -18,47 +18,43 @@ namespace buckle
   }
 
   void
-  CircularScene::declare_parameters(ParameterHandler &prm)
+  CircularScene::add_circular_parameters(ParameterTools::Section &entries)
   {
-    prm.declare_entry("Diameter",
-                      "666.6666666666667",
-                      Patterns::Double(0.0),
-                      "Diameter of the clamped disc, in units of the thickness D0.");
-    prm.declare_entry("Domain",
-                      "quarter",
-                      Patterns::Selection("quarter|half|full"),
-                      "Part of the disc simulated: 'quarter' (symmetry planes x = 0 and "
-                      "y = 0), 'half' (y >= 0, symmetry plane y = 0; admits longer ripple "
-                      "wavelengths) or 'full'.");
-    prm.declare_entry("Element size at clamp",
-                      "40",
-                      Patterns::Double(0.0),
-                      "Largest radial size of coarse elements towards the clamp.");
-    prm.declare_entry("Radial growth ratio",
-                      "1.25",
-                      Patterns::Double(1.0),
-                      "Ratio of neighbouring radial element sizes outside the electrode.");
-    prm.declare_entry("Elements across fringe band",
-                      "2",
-                      Patterns::Integer(1),
-                      "Coarse elements across each fringe band (its edges and the "
-                      "electrode edge are element faces); a band must hold at least two at "
-                      "the final resolution.");
-    prm.declare_entry("Layers through thickness",
-                      "1",
-                      Patterns::Integer(1, 16),
-                      "Coarse element layers through the thickness.");
-  }
-
-  void
-  CircularScene::parse_parameters(ParameterHandler &prm)
-  {
-    outer_radius    = 0.5 * prm.get_double("Diameter");
-    domain          = prm.get("Domain");
-    clamp_size      = prm.get_double("Element size at clamp");
-    growth_ratio    = prm.get_double("Radial growth ratio");
-    fringe_elements = prm.get_integer("Elements across fringe band");
-    layers          = prm.get_integer("Layers through thickness");
+    entries.add(
+      "Diameter",
+      [this](const std::string &v) { outer_radius = 0.5 * Utilities::string_to_double(v); },
+      "666.6666666666667",
+      Patterns::Double(0.0),
+      "Diameter of the clamped disc, in units of the thickness D0.");
+    entries.add("Domain",
+                domain,
+                "quarter",
+                Patterns::Selection("quarter|half|full"),
+                "Part of the disc simulated: 'quarter' (symmetry planes x = 0 and "
+                "y = 0), 'half' (y >= 0, symmetry plane y = 0; admits longer ripple "
+                "wavelengths) or 'full'.");
+    entries.add("Element size at clamp",
+                clamp_size,
+                "40",
+                Patterns::Double(0.0),
+                "Largest radial size of coarse elements towards the clamp.");
+    entries.add("Radial growth ratio",
+                growth_ratio,
+                "1.25",
+                Patterns::Double(1.0),
+                "Ratio of neighbouring radial element sizes outside the electrode.");
+    entries.add("Elements across fringe band",
+                fringe_elements,
+                "2",
+                Patterns::Integer(1),
+                "Coarse elements across each fringe band (its edges and the "
+                "electrode edge are element faces); a band must hold at least two at "
+                "the final resolution.");
+    entries.add("Layers through thickness",
+                layers,
+                "1",
+                Patterns::Integer(1, 16),
+                "Coarse element layers through the thickness.");
   }
 
   void

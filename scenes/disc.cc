@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/parameters.h>
+#include <buckle/core/parameter_tools.h>
 #include <buckle/scenes/circular_scene.h>
 
 #include <algorithm>
@@ -21,10 +21,14 @@ namespace buckle
   class DiscScene : public CircularScene
   {
   public:
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    explicit DiscScene(const ElectrodeLoads &loads);
 
-    DiscScene(dealii::ParameterHandler &prm, const ElectrodeLoads &loads);
+    void
+    add_parameters(dealii::ParameterHandler &prm) override;
+
+    /** Check the entries against each other and the loads, and plan the rings. */
+    void
+    set_up() override;
 
     std::string
     description() const override;
@@ -50,31 +54,33 @@ namespace buckle
     const std::string section = "Disc";
   }
 
+  DiscScene::DiscScene(const ElectrodeLoads &loads)
+    : CircularScene(loads, section)
+  {}
+
   void
-  DiscScene::declare_parameters(ParameterHandler &prm)
+  DiscScene::add_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection(section);
-    CircularScene::declare_parameters(prm);
-    prm.declare_entry("Electrode diameter",
-                      "266.6666666666667",
-                      Patterns::Double(0.0),
-                      "Diameter l0 of the circular electrode (active region).");
-    prm.declare_entry("Element size in active region",
-                      "10",
-                      Patterns::Double(0.0),
-                      "In-plane size h_a of the coarse (level 0) elements over the "
-                      "electrode and the fringe band; each global refinement halves it.");
-    prm.leave_subsection();
+    ParameterTools::Section entries(prm, section);
+    CircularScene::add_circular_parameters(entries);
+    entries.add(
+      "Electrode diameter",
+      [this](const std::string &v) { electrode_radius = 0.5 * Utilities::string_to_double(v); },
+      "266.6666666666667",
+      Patterns::Double(0.0),
+      "Diameter l0 of the circular electrode (active region).");
+    entries.add("Element size in active region",
+                active_size,
+                "10",
+                Patterns::Double(0.0),
+                "In-plane size h_a of the coarse (level 0) elements over the "
+                "electrode and the fringe band; each global refinement halves it.");
   }
 
-  DiscScene::DiscScene(ParameterHandler &prm, const ElectrodeLoads &loads)
-    : CircularScene(loads, section)
+  void
+  DiscScene::set_up()
   {
-    prm.enter_subsection(section);
-    parse_parameters(prm);
-    electrode_radius = 0.5 * prm.get_double("Electrode diameter");
-    active_size      = prm.get_double("Element size in active region");
-    prm.leave_subsection();
+    ElectrodeScene::set_up();
 
     ParameterTools::require(outer_radius > 0, section, "Diameter", "must be positive");
     ParameterTools::require(electrode_radius > 0,
@@ -165,12 +171,9 @@ namespace buckle
 {
   namespace
   {
-    const Scene::Registration registration(
-      "disc",
-      "circular electrode on a clamped disc, subsection 'Disc'",
-      &DiscScene::declare_parameters,
-      [](dealii::ParameterHandler &prm, const ElectrodeLoads &loads) -> std::unique_ptr<Scene> {
-        return std::make_unique<DiscScene>(prm, loads);
-      });
+    const Scene::Registration
+      registration("disc",
+                   "circular electrode on a clamped disc, subsection 'Disc'",
+                   [](const ElectrodeLoads &loads) { return std::make_unique<DiscScene>(loads); });
   } // namespace
 } // namespace buckle

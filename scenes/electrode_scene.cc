@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/parameters.h>
+#include <buckle/core/parameter_tools.h>
 #include <buckle/scenes/electrode_scene.h>
 
 namespace buckle

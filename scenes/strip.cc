@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/electrode_loads.h>
+#include <buckle/core/electrode_loads.h>
+#include <buckle/core/parameter_tools.h>
 #include <buckle/mesh_generators/grading.h>
-#include <buckle/parameters.h>
 #include <buckle/scenes/electrode_scene.h>
 
 #include <deal.II/grid/grid_generator.h>
@@ -41,10 +41,14 @@ namespace buckle
       top        = 4
     };
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    explicit StripScene(const ElectrodeLoads &loads);
 
-    StripScene(dealii::ParameterHandler &prm, const ElectrodeLoads &loads);
+    void
+    add_parameters(dealii::ParameterHandler &prm) override;
+
+    /** Check the entries against each other and the loads, and plan the coarse mesh. */
+    void
+    set_up() override;
 
     std::string
     description() const override;
@@ -115,72 +119,74 @@ namespace buckle
     const std::string section = "Strip";
   }
 
+  StripScene::StripScene(const ElectrodeLoads &loads)
+    : ElectrodeScene(loads)
+  {}
+
   void
-  StripScene::declare_parameters(ParameterHandler &prm)
+  StripScene::add_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection(section);
-    prm.declare_entry("Half width",
-                      "92.5",
-                      Patterns::Double(0.0),
-                      "L0/2, the simulated half of the strip's width (x, from the symmetry "
-                      "plane x = 0 to the clamped frame), in units of the thickness D0.");
-    prm.declare_entry("Height",
-                      "250",
-                      Patterns::Double(0.0),
-                      "H0, the strip's length along y (the electrode's length); the ends "
-                      "y = 0 and y = H0 hold u_y = 0.");
-    prm.declare_entry("Electrode half width",
-                      "46.25",
-                      Patterns::Double(0.0),
-                      "l0/2, the simulated half of the electrode's width: the electrode "
-                      "covers 0 <= x <= l0/2 over the whole height.");
-    prm.declare_entry("Element size along electrode",
-                      "10",
-                      Patterns::Double(0.0),
-                      "Coarse element size h_y along y (uniform over the whole height, "
-                      "rounded to an even number of cells); set it from the expected ripple "
-                      "wavelength (at least 6-8 elements per wavelength after refinement).");
-    prm.declare_entry("Element size across active region",
-                      "8",
-                      Patterns::Double(0.0),
-                      "Coarse element size h_x across the electrode (x), up to the fringe "
-                      "band.");
-    prm.declare_entry("Element size at clamp",
-                      "20",
-                      Patterns::Double(0.0),
-                      "Largest x size of coarse elements towards the clamp.");
-    prm.declare_entry("Growth ratio",
-                      "1.25",
-                      Patterns::Double(1.0),
-                      "Ratio of neighbouring x element sizes between the fringe band and "
-                      "the clamp.");
-    prm.declare_entry("Elements across fringe band",
-                      "2",
-                      Patterns::Integer(1),
-                      "Coarse elements across the fringe band (its edges and the electrode "
-                      "edge are element faces); the band must hold at least two at the "
-                      "final resolution.");
-    prm.declare_entry("Layers through thickness",
-                      "1",
-                      Patterns::Integer(1, 16),
-                      "Coarse element layers through the thickness.");
-    prm.leave_subsection();
+    ParameterTools::Section entries(prm, section);
+    entries.add("Half width",
+                half_width,
+                "92.5",
+                Patterns::Double(0.0),
+                "L0/2, the simulated half of the strip's width (x, from the symmetry "
+                "plane x = 0 to the clamped frame), in units of the thickness D0.");
+    entries.add("Height",
+                height,
+                "250",
+                Patterns::Double(0.0),
+                "H0, the strip's length along y (the electrode's length); the ends "
+                "y = 0 and y = H0 hold u_y = 0.");
+    entries.add("Electrode half width",
+                electrode_half_width,
+                "46.25",
+                Patterns::Double(0.0),
+                "l0/2, the simulated half of the electrode's width: the electrode "
+                "covers 0 <= x <= l0/2 over the whole height.");
+    entries.add("Element size along electrode",
+                size_along,
+                "10",
+                Patterns::Double(0.0),
+                "Coarse element size h_y along y (uniform over the whole height, "
+                "rounded to an even number of cells); set it from the expected ripple "
+                "wavelength (at least 6-8 elements per wavelength after refinement).");
+    entries.add("Element size across active region",
+                size_across,
+                "8",
+                Patterns::Double(0.0),
+                "Coarse element size h_x across the electrode (x), up to the fringe "
+                "band.");
+    entries.add("Element size at clamp",
+                clamp_size,
+                "20",
+                Patterns::Double(0.0),
+                "Largest x size of coarse elements towards the clamp.");
+    entries.add("Growth ratio",
+                growth_ratio,
+                "1.25",
+                Patterns::Double(1.0),
+                "Ratio of neighbouring x element sizes between the fringe band and "
+                "the clamp.");
+    entries.add("Elements across fringe band",
+                fringe_elements,
+                "2",
+                Patterns::Integer(1),
+                "Coarse elements across the fringe band (its edges and the electrode "
+                "edge are element faces); the band must hold at least two at the "
+                "final resolution.");
+    entries.add("Layers through thickness",
+                layers,
+                "1",
+                Patterns::Integer(1, 16),
+                "Coarse element layers through the thickness.");
   }
 
-  StripScene::StripScene(ParameterHandler &prm, const ElectrodeLoads &loads)
-    : ElectrodeScene(loads)
+  void
+  StripScene::set_up()
   {
-    prm.enter_subsection(section);
-    half_width           = prm.get_double("Half width");
-    height               = prm.get_double("Height");
-    electrode_half_width = prm.get_double("Electrode half width");
-    size_along           = prm.get_double("Element size along electrode");
-    size_across          = prm.get_double("Element size across active region");
-    clamp_size           = prm.get_double("Element size at clamp");
-    growth_ratio         = prm.get_double("Growth ratio");
-    fringe_elements      = prm.get_integer("Elements across fringe band");
-    layers               = prm.get_integer("Layers through thickness");
-    prm.leave_subsection();
+    ElectrodeScene::set_up();
 
     ParameterTools::require(half_width > 0, section, "Half width", "must be positive");
     ParameterTools::require(height > 0, section, "Height", "must be positive");
@@ -404,12 +410,9 @@ namespace buckle
 {
   namespace
   {
-    const Scene::Registration registration(
-      "strip",
-      "long rectangular electrode in a clamped frame, subsection 'Strip'",
-      &StripScene::declare_parameters,
-      [](dealii::ParameterHandler &prm, const ElectrodeLoads &loads) -> std::unique_ptr<Scene> {
-        return std::make_unique<StripScene>(prm, loads);
-      });
+    const Scene::Registration
+      registration("strip",
+                   "long rectangular electrode in a clamped frame, subsection 'Strip'",
+                   [](const ElectrodeLoads &loads) { return std::make_unique<StripScene>(loads); });
   } // namespace
 } // namespace buckle

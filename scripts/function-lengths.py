@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: LGPL-2.1-or-later
-"""List the C++ functions longer than a limit (default 150 lines), with file and line.
+"""List the C++ functions longer than a limit (default 100 lines), with file and line.
 
     scripts/function-lengths.py [--limit N] [FILES...]   (default: source/ scenes/ mesh_generators/)
 
@@ -56,10 +56,10 @@ def functions(path):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--limit", type=int, default=150)
+    parser.add_argument("--limit", type=int, default=100)
     parser.add_argument("files", nargs="*")
     args = parser.parse_args()
-    files = args.files or sorted(glob.glob("source/*.cc") + glob.glob("scenes/*.cc") +
+    files = args.files or sorted(glob.glob("source/**/*.cc", recursive=True) + glob.glob("scenes/*.cc") +
                                  glob.glob("mesh_generators/*.cc"))
     all_functions = [f for path in files for f in functions(path)]
     over = sorted((f for f in all_functions if f[0] > args.limit), reverse=True)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/driver.h>
+#include <buckle/app/driver.h>
+#include <buckle/core/parameter_file.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -60,7 +61,7 @@ main(int argc, char **argv)
     }
 
   dealii::ParameterHandler prm;
-  Driver::declare_parameters(prm);
+  Driver                   driver(comm, prm, std::cout);
   if (print)
     {
       if (root && markdown)
@@ -79,7 +80,6 @@ main(int argc, char **argv)
           prm.set("Resume", true);
           prm.leave_subsection();
         }
-      Driver driver(comm, prm, std::cout);
       driver.run();
     }
   catch (const InputError &e)

@@ -7,7 +7,7 @@
 // wavelength 2 pi r / 6.
 #include "test_tools.h"
 
-#include <buckle/scene.h>
+#include <buckle/core/scene.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -64,14 +64,9 @@ main(int argc, char **argv)
       << (q.solution.energy.traction < n.solution.energy.traction ? "yes" : "no") << std::endl;
 
   // The ripple counter on a prescribed wave.
-  dealii::ParameterHandler prm;
-  buckle::Driver::declare_parameters(prm);
-  prm.parse_input_from_string(small_annulus(""));
-  buckle::ElectrodeLoads loads;
-  loads.parse_parameters(prm);
-  const auto      annulus = buckle::Scene::create("annulus", prm, loads);
-  const auto     &scene   = *annulus;
-  buckle::Problem problem(MPI_COMM_WORLD, scene, 2);
+  const buckle_test::Input input(small_annulus(""));
+  const auto              &scene = input.config.scene();
+  buckle::Problem          problem(MPI_COMM_WORLD, scene, 2);
   problem.make_mesh(1);
   problem.setup_system();
   struct Wave : dealii::Function<3>

@@ -231,13 +231,9 @@ main(int argc, char **argv)
   // size raises nothing.
   for (const auto &[name, text] : bases)
     {
-      dealii::ParameterHandler prm;
-      buckle::Driver::declare_parameters(prm);
-      std::ostringstream log;
       try
         {
-          prm.parse_input_from_string(text);
-          buckle::Driver driver(MPI_COMM_WORLD, prm, log);
+          const buckle_test::Input input(text);
           out << "base " << name << ": valid" << std::endl;
         }
       catch (const std::exception &e)

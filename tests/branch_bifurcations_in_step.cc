@@ -14,7 +14,7 @@
 // switched branch's state at the given parameter is kept.
 #include "test_tools.h"
 
-#include <buckle/branch_follower.h>
+#include <buckle/branches/branch_follower.h>
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 // locate it to 1e-3 and see the index change there.
 #include "test_tools.h"
 
-#include <buckle/branch_follower.h>
+#include <buckle/branches/branch_follower.h>
 
 #include <cmath>
 

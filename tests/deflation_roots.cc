@@ -5,7 +5,7 @@
 // never returning a known root.
 #include "test_tools.h"
 
-#include <buckle/deflation.h>
+#include <buckle/search/deflation.h>
 
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>

@@ -12,13 +12,13 @@
 // wavenumber whose eigenvalue it matches.
 #include "test_tools.h"
 
-#include <buckle/axisymmetric_system.h>
-#include <buckle/fourier_stability.h>
-#include <buckle/load_path.h>
-#include <buckle/material.h>
-#include <buckle/newton_solver.h>
+#include <buckle/axisymmetric/axisymmetric_system.h>
+#include <buckle/axisymmetric/fourier_stability.h>
+#include <buckle/core/material.h>
+#include <buckle/fe/load_path.h>
+#include <buckle/fe/newton_solver.h>
 #include <buckle/scenes/circular_scene.h>
-#include <buckle/spectrum.h>
+#include <buckle/stability/spectrum.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -45,23 +45,14 @@ namespace
   void
   m0_against_hessian(std::ostream &out)
   {
-    dealii::ParameterHandler prm;
-    buckle::Driver::declare_parameters(prm);
-    prm.parse_input_from_string(buckle_test::small_disc());
-    buckle::ElectrodeLoads loads;
-    loads.parse_parameters(prm);
-    const auto                       scene = buckle::Scene::create("disc", prm, loads);
-    auto                            &disc  = dynamic_cast<buckle::CircularScene &>(*scene);
-    buckle::MooneyRivlin::Parameters material_parameters;
-    material_parameters.parse_parameters(prm);
-    const buckle::MooneyRivlin       material(material_parameters);
-    buckle::NewtonSolver::Parameters newton_parameters;
-    newton_parameters.parse_parameters(prm);
-    buckle::LoadPath::Parameters path_parameters;
-    path_parameters.parse_parameters(prm);
-    std::ostringstream               sink;
-    const dealii::ConditionalOStream log(sink, false);
-    const buckle::NewtonSolver       newton(newton_parameters, log);
+    buckle_test::Input                      input(buckle_test::small_disc());
+    auto                                   &disc = *input.config.scene().circular();
+    const buckle::MooneyRivlin              material(input.config.material);
+    const buckle::NewtonSolver::Parameters &newton_parameters = input.config.newton;
+    const buckle::LoadPath::Parameters     &path_parameters   = input.config.load_path;
+    std::ostringstream                      sink;
+    const dealii::ConditionalOStream        log(sink, false);
+    const buckle::NewtonSolver              newton(newton_parameters, log);
     dealii::TimerOutput timer(sink, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
     buckle::AxisymmetricSystem system(disc, material, 2, timer);
     system.setup(0);

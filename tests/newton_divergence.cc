@@ -13,10 +13,10 @@
 // NaN or inf in any file it wrote.
 #include "test_tools.h"
 
-#include <buckle/electrode_loads.h>
-#include <buckle/newton_solver.h>
-#include <buckle/output_writer.h>
-#include <buckle/scene.h>
+#include <buckle/core/electrode_loads.h>
+#include <buckle/core/scene.h>
+#include <buckle/fe/newton_solver.h>
+#include <buckle/output/output_writer.h>
 
 #include <deal.II/base/index_set.h>
 

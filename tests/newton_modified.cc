@@ -14,7 +14,7 @@
 // central deflection -6.647).
 #include "test_tools.h"
 
-#include <buckle/newton_solver.h>
+#include <buckle/fe/newton_solver.h>
 
 #include <deal.II/base/index_set.h>
 

@@ -23,8 +23,8 @@ main(int argc, char **argv)
   for (const auto &file : files)
     {
       dealii::ParameterHandler prm;
-      buckle::Driver::declare_parameters(prm);
-      std::string verdict = "ok";
+      buckle::Configuration    config(prm);
+      std::string              verdict = "ok";
       try
         {
           prm.parse_input((fs::path(BUCKLE_SOURCE_DIR) / file).string());

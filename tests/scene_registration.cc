@@ -2,12 +2,13 @@
 // A scene is one file: this test defines a scene of its own (a clamped square
 // sheet under gravity, 'test plate', with its subsection), registers it with
 // Scene::Registration exactly as scenes/*.cc do, and runs it through the
-// program's Driver by name. Nothing else in the program knows of it: the
-// 'Scene' entry's pattern and documentation, the declaration of its
-// subsection and the factory all come from the registry.
+// program's Driver by name, following doc/contributing.md ("Add a scene").
+// Nothing else in the program knows of it: the 'Scene' entry's pattern and
+// documentation, the declaration of its subsection and the factory all come
+// from the registry.
 #include "test_tools.h"
 
-#include <buckle/scene.h>
+#include <buckle/core/scene.h>
 
 #include <deal.II/grid/grid_generator.h>
 
@@ -21,22 +22,17 @@ namespace
   class TestPlate : public buckle::Scene
   {
   public:
-    static void
-    declare_parameters(ParameterHandler &prm)
-    {
-      prm.enter_subsection("Test plate");
-      prm.declare_entry("Side", "40", Patterns::Double(0.0), "Side L of the square.");
-      prm.declare_entry("Cells per side", "6", Patterns::Integer(1), "Coarse cells along a side.");
-      prm.leave_subsection();
-    }
+    /** @p loads: those of subsection 'Loads' (parsed by the time the plate is used). */
+    explicit TestPlate(const buckle::ElectrodeLoads &loads)
+      : loads(loads)
+    {}
 
-    TestPlate(ParameterHandler &prm, const buckle::ElectrodeLoads &loads)
-      : rho_g(loads.rho_g)
+    void
+    add_parameters(ParameterHandler &prm) override
     {
-      prm.enter_subsection("Test plate");
-      side  = prm.get_double("Side");
-      cells = prm.get_integer("Cells per side");
-      prm.leave_subsection();
+      buckle::ParameterTools::Section entries(prm, "Test plate");
+      entries.add("Side", side, "40", Patterns::Double(0.0), "Side L of the square.");
+      entries.add("Cells per side", cells, "6", Patterns::Integer(1), "Coarse cells along a side.");
     }
 
     std::string
@@ -81,7 +77,7 @@ namespace
     body_force(const Point<3> &) const override
     {
       Tensor<1, 3> b;
-      b[2] = -rho_g;
+      b[2] = -loads.rho_g;
       return b;
     }
     Tensor<1, 3>
@@ -110,19 +106,15 @@ namespace
     {}
 
   private:
-    double       rho_g;
-    double       side  = 0;
-    unsigned int cells = 0;
+    const buckle::ElectrodeLoads &loads;
+    double                        side;
+    unsigned int                  cells;
   };
 
-  const buckle::Scene::Registration
-    registration("test plate",
-                 "a clamped square sheet, defined and registered by tests/scene_registration.cc",
-                 &TestPlate::declare_parameters,
-                 [](ParameterHandler             &prm,
-                    const buckle::ElectrodeLoads &loads) -> std::unique_ptr<buckle::Scene> {
-                   return std::make_unique<TestPlate>(prm, loads);
-                 });
+  const buckle::Scene::Registration registration(
+    "test plate",
+    "a clamped square sheet, defined and registered by tests/scene_registration.cc",
+    [](const buckle::ElectrodeLoads &loads) { return std::make_unique<TestPlate>(loads); });
 } // namespace
 
 int

@@ -11,9 +11,9 @@
 // InputError naming the entry.
 #include "test_tools.h"
 
-#include <buckle/elasticity_system.h>
-#include <buckle/load_path.h>
-#include <buckle/scene.h>
+#include <buckle/core/scene.h>
+#include <buckle/fe/load_path.h>
+#include <buckle/level/elasticity_system.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/timer.h>
@@ -88,13 +88,8 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream                    &out = buckle_test::output();
 
-  ParameterHandler prm;
-  buckle::Driver::declare_parameters(prm);
-  prm.parse_input_from_string(small_strip());
-  buckle::ElectrodeLoads loads;
-  loads.parse_parameters(prm);
-  const auto  strip = buckle::Scene::create("strip", prm, loads);
-  const auto &scene = *strip;
+  const buckle_test::Input input(small_strip());
+  const auto              &scene = input.config.scene();
   // The strip's boundary ids of the top and bottom faces (scenes/strip.cc).
   const types::boundary_id top = 4, bottom = 3;
 
@@ -131,16 +126,11 @@ main(int argc, char **argv)
       << ", traction potential < 0: " << (s.solution.energy.traction < 0 ? "yes" : "no")
       << std::endl;
 
-  buckle::MooneyRivlin::Parameters material_parameters;
-  material_parameters.parse_parameters(prm);
-  const buckle::MooneyRivlin       material(material_parameters);
-  buckle::NewtonSolver::Parameters newton_parameters;
-  newton_parameters.parse_parameters(prm);
-  buckle::LoadPath::Parameters path_parameters;
-  path_parameters.parse_parameters(prm);
-  buckle::LinearSolver::Parameters solver_parameters;
-  solver_parameters.parse_parameters(prm);
-  solver_parameters.type = "direct";
+  const buckle::MooneyRivlin              material(input.config.material);
+  const buckle::NewtonSolver::Parameters &newton_parameters = input.config.newton;
+  const buckle::LoadPath::Parameters     &path_parameters   = input.config.load_path;
+  buckle::LinearSolver::Parameters        solver_parameters = input.config.linear_solver;
+  solver_parameters.type                                    = "direct";
 
   std::ostringstream       log;
   const ConditionalOStream quiet(log, false);

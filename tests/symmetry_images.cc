@@ -7,10 +7,10 @@
 // is left. Run on one and two ranks (the mirrored points live elsewhere).
 #include "test_tools.h"
 
-#include <buckle/electrode_loads.h>
-#include <buckle/problem.h>
-#include <buckle/scene.h>
-#include <buckle/symmetry_images.h>
+#include <buckle/core/electrode_loads.h>
+#include <buckle/core/scene.h>
+#include <buckle/fe/problem.h>
+#include <buckle/fe/symmetry_images.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/numerics/vector_tools.h>

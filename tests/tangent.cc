@@ -6,9 +6,9 @@
 // small, distorted box state.
 #include "test_tools.h"
 
-#include <buckle/assembler.h>
-#include <buckle/electrode_loads.h>
-#include <buckle/scene.h>
+#include <buckle/core/electrode_loads.h>
+#include <buckle/core/scene.h>
+#include <buckle/fe/assembler.h>
 
 #include <random>
 
@@ -67,9 +67,7 @@ main(int argc, char **argv)
     }
 
   // Assembled Jacobian on a box with gravity-like body force and a traction.
-  ParameterHandler prm;
-  Driver::declare_parameters(prm);
-  prm.parse_input_from_string(R"(
+  const buckle_test::Input input(R"(
 set Scene = box
 subsection Material
   set c1 = 1
@@ -89,13 +87,9 @@ subsection Box
   end
 end
 )");
-  ElectrodeLoads           no_loads;
-  const auto               box   = Scene::create("box", prm, no_loads);
-  const Scene             &scene = *box;
-  MooneyRivlin::Parameters mp;
-  mp.parse_parameters(prm);
-  const MooneyRivlin material(mp);
-  Problem            problem(MPI_COMM_WORLD, scene, 2);
+  const Scene             &scene = input.config.scene();
+  const MooneyRivlin       material(input.config.material);
+  Problem                  problem(MPI_COMM_WORLD, scene, 2);
   problem.make_mesh(0);
   problem.setup_system();
   const Assembler assembler(problem, material);

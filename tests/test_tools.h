@@ -4,10 +4,11 @@
 // "output" (rank 0), which the deal.II harness compares.
 #pragma once
 
-#include <buckle/driver.h>
-#include <buckle/electrode_loads.h>
-#include <buckle/problem.h>
-#include <buckle/scene.h>
+#include <buckle/app/driver.h>
+#include <buckle/core/electrode_loads.h>
+#include <buckle/core/scene.h>
+#include <buckle/fe/problem.h>
+#include <buckle/run/configuration.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -30,10 +31,9 @@ namespace buckle_test
   run(const std::string &prm_text, MPI_Comm comm = MPI_COMM_WORLD, std::ostream *log = nullptr)
   {
     dealii::ParameterHandler prm;
-    buckle::Driver::declare_parameters(prm);
+    std::ostringstream       sink;
+    buckle::Driver           driver(comm, prm, log ? *log : sink);
     prm.parse_input_from_string(prm_text);
-    std::ostringstream sink;
-    buckle::Driver     driver(comm, prm, log ? *log : sink);
     return driver.run();
   }
 
@@ -89,25 +89,42 @@ end
   }
 
   /**
+   * Every entry of a parameter file bound to its component, @p prm_text
+   * parsed and checked: the components' parameters and the scene, for tests
+   * that use them without a run.
+   */
+  struct Input
+  {
+    explicit Input(const std::string &prm_text)
+      : config(prm)
+    {
+      prm.parse_input_from_string(prm_text);
+      config.check();
+    }
+
+    dealii::ParameterHandler prm;
+    buckle::Configuration    config;
+  };
+
+  /**
    * The small disc's scene and Q2-Q1 problem on its coarse mesh, set up but
    * not solved, for tests that work on vectors directly.
    */
   struct SmallDiscProblem
   {
     explicit SmallDiscProblem(const std::string &extra = "")
+      : input(small_disc(extra))
+      , loads(input.config.loads)
+      , scene(&input.config.scene())
     {
-      buckle::Driver::declare_parameters(prm);
-      prm.parse_input_from_string(small_disc(extra));
-      loads.parse_parameters(prm);
-      scene   = buckle::Scene::create("disc", prm, loads);
       problem = std::make_unique<buckle::Problem>(MPI_COMM_WORLD, *scene, 2);
       problem->make_mesh(0);
       problem->setup_system();
     }
 
-    dealii::ParameterHandler         prm;
-    buckle::ElectrodeLoads           loads;
-    std::unique_ptr<buckle::Scene>   scene;
+    Input                            input;
+    const buckle::ElectrodeLoads    &loads;
+    buckle::Scene                   *scene;
     std::unique_ptr<buckle::Problem> problem;
   };
   /**

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
-#include <buckle/electrode_loads.h>
+#include <buckle/core/electrode_loads.h>
+#include <buckle/core/parameter_tools.h>
 #include <buckle/mesh_generators/polar_sheet.h>
 #include <buckle/scenes/electrode_scene.h>
 
@@ -20,6 +21,17 @@ namespace buckle
   class CircularScene : public ElectrodeScene
   {
   public:
+    const CircularScene *
+    circular() const override
+    {
+      return this;
+    }
+    CircularScene *
+    circular() override
+    {
+      return this;
+    }
+
     void
     create_coarse_mesh(dealii::Triangulation<3> &tria) const override;
     /**
@@ -70,13 +82,11 @@ namespace buckle
   protected:
     /**
      * The entries every circular scene has (disc diameter, domain, clamp
-     * size, growth ratio, fringe band elements, layers), declared in and
-     * parsed from the subsection @p prm is in.
+     * size, growth ratio, fringe band elements, layers), bound in the
+     * scene's subsection @p entries.
      */
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
     void
-    parse_parameters(dealii::ParameterHandler &prm);
+    add_circular_parameters(ParameterTools::Section &entries);
 
     /** @p section names the scene's subsection in error messages. */
     CircularScene(const ElectrodeLoads &loads, const std::string &section);

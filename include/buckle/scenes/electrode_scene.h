@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
-#include <buckle/electrode_loads.h>
-#include <buckle/scene.h>
+#include <buckle/core/electrode_loads.h>
+#include <buckle/core/scene.h>
 
 namespace buckle
 {
@@ -31,12 +31,21 @@ namespace buckle
     void
     check_resolution(unsigned int global_refinements) const override;
 
+    /** Take the loads of subsection 'Loads', parsed and checked by now. */
+    void
+    set_up() override
+    {
+      loads = given_loads;
+    }
+
   protected:
+    /** @p loads: those of subsection 'Loads', read when the scene is set up. */
     explicit ElectrodeScene(const ElectrodeLoads &loads)
-      : loads(loads)
+      : given_loads(loads)
     {}
 
-    ElectrodeLoads loads;
+    const ElectrodeLoads &given_loads;
+    ElectrodeLoads        loads;
     /** The fewest coarse elements across a fringe band, set by the mesh plan. */
     unsigned int band_elements = 0;
   };

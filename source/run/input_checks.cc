@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// The rules that join two subsections of a parameter file, one message each.
+// A component checks its own entries (its check()); what only a model
+// requires is the model's check().
+#include <buckle/fe/load_parameter.h>
+#include <buckle/run/configuration.h>
+
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace buckle
+{
+  namespace
+  {
+    /** kappa can be changed (@p how: "changed", "stepped", "followed") only with tau_n > 0 and s0 >
+     * 0. */
+    void
+    require_fringe(const ElectrodeLoads &loads,
+                   const std::string    &subsection,
+                   const std::string    &entry,
+                   const std::string    &how)
+    {
+      ParameterTools::require(loads.tau_n > 0 && loads.fringe_width > 0,
+                              subsection,
+                              entry,
+                              "kappa can only be " + how +
+                                " with a normal traction and a fringe width (Loads: tau_n > 0, "
+                                "s0 > 0)");
+    }
+
+    /** The scene applies electrode loads, or "Subsection/Entry: the scene '...' has no ..." */
+    void
+    require_electrode_loads(const Configuration &c,
+                            const std::string   &subsection,
+                            const std::string   &entry,
+                            const std::string   &why)
+    {
+      ParameterTools::require(c.scene().electrode_loads() != nullptr,
+                              subsection,
+                              entry,
+                              "the scene '" + c.run.scene + "' has no electrode loads" + why);
+    }
+
+    void
+    check_search(const Configuration &c)
+    {
+      const auto &search = c.search;
+      if (search.search_kappa_entry.given())
+        require_fringe(c.loads, "Deflation", "Search at fringing strength", "changed");
+      const auto &continuation = search.continuation;
+      if (!continuation.enabled)
+        return;
+      const bool   in_kappa = continuation.parameter == "kappa";
+      const double value0   = in_kappa ? c.loads.kappa : c.loads.rho_g;
+      if (in_kappa)
+        require_fringe(c.loads, "Continuation", "Parameter", "stepped");
+      std::ostringstream range;
+      range << "the starting value " << continuation.parameter << " = " << value0
+            << " (subsection 'Loads') lies outside [Minimum, Maximum] = [" << continuation.minimum
+            << ", " << continuation.maximum << "]";
+      ParameterTools::require(value0 >= continuation.minimum && value0 <= continuation.maximum,
+                              "Continuation",
+                              value0 < continuation.minimum ? "Minimum" : "Maximum",
+                              range.str());
+      require_electrode_loads(c, "Continuation", "Enabled", " to follow");
+    }
+
+    void
+    check_branches(const Configuration &c)
+    {
+      const auto &branches = c.branches;
+      if (!branches.enabled)
+        return;
+      const bool factor = branches.parameter == "load factor";
+      if (!factor)
+        require_electrode_loads(c, "Branches", "Parameter", "; follow its 'load factor'");
+      const double value =
+        factor ? 1.0 : LoadParameter(branches.parameter, c.scene(), c.loads).given_value();
+      ParameterTools::require(value >= branches.minimum && value <= branches.maximum,
+                              "Branches",
+                              "Minimum",
+                              "the starting value " + branches.parameter + " = " +
+                                std::to_string(value) +
+                                " (subsection 'Loads') lies outside [Minimum, Maximum]");
+      if (branches.parameter == "kappa")
+        require_fringe(c.loads, "Branches", "Parameter", "followed");
+    }
+
+    /** The stages asked for that the model must offer, with the words of its message. */
+    void
+    check_model_features(const Configuration &c)
+    {
+      const std::vector<std::tuple<bool, Model::Feature, std::string>> asked = {
+        {c.search.enabled(), Model::Feature::search, "Deflation/Continuation"},
+        {c.voltage.enabled() && c.voltage.leave_unstable,
+         Model::Feature::leave_unstable_states,
+         "stability analysis for Voltage/Leave unstable states"},
+        {c.fit.enabled(), Model::Feature::fit, "Fit"}};
+      for (const auto &[on, feature, what] : asked)
+        ParameterTools::require(!on || c.model().supports(feature),
+                                "",
+                                "Model",
+                                "the " + c.run.model + " model has no " + what +
+                                  " yet: run it with Model = 3d");
+    }
+  } // namespace
+
+  void
+  Configuration::check_across_subsections() const
+  {
+    check_search(*this);
+    check_branches(*this);
+    ParameterTools::require(!voltage.enabled() ||
+                              (scene().electrode_loads() != nullptr && loads.tau_n > 0),
+                            "Voltage",
+                            "Voltages",
+                            "a voltage series needs electrode loads with a normal traction "
+                            "(Loads/Normal traction > 0: the reference voltage's)");
+    ParameterTools::require(!fit.enabled() ||
+                              (scene().electrode_loads() != nullptr && loads.tau_n > 0 &&
+                               loads.tau_t > 0 && loads.rho_g > 0),
+                            "Fit",
+                            "Gravity profile",
+                            "a fit needs electrode loads whose rho_g, tau_n and tau_t (the "
+                            "starting guesses, subsection 'Loads') are positive");
+    ParameterTools::require(!search.start_from_branches || branches.enabled,
+                            "Deflation",
+                            "Start from branches",
+                            "needs subsection 'Branches' enabled (its parameter and range)");
+    model().check(*this);
+    check_model_features(*this);
+    if (discretisation.start_from_axisymmetric)
+      {
+        ParameterTools::require(scene().circular() != nullptr &&
+                                  model().supports(Model::Feature::start_from_axisymmetric),
+                                "Discretisation",
+                                "Start from axisymmetric",
+                                "needs a circular scene (disc or annulus) in the 3d model");
+        ParameterTools::require(!search.enabled() && !fit.enabled(),
+                                "Discretisation",
+                                "Start from axisymmetric",
+                                "not with a deflation sweep, continuation or fit, which need the "
+                                "load path's coarse mesh");
+      }
+    scene().check_resolution(discretisation.global_refinements);
+  }
+} // namespace buckle
