@@ -28,8 +28,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   FourierStability::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void

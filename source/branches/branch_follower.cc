@@ -15,8 +15,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   BranchFollower::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void
@@ -83,6 +82,12 @@ namespace buckle
                 Patterns::Integer(1),
                 "Newton iterations of one pseudo-arclength corrector before the step "
                 "is halved.");
+    add_bifurcation_parameters(section);
+  }
+
+  void
+  BranchFollower::Parameters::add_bifurcation_parameters(ParameterTools::Section &section)
+  {
     section.add("Locate tolerance",
                 locate_tolerance,
                 "1e-3",

@@ -9,8 +9,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   MooneyRivlin::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void

@@ -16,8 +16,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   NewtonSolver::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void

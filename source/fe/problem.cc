@@ -29,8 +29,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   Problem::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void

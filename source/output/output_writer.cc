@@ -67,8 +67,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   OutputWriter::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void

@@ -60,6 +60,12 @@ namespace buckle
                 "A deflated solve fails, and the next one restarts from the first "
                 "solution, when the undeflated residual exceeds this times the "
                 "norm of the external force.");
+    add_restart_parameters(section);
+  }
+
+  void
+  DeflationSweep::Parameters::add_restart_parameters(ParameterTools::Section &section)
+  {
     section.add("Perturbation",
                 perturbation,
                 "0.1",

@@ -14,8 +14,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   ParameterContinuation::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void

@@ -15,8 +15,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   SolutionSearch::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void
@@ -69,61 +68,67 @@ namespace buckle
                   "at the given kappa: the paper's ripples of the annulus flatten as "
                   "kappa grows, and at kappa = 0 the axisymmetric state is unstable. "
                   "Needs a normal traction and a fringe width.");
-      section.add("Start from branches",
-                  start_from_branches,
-                  "false",
-                  Patterns::Bool(),
-                  "Before the sweep, follow the branches of the first solution on the "
-                  "search mesh (subsection 'Branches', which must be enabled: its "
-                  "parameter, range and switching), keep every state where a switched "
-                  "branch passes the given loads as a solution (found by 'branch "
-                  "switching'), and run the alpha schedule from each new one in turn "
-                  "before the first solution's, deflating all known ones: the sweep "
-                  "spends its iterations near the branches that bifurcate from the "
-                  "first solution's unstable directions. The branches followed are "
-                  "those the run reports (branches.csv). Also with the sweep off "
-                  "('Enabled' false): the branches' states are then all that is kept.");
-      section.add("Start from unstable modes",
-                  unstable_mode_starts,
-                  "0",
-                  Patterns::Integer(0),
-                  "Before the sweep (and after 'Start from branches'), this many of the "
-                  "first solution's most unstable modes (its lowest eigenpairs, "
-                  "subsection 'Stability', on the search mesh): deflated Newton (at the "
-                  "initial shift, deflating all "
-                  "known solutions) from the first solution plus and minus 'Unstable mode "
-                  "amplitude' times each; every new state is kept as a solution (found by "
-                  "'unstable mode') and the alpha schedule runs from it in turn. These "
-                  "are the branches that leave the first solution along its unstable "
-                  "directions, taken at the given loads. 0: none. Not counted in 'Time "
-                  "limit'. Also with the sweep off ('Enabled' false).");
-      section.add("Unstable mode rounds",
-                  unstable_mode_rounds,
-                  "1",
-                  Patterns::Integer(1),
-                  "Rounds of 'Start from unstable modes': 1, from the first solution "
-                  "only; k, also from every unstable solution the round before found "
-                  "(its own most unstable modes, as many as it has up to 'Start from "
-                  "unstable modes'; found by 'unstable mode, round k'): the branches out "
-                  "of the new solutions' unstable directions, where the first solution "
-                  "is deeply unstable.");
-      section.add("Unstable mode amplitude",
-                  unstable_mode_amplitude,
-                  "1",
-                  Patterns::Double(0.0),
-                  "Size, in the deflation norm (with 'Normalise norm': a root-mean-square "
-                  "displacement in D0), of the step along an unstable mode for 'Start "
-                  "from unstable modes'. A start from which deflated Newton takes no "
-                  "step (its residual above 'Residual cap', or the sheet inverted "
-                  "somewhere) is tried again at half the size, up to three times.");
-      section.add("Deflate images",
-                  deflate_images,
-                  "true",
-                  Patterns::Bool(),
-                  "Deflate the mirror images of every solution found as well, so that "
-                  "the sweep does not spend iterations finding them again.");
+      add_start_parameters(section);
     }
     continuation.add_parameters(prm);
+  }
+
+  void
+  SolutionSearch::Parameters::add_start_parameters(ParameterTools::Section &section)
+  {
+    section.add("Start from branches",
+                start_from_branches,
+                "false",
+                Patterns::Bool(),
+                "Before the sweep, follow the branches of the first solution on the "
+                "search mesh (subsection 'Branches', which must be enabled: its "
+                "parameter, range and switching), keep every state where a switched "
+                "branch passes the given loads as a solution (found by 'branch "
+                "switching'), and run the alpha schedule from each new one in turn "
+                "before the first solution's, deflating all known ones: the sweep "
+                "spends its iterations near the branches that bifurcate from the "
+                "first solution's unstable directions. The branches followed are "
+                "those the run reports (branches.csv). Also with the sweep off "
+                "('Enabled' false): the branches' states are then all that is kept.");
+    section.add("Start from unstable modes",
+                unstable_mode_starts,
+                "0",
+                Patterns::Integer(0),
+                "Before the sweep (and after 'Start from branches'), this many of the "
+                "first solution's most unstable modes (its lowest eigenpairs, "
+                "subsection 'Stability', on the search mesh): deflated Newton (at the "
+                "initial shift, deflating all "
+                "known solutions) from the first solution plus and minus 'Unstable mode "
+                "amplitude' times each; every new state is kept as a solution (found by "
+                "'unstable mode') and the alpha schedule runs from it in turn. These "
+                "are the branches that leave the first solution along its unstable "
+                "directions, taken at the given loads. 0: none. Not counted in 'Time "
+                "limit'. Also with the sweep off ('Enabled' false).");
+    section.add("Unstable mode rounds",
+                unstable_mode_rounds,
+                "1",
+                Patterns::Integer(1),
+                "Rounds of 'Start from unstable modes': 1, from the first solution "
+                "only; k, also from every unstable solution the round before found "
+                "(its own most unstable modes, as many as it has up to 'Start from "
+                "unstable modes'; found by 'unstable mode, round k'): the branches out "
+                "of the new solutions' unstable directions, where the first solution "
+                "is deeply unstable.");
+    section.add("Unstable mode amplitude",
+                unstable_mode_amplitude,
+                "1",
+                Patterns::Double(0.0),
+                "Size, in the deflation norm (with 'Normalise norm': a root-mean-square "
+                "displacement in D0), of the step along an unstable mode for 'Start "
+                "from unstable modes'. A start from which deflated Newton takes no "
+                "step (its residual above 'Residual cap', or the sheet inverted "
+                "somewhere) is tried again at half the size, up to three times.");
+    section.add("Deflate images",
+                deflate_images,
+                "true",
+                Patterns::Bool(),
+                "Deflate the mirror images of every solution found as well, so that "
+                "the sweep does not spend iterations finding them again.");
   }
 
   void

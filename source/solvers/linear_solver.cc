@@ -22,8 +22,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   LinearSolver::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void
@@ -94,6 +93,12 @@ namespace buckle
                 "200",
                 Patterns::Integer(1),
                 "Iterative solver: FGMRES restart length.");
+    add_amg_parameters(section);
+  }
+
+  void
+  LinearSolver::Parameters::add_amg_parameters(ParameterTools::Section &section)
+  {
     section.add("AMG smoother",
                 smoother,
                 "Chebyshev",

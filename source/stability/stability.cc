@@ -25,8 +25,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   Stability::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void

@@ -87,8 +87,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   ProfileFit::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void

@@ -30,8 +30,7 @@ namespace buckle
   /** The defaults: those the entries declare. */
   VoltageSeries::Parameters::Parameters()
   {
-    dealii::ParameterHandler prm;
-    add_parameters(prm);
+    ParameterTools::take_defaults(*this);
   }
 
   void

@@ -60,6 +60,9 @@ namespace buckle
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
       void
       add_parameters(dealii::ParameterHandler &prm);
+      /** The entries of locating bifurcations and switching branches. */
+      void
+      add_bifurcation_parameters(ParameterTools::Section &section);
       /** After parsing: check the entries (InputError) and derive what follows from them. */
       void
       check();

@@ -91,6 +91,20 @@ namespace buckle
       const bool entered;
     };
 
+    /**
+     * Give @p parameters the defaults its entries declare: its
+     * add_parameters() bound to a handler of its own, which is then dropped.
+     * For the default constructor of a component's Parameters, so that a
+     * default is written once, in its entry.
+     */
+    template <typename ParametersType>
+    void
+    take_defaults(ParametersType &parameters)
+    {
+      dealii::ParameterHandler prm;
+      parameters.add_parameters(prm);
+    }
+
     /** Throw InputError "subsection/entry: why" unless @p condition holds. */
     void
     require(bool               condition,

@@ -60,6 +60,9 @@ namespace buckle
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
       void
       add_parameters(ParameterTools::Section &section);
+      /** The entries of the restarts, the step limits and the sweep's bounds. */
+      void
+      add_restart_parameters(ParameterTools::Section &section);
       /** After parsing: check the entries (InputError) and derive what follows from them. */
       void
       check() const;

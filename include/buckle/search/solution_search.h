@@ -65,6 +65,9 @@ namespace buckle
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
       void
       add_parameters(dealii::ParameterHandler &prm);
+      /** The entries of the seeded starts (branches, unstable modes) and of images. */
+      void
+      add_start_parameters(ParameterTools::Section &section);
       /** After parsing: check the entries (InputError) and derive 'Search at fringing strength'. */
       void
       check();

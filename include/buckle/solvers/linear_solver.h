@@ -51,6 +51,9 @@ namespace buckle
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
       void
       add_parameters(dealii::ParameterHandler &prm);
+      /** The entries of the iterative solver's algebraic multigrid (Trilinos ML, PETSc). */
+      void
+      add_amg_parameters(ParameterTools::Section &section);
 
       /** After choose(): whether the direct solver is the one. */
       bool

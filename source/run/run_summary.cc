@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/core/atomic_file.h>
-#include <buckle/output/run_summary.h>
+#include <buckle/run/run_summary.h>
 
 #include <cmath>
 #include <iomanip>
@@ -208,6 +208,86 @@ namespace buckle
           .close('}');
       json.close(']').close('}');
     }
+
+    void
+    write_branches(Json &json, const BranchFollower::Result &branches)
+    {
+      json.key("branches")
+        .open('{')
+        .entry("followed", branches.n_branches)
+        .entry("points", branches.points.size())
+        .key("special_points")
+        .open('[');
+      for (const auto &p : branches.special_points)
+        json.open('{')
+          .entry("type", p.type)
+          .entry("branch", p.branch)
+          .entry("parameter", p.parameter)
+          .entry("parameter_low", std::min(p.parameter_bracket.first, p.parameter_bracket.second))
+          .entry("parameter_high", std::max(p.parameter_bracket.first, p.parameter_bracket.second))
+          .entry("index_before", p.index_before)
+          .entry("index_after", p.index_after)
+          .entry("wavenumber", p.wavenumber)
+          .entry("wavelength", p.wavelength)
+          .entry("located", p.located)
+          .close('}');
+      json.close(']').key("crossings").open('[');
+      for (const auto &c : branches.crossings)
+        json.open('{').entry("branch", c.branch).entry("energy", c.energy).close('}');
+      json.close(']').close('}');
+    }
+
+    void
+    write_voltage_series(Json &json, const std::vector<RunSummary::Voltage> &voltage_series)
+    {
+      json.key("voltage_series").open('[');
+      for (const auto &v : voltage_series)
+        {
+          json.open('{')
+            .entry("voltage", v.point.voltage)
+            .entry("tau_n", v.point.tau_n)
+            .entry("tau_t", v.point.tau_t)
+            .entry("thickness", v.point.thickness)
+            .entry("iterations", v.point.iterations)
+            .entry("newton_iterations", v.point.newton_iterations)
+            .entry("switches", v.point.switches)
+            .key("solution");
+          write_solution(json, v.measures);
+          json.close('}');
+        }
+      json.close(']');
+    }
+
+    void
+    write_fit(Json &json, const ProfileFit::Result &fit)
+    {
+      json.key("fit").open('{').entry("stretch_factor", fit.stretch);
+      json.entry("newton_iterations", fit.newton_iterations).key("stages").open('[');
+      for (const auto &stage : fit.stages)
+        {
+          json.open('{')
+            .entry("name", stage.name)
+            .entry("profile", stage.data.file)
+            .entry("points", stage.data.position.size())
+            .entry("rms_residual", stage.rms_residual)
+            .entry("correlation", stage.correlation)
+            .entry("iterations", stage.iterations)
+            .entry("evaluations", stage.evaluations)
+            .key("estimates")
+            .open('{');
+          for (const auto &e : stage.estimates)
+            json.key(e.name)
+              .open('{')
+              .entry("value", e.value)
+              .entry("standard_error", e.standard_error)
+              .close('}');
+          json.close('}').close('}');
+        }
+      json.close(']')
+        .entry("kappa", fit.loads.kappa)
+        .entry("fringe_width", fit.loads.fringe_width)
+        .close('}');
+    }
   } // namespace
 
   void
@@ -275,80 +355,11 @@ namespace buckle
         json.close(']');
       }
     if (branches)
-      {
-        json.key("branches")
-          .open('{')
-          .entry("followed", branches->n_branches)
-          .entry("points", branches->points.size())
-          .key("special_points")
-          .open('[');
-        for (const auto &p : branches->special_points)
-          json.open('{')
-            .entry("type", p.type)
-            .entry("branch", p.branch)
-            .entry("parameter", p.parameter)
-            .entry("parameter_low", std::min(p.parameter_bracket.first, p.parameter_bracket.second))
-            .entry("parameter_high",
-                   std::max(p.parameter_bracket.first, p.parameter_bracket.second))
-            .entry("index_before", p.index_before)
-            .entry("index_after", p.index_after)
-            .entry("wavenumber", p.wavenumber)
-            .entry("wavelength", p.wavelength)
-            .entry("located", p.located)
-            .close('}');
-        json.close(']').key("crossings").open('[');
-        for (const auto &c : branches->crossings)
-          json.open('{').entry("branch", c.branch).entry("energy", c.energy).close('}');
-        json.close(']').close('}');
-      }
+      write_branches(json, *branches);
     if (!voltage_series.empty())
-      {
-        json.key("voltage_series").open('[');
-        for (const auto &v : voltage_series)
-          {
-            json.open('{')
-              .entry("voltage", v.point.voltage)
-              .entry("tau_n", v.point.tau_n)
-              .entry("tau_t", v.point.tau_t)
-              .entry("thickness", v.point.thickness)
-              .entry("iterations", v.point.iterations)
-              .entry("newton_iterations", v.point.newton_iterations)
-              .entry("switches", v.point.switches)
-              .key("solution");
-            write_solution(json, v.measures);
-            json.close('}');
-          }
-        json.close(']');
-      }
+      write_voltage_series(json, voltage_series);
     if (fit)
-      {
-        json.key("fit").open('{').entry("stretch_factor", fit->stretch);
-        json.entry("newton_iterations", fit->newton_iterations).key("stages").open('[');
-        for (const auto &stage : fit->stages)
-          {
-            json.open('{')
-              .entry("name", stage.name)
-              .entry("profile", stage.data.file)
-              .entry("points", stage.data.position.size())
-              .entry("rms_residual", stage.rms_residual)
-              .entry("correlation", stage.correlation)
-              .entry("iterations", stage.iterations)
-              .entry("evaluations", stage.evaluations)
-              .key("estimates")
-              .open('{');
-            for (const auto &e : stage.estimates)
-              json.key(e.name)
-                .open('{')
-                .entry("value", e.value)
-                .entry("standard_error", e.standard_error)
-                .close('}');
-            json.close('}').close('}');
-          }
-        json.close(']')
-          .entry("kappa", fit->loads.kappa)
-          .entry("fringe_width", fit->loads.fringe_width)
-          .close('}');
-      }
+      write_fit(json, *fit);
     json.key("timings").open('{');
     for (const auto &[section, seconds] : timings)
       json.entry(section, seconds);
