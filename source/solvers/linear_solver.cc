@@ -112,7 +112,7 @@ namespace buckle
                 "on some sheets with several element layers it then needs many more "
                 "iterations than Gauss-Seidel, while on the paper's disc each "
                 "Gauss-Seidel iteration costs about three times as much and a Newton "
-                "step takes longer (measurements: doc/findings.md).");
+                "step takes longer (measurements: doc/findings/disc-solvers.md).");
     section.add("AMG smoother sweeps",
                 smoother_sweeps,
                 "2",

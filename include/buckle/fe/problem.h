@@ -61,7 +61,7 @@ namespace buckle
        * The memory a DoF needs at least: the Trilinos Jacobian alone (about
        * 210 nonzeros per row of a Q2-Q1 hexahedral mesh at 8 bytes of value
        * and 4 of column index, plus its sparsity graph). Measured runs need
-       * 10-18 kB per DoF (doc/findings.md, prm/disc.prm).
+       * 10-18 kB per DoF (doc/findings/disc-solvers.md, prm/disc.prm).
        */
       static constexpr double bytes_per_dof = 3000;
     };
