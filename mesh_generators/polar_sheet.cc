@@ -65,6 +65,99 @@ namespace buckle
     return copies * layers * (n * n + rings * n_angular);
   }
 
+  namespace
+  {
+    /** The vertex (@p i, @p j) of the square core's (n + 1) x (n + 1) grid. */
+    unsigned int
+    core_vertex(const unsigned int n, const unsigned int i, const unsigned int j)
+    {
+      return i + (n + 1) * j;
+    }
+
+    /** The square core [0, a]^2 with n x n cells. */
+    void
+    add_core(const unsigned int        n,
+             const double              a,
+             std::vector<Point<2>>    &vertices,
+             std::vector<CellData<2>> &cells)
+    {
+      for (unsigned int j = 0; j <= n; ++j)
+        for (unsigned int i = 0; i <= n; ++i)
+          vertices.emplace_back(i * a / n, j * a / n);
+      for (unsigned int j = 0; j < n; ++j)
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            CellData<2> c;
+            c.vertices = {core_vertex(n, i, j),
+                          core_vertex(n, i + 1, j),
+                          core_vertex(n, i, j + 1),
+                          core_vertex(n, i + 1, j + 1)};
+            cells.push_back(c);
+          }
+    }
+
+    /** Add the mirror image in coordinate @p axis of the vertices and cells so far. */
+    void
+    reflect(const unsigned int        axis,
+            std::vector<Point<2>>    &vertices,
+            std::vector<CellData<2>> &cells)
+    {
+      // A reflection reverses the orientation, which swapping the cell's two
+      // vertex rows restores.
+      const unsigned int nv = vertices.size();
+      const unsigned int nc = cells.size();
+      for (unsigned int v = 0; v < nv; ++v)
+        {
+          Point<2> p = vertices[v];
+          p[axis]    = -p[axis];
+          vertices.push_back(p);
+        }
+      for (unsigned int c = 0; c < nc; ++c)
+        {
+          const auto &v = cells[c].vertices;
+          CellData<2> m;
+          m.vertices = {v[2] + nv, v[3] + nv, v[0] + nv, v[1] + nv};
+          cells.push_back(m);
+        }
+    }
+
+    /** The polar cells' manifold (outside @p first_circle) and the boundary ids of the sheet. */
+    void
+    label_sheet(const double       first_circle,
+                const double       tol,
+                const std::string &domain,
+                Triangulation<3>  &sheet)
+    {
+      for (const auto &cell : sheet.active_cell_iterators())
+        {
+          bool polar = true;
+          for (const unsigned int v : cell->vertex_indices())
+            if (std::hypot(cell->vertex(v)[0], cell->vertex(v)[1]) < first_circle - tol)
+              polar = false;
+          if (polar)
+            cell->set_all_manifold_ids(1);
+
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                const Point<3>     c = cell->face(f)->center();
+                types::boundary_id id;
+                if (std::abs(c[2]) < tol)
+                  id = PolarSheet::bottom;
+                else if (std::abs(c[2] - ElectrodeLoads::thickness) < tol)
+                  id = PolarSheet::top;
+                else if (std::abs(c[0]) < tol && domain != "full")
+                  id = PolarSheet::symmetry_x;
+                else if (std::abs(c[1]) < tol && domain != "full")
+                  id = PolarSheet::symmetry_y;
+                else
+                  id = PolarSheet::clamp;
+                cell->face(f)->set_boundary_id(id);
+              }
+        }
+    }
+  } // namespace
+
   void
   PolarSheet::create(Triangulation<3> &tria) const
   {
@@ -72,29 +165,14 @@ namespace buckle
     std::vector<Point<2>>    vertices;
     std::vector<CellData<2>> cells;
 
-    // Square core [0, a]^2 with n x n cells.
-    const double a = core_side;
-    for (unsigned int j = 0; j <= n; ++j)
-      for (unsigned int i = 0; i <= n; ++i)
-        vertices.emplace_back(i * a / n, j * a / n);
-    auto core_vertex = [n](unsigned int i, unsigned int j) { return i + (n + 1) * j; };
-    for (unsigned int j = 0; j < n; ++j)
-      for (unsigned int i = 0; i < n; ++i)
-        {
-          CellData<2> c;
-          c.vertices = {core_vertex(i, j),
-                        core_vertex(i + 1, j),
-                        core_vertex(i, j + 1),
-                        core_vertex(i + 1, j + 1)};
-          cells.push_back(c);
-        }
+    add_core(n, core_side, vertices, cells);
 
     // Ring 0 is the core's outer boundary, ordered by angle.
     std::vector<unsigned int> previous(n_angular + 1);
     std::vector<Point<2>>     square_point(n_angular + 1);
     for (unsigned int m = 0; m <= n_angular; ++m)
       {
-        previous[m]     = (m <= n) ? core_vertex(n, m) : core_vertex(2 * n - m, n);
+        previous[m]     = (m <= n) ? core_vertex(n, n, m) : core_vertex(n, 2 * n - m, n);
         square_point[m] = vertices[previous[m]];
       }
     auto add_ring = [&](auto &&position) {
@@ -126,29 +204,11 @@ namespace buckle
     for (unsigned int k = 1; k < ring_radii.faces().size(); ++k)
       add_ring([&](unsigned int m) { return circle_point(ring_radii.faces()[k], m); });
 
-    // Mirror copies for the half and full disc. A reflection reverses the
-    // orientation, which swapping the cell's two vertex rows restores.
-    auto reflect = [&](const unsigned int axis) {
-      const unsigned int nv = vertices.size();
-      const unsigned int nc = cells.size();
-      for (unsigned int v = 0; v < nv; ++v)
-        {
-          Point<2> p = vertices[v];
-          p[axis]    = -p[axis];
-          vertices.push_back(p);
-        }
-      for (unsigned int c = 0; c < nc; ++c)
-        {
-          const auto &v = cells[c].vertices;
-          CellData<2> m;
-          m.vertices = {v[2] + nv, v[3] + nv, v[0] + nv, v[1] + nv};
-          cells.push_back(m);
-        }
-    };
+    // Mirror copies for the half and full disc.
     if (domain != "quarter")
-      reflect(0);
+      reflect(0, vertices, cells);
     if (domain == "full")
-      reflect(1);
+      reflect(1, vertices, cells);
 
     SubCellData               no_subcells;
     std::vector<unsigned int> considered;
@@ -161,34 +221,7 @@ namespace buckle
     Triangulation<3> sheet;
     GridGenerator::extrude_triangulation(plane, layers + 1, ElectrodeLoads::thickness, sheet);
 
-    const double tol = 1e-8 * outer_radius;
-    for (const auto &cell : sheet.active_cell_iterators())
-      {
-        bool polar = true;
-        for (const unsigned int v : cell->vertex_indices())
-          if (std::hypot(cell->vertex(v)[0], cell->vertex(v)[1]) < ring_radii.faces()[0] - tol)
-            polar = false;
-        if (polar)
-          cell->set_all_manifold_ids(1);
-
-        for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary())
-            {
-              const Point<3>     c = cell->face(f)->center();
-              types::boundary_id id;
-              if (std::abs(c[2]) < tol)
-                id = bottom;
-              else if (std::abs(c[2] - ElectrodeLoads::thickness) < tol)
-                id = top;
-              else if (std::abs(c[0]) < tol && domain != "full")
-                id = symmetry_x;
-              else if (std::abs(c[1]) < tol && domain != "full")
-                id = symmetry_y;
-              else
-                id = clamp;
-              cell->face(f)->set_boundary_id(id);
-            }
-      }
+    label_sheet(ring_radii.faces()[0], 1e-8 * outer_radius, domain, sheet);
     tria.copy_triangulation(sheet);
     tria.set_manifold(1, CylindricalManifold<3>(2));
   }

@@ -12,7 +12,7 @@ import os
 import re
 import sys
 
-LAYERS = ["core", "mesh_generators", "scenes", "fe", "solvers", "level", "stability", "output",
+LAYERS = ["core", "records", "mesh_generators", "scenes", "fe", "solvers", "level", "stability", "output",
           "search", "branches", "studies", "run", "axisymmetric", "three_d", "app", "main"]
 RANK = {name: i for i, name in enumerate(LAYERS)}
 

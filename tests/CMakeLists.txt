@@ -10,7 +10,10 @@ if(BUCKLE_LINEAR_ALGEBRA STREQUAL "PETSc")
   # A PETSc build runs only the tests of the linear algebra, from petsc/.
   add_subdirectory(petsc)
 else()
-  deal_ii_pickup_tests()
+  # One folder a subsystem, as in source/ (doc/architecture.md).
+  foreach(_folder core scenes fe solvers stability search branches studies axisymmetric)
+    add_subdirectory(${_folder})
+  endforeach()
   # The picture scripts (postprocess/) on a real run, with Debian's Python
   # and matplotlib (scripts/install-dependencies.sh installs them).
   find_program(BUCKLE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -114,6 +114,7 @@ end
   {
     explicit SmallDiscProblem(const std::string &extra = "")
       : input(small_disc(extra))
+      , prm(input.prm)
       , loads(input.config.loads)
       , scene(&input.config.scene())
     {
@@ -123,6 +124,7 @@ end
     }
 
     Input                            input;
+    dealii::ParameterHandler        &prm;
     const buckle::ElectrodeLoads    &loads;
     buckle::Scene                   *scene;
     std::unique_ptr<buckle::Problem> problem;

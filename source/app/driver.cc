@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/app/driver.h>
+#include <buckle/output/run_report.h>
 #include <buckle/run/run_context.h>
-#include <buckle/run/run_report.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>

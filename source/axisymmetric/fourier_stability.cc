@@ -140,6 +140,79 @@ namespace buckle
     return base;
   }
 
+  namespace
+  {
+    /** Mode m = 1's axis condition: a = -b at every axis node. */
+    void
+    constrain_axis_a_to_minus_b(const DoFHandler<2>       &dof_handler,
+                                const FESystem<2>         &fe,
+                                AffineConstraints<double> &constraints)
+    {
+      // a = -b at every axis node: the a and b DoFs of one support point.
+      std::vector<types::global_dof_index> face_dofs(fe.n_dofs_per_face());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == PolarSheet::axis)
+            {
+              cell->face(f)->get_dof_indices(face_dofs);
+              std::map<unsigned int, types::global_dof_index> a, b;
+              for (unsigned int i = 0; i < face_dofs.size(); ++i)
+                {
+                  const auto [component, k] = fe.face_system_to_component_index(i);
+                  if (component == 0)
+                    a[k] = face_dofs[i];
+                  else if (component == 2)
+                    b[k] = face_dofs[i];
+                }
+              for (const auto &[k, i] : a)
+                if (!constraints.is_constrained(i))
+                  {
+                    constraints.add_line(i);
+                    constraints.add_entry(i, b.at(k), -1.0);
+                  }
+            }
+    }
+
+    /** The constraints of Fourier mode @p m: zero at the clamp, smooth on the axis. */
+    void
+    make_mode_constraints(const DoFHandler<2>       &dof_handler,
+                          const FESystem<2>         &fe,
+                          const unsigned int         m,
+                          AffineConstraints<double> &constraints)
+    {
+      // The constraints: zero at the clamp; on the axis what keeps the
+      // perturbation smooth there (m = 0: a = 0, and b is not part of it;
+      // m = 1: c = 0 and a + b = 0; m >= 2: a = b = c = 0).
+      // (a, c, b) are three components: not a Vector extractor's two.
+      constraints.clear();
+      VectorTools::interpolate_boundary_values(dof_handler,
+                                               PolarSheet::clamp,
+                                               Functions::ZeroFunction<2>(4),
+                                               constraints,
+                                               ComponentMask({true, true, true, false}));
+      std::vector<bool> on_axis(4, false);
+      if (m == 0)
+        on_axis[0] = true;
+      else if (m == 1)
+        on_axis[1] = true;
+      else
+        on_axis[0] = on_axis[1] = on_axis[2] = true;
+      VectorTools::interpolate_boundary_values(dof_handler,
+                                               PolarSheet::axis,
+                                               Functions::ZeroFunction<2>(4),
+                                               constraints,
+                                               ComponentMask(on_axis));
+      if (m == 0)
+        for (const auto i :
+             DoFTools::extract_dofs(dof_handler, fe.component_mask(FEValuesExtractors::Scalar(2))))
+          if (!constraints.is_constrained(i))
+            constraints.add_line(i);
+      if (m == 1)
+        constrain_axis_a_to_minus_b(dof_handler, fe, constraints);
+      constraints.close();
+    }
+  } // namespace
+
   void
   FourierStability::assemble_mode(const unsigned int            m,
                                   const std::vector<BaseState> &base,
@@ -148,60 +221,7 @@ namespace buckle
                                   AffineConstraints<double>    &constraints,
                                   SparsityPattern              &sparsity) const
   {
-    // The constraints: zero at the clamp; on the axis what keeps the
-    // perturbation smooth there (m = 0: a = 0, and b is not part of it;
-    // m = 1: c = 0 and a + b = 0; m >= 2: a = b = c = 0).
-    // (a, c, b) are three components: not a Vector extractor's two.
-    constraints.clear();
-    VectorTools::interpolate_boundary_values(dof_handler,
-                                             PolarSheet::clamp,
-                                             Functions::ZeroFunction<2>(4),
-                                             constraints,
-                                             ComponentMask({true, true, true, false}));
-    std::vector<bool> on_axis(4, false);
-    if (m == 0)
-      on_axis[0] = true;
-    else if (m == 1)
-      on_axis[1] = true;
-    else
-      on_axis[0] = on_axis[1] = on_axis[2] = true;
-    VectorTools::interpolate_boundary_values(dof_handler,
-                                             PolarSheet::axis,
-                                             Functions::ZeroFunction<2>(4),
-                                             constraints,
-                                             ComponentMask(on_axis));
-    if (m == 0)
-      for (const auto i :
-           DoFTools::extract_dofs(dof_handler, fe.component_mask(FEValuesExtractors::Scalar(2))))
-        if (!constraints.is_constrained(i))
-          constraints.add_line(i);
-    if (m == 1)
-      {
-        // a = -b at every axis node: the a and b DoFs of one support point.
-        std::vector<types::global_dof_index> face_dofs(fe.n_dofs_per_face());
-        for (const auto &cell : dof_handler.active_cell_iterators())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == PolarSheet::axis)
-              {
-                cell->face(f)->get_dof_indices(face_dofs);
-                std::map<unsigned int, types::global_dof_index> a, b;
-                for (unsigned int i = 0; i < face_dofs.size(); ++i)
-                  {
-                    const auto [component, k] = fe.face_system_to_component_index(i);
-                    if (component == 0)
-                      a[k] = face_dofs[i];
-                    else if (component == 2)
-                      b[k] = face_dofs[i];
-                  }
-                for (const auto &[k, i] : a)
-                  if (!constraints.is_constrained(i))
-                    {
-                      constraints.add_line(i);
-                      constraints.add_entry(i, b.at(k), -1.0);
-                    }
-              }
-      }
-    constraints.close();
+    make_mode_constraints(dof_handler, fe, m, constraints);
 
     DynamicSparsityPattern dsp(dof_handler.n_dofs());
     DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);

@@ -632,6 +632,118 @@ namespace buckle
     problem.set_parameter(l);
   }
 
+  namespace
+  {
+    /** Add a point of a branch: to the result, to the caller's on_point and to the log. */
+    struct AddPoint
+    {
+      BranchFollower::Problem                                                       &problem;
+      BranchFollower::Result                                                        &result;
+      const std::function<void(const BranchFollower::Point &, const BlockVector &)> &on_point;
+      const ConditionalOStream                                                      &log;
+      const std::string                                                             &parameter;
+      const unsigned int                                                             id;
+
+      void
+      operator()(const BlockVector       &x,
+                 const double             l,
+                 const Stability::Result &s,
+                 const std::string       &type,
+                 const unsigned int       number) const
+      {
+        using Point = BranchFollower::Point;
+        const double smallest =
+          s.consistent() ? s.smallest() : std::numeric_limits<double>::quiet_NaN();
+        problem.set_parameter(l); // locating a special point moved it
+
+        const Point p{id, number, l, problem.measure(x), s.index, smallest, type};
+        result.points.push_back(p);
+        if (on_point)
+          on_point(p, x);
+        log << "    branch " << id << " point " << number << ": " << parameter << " = "
+            << std::setprecision(6) << l << ", Pi = " << std::setprecision(8) << p.measures.energy
+            << ", index " << s.index << (type == "regular" ? "" : ", " + type) << std::endl;
+      }
+    };
+
+    /** Say that the first step off a bifurcation went too far along the parameter. */
+    void
+    log_first_step_halved(const ConditionalOStream &log,
+                          const unsigned int        id,
+                          const double              distance,
+                          const double              ds)
+    {
+      log << "    branch " << id << ": the first step went " << distance
+          << " (more than twice its length " << ds << "): halved" << std::endl;
+    }
+
+    /** Halve the arclength step after a failed corrector; true (and said) if the branch ends. */
+    bool
+    halve_step(const ConditionalOStream &log,
+               const unsigned int        id,
+               const double              minimum_step,
+               double                   &ds)
+    {
+      ds *= 0.5;
+      if (ds < minimum_step)
+        {
+          log << "    branch " << id << " ends: the corrector fails down to step " << minimum_step
+              << std::endl;
+          return true;
+        }
+      return false;
+    }
+
+    /** Complete the fold @p p located on branch @p id and add it to the special points. */
+    void
+    add_fold(BranchFollower::SpecialPoint &p,
+             const unsigned int            id,
+             const int                     index_before,
+             const int                     index_after,
+             BranchFollower::Result       &result)
+    {
+      p.type              = "fold";
+      p.parameter_bracket = {p.parameter, p.parameter};
+      p.state_parameter   = p.parameter;
+      p.branch            = id;
+      p.index_before      = index_before;
+      p.index_after       = index_after;
+      result.special_points.push_back(p);
+    }
+
+    /** Step-size control: longer after a quick corrector, shorter after a slow one. */
+    void
+    adapt_step(const BranchFollower::Parameters &parameters,
+               const unsigned int                its,
+               const bool                        first_switched_step,
+               double                           &ds)
+    {
+      if (its <= 3)
+        ds = std::min(1.5 * ds, parameters.maximum_step);
+      else if (its >= 8)
+        ds = std::max(0.7 * ds, parameters.minimum_step);
+      if (first_switched_step)
+        ds = parameters.step;
+    }
+
+    /** True (and said) where the branch leaves [Minimum, Maximum] (a start outside may come in). */
+    bool
+    leaves_range(const BranchFollower::Parameters &parameters,
+                 const ConditionalOStream         &log,
+                 const unsigned int                id,
+                 const double                      l,
+                 const double                      tl)
+    {
+      if ((l < parameters.minimum && tl < 0) || (l > parameters.maximum && tl > 0))
+        {
+          log << "    branch " << id << " ends: " << parameters.parameter << " left ["
+              << parameters.minimum << ", " << parameters.maximum << "]" << std::endl;
+          return true;
+        }
+      return false;
+    }
+  } // namespace
+
   void
   BranchFollower::follow(
     Problem                                                       &problem,
@@ -649,23 +761,7 @@ namespace buckle
       ds = parameters.switch_amplitude;
     problem.set_parameter(l0);
     Stability::Result previous = problem.stability(u0);
-    auto              add      = [&](const BlockVector       &x,
-                   const double             l,
-                   const Stability::Result &s,
-                   const std::string       &type,
-                   const unsigned int       number) {
-      const double smallest =
-        s.consistent() ? s.smallest() : std::numeric_limits<double>::quiet_NaN();
-      problem.set_parameter(l); // locating a special point moved it
-
-      const Point p{id, number, l, problem.measure(x), s.index, smallest, type};
-      result.points.push_back(p);
-      if (on_point)
-        on_point(p, x);
-      log << "    branch " << id << " point " << number << ": " << parameters.parameter << " = "
-          << std::setprecision(6) << l << ", Pi = " << std::setprecision(8) << p.measures.energy
-          << ", index " << s.index << (type == "regular" ? "" : ", " + type) << std::endl;
-    };
+    const AddPoint    add{problem, result, on_point, log, parameters.parameter, id};
     log << "Branch " << id
         << (switched ? " (switched from branch " + std::to_string(start.parent) + ")" : "")
         << " from " << parameters.parameter << " = " << l0 << ":" << std::endl;
@@ -694,21 +790,12 @@ namespace buckle
                 const double distance = norm(problem, secant, l - l0);
                 if (distance > 2 * ds && ds > parameters.switch_amplitude / 10)
                   {
-                    log << "    branch " << id << ": the first step went " << distance
-                        << " (more than twice its length " << ds << "): halved" << std::endl;
+                    log_first_step_halved(log, id, distance, ds);
                     converged = false;
                   }
               }
-            if (!converged)
-              {
-                ds *= 0.5;
-                if (ds < parameters.minimum_step)
-                  {
-                    log << "    branch " << id << " ends: the corrector fails down to step "
-                        << parameters.minimum_step << std::endl;
-                    return;
-                  }
-              }
+            if (!converged && halve_step(log, id, parameters.minimum_step, ds))
+              return;
           }
         const Stability::Result now = problem.stability(u);
         secant                      = u;
@@ -738,13 +825,7 @@ namespace buckle
                 return tangent_lambda(problem, x, tu, tl);
               },
               at);
-            p.type              = "fold";
-            p.parameter_bracket = {p.parameter, p.parameter};
-            p.state_parameter   = p.parameter;
-            p.branch            = id;
-            p.index_before      = previous.index;
-            p.index_after       = now.index;
-            result.special_points.push_back(p);
+            add_fold(p, id, previous.index, now.index, result);
           }
         else if (now.index != previous.index && !(switched && n == 1))
           {
@@ -765,19 +846,9 @@ namespace buckle
         tu       = secant;
         tl       = secant_l;
         previous = now;
-        if (its <= 3)
-          ds = std::min(1.5 * ds, parameters.maximum_step);
-        else if (its >= 8)
-          ds = std::max(0.7 * ds, parameters.minimum_step);
-        if (switched && n == 1)
-          ds = parameters.step;
-        // Ends where it leaves [Minimum, Maximum] (a start outside may come in).
-        if ((l < parameters.minimum && tl < 0) || (l > parameters.maximum && tl > 0))
-          {
-            log << "    branch " << id << " ends: " << parameters.parameter << " left ["
-                << parameters.minimum << ", " << parameters.maximum << "]" << std::endl;
-            return;
-          }
+        adapt_step(parameters, its, switched && n == 1, ds);
+        if (leaves_range(parameters, log, id, l, tl))
+          return;
       }
     log << "    branch " << id << " ends: 'Maximum points' reached" << std::endl;
   }

@@ -19,6 +19,87 @@ namespace buckle
     , material(material)
   {}
 
+  namespace
+  {
+    /** A quadrature point's part of the cell residual: P : Grad v and -(J - 1) q, times JxW. */
+    void
+    add_point_residual(const FEValues<3>               &fe_values,
+                       const unsigned int               q,
+                       const std::vector<unsigned int> &component,
+                       const Tensor<2, 3>              &P,
+                       const Tensor<2, 3>              &JH,
+                       const double                     J,
+                       const double                     JxW,
+                       std::vector<double>             &phi,
+                       std::vector<Tensor<1, 3>>       &grad_phi,
+                       std::vector<double>             &pressure_coupling,
+                       Vector<double>                  &cell_residual)
+    {
+      const unsigned int n_dofs = component.size();
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        {
+          phi[i] = fe_values.shape_value(i, q);
+          if (component[i] < 3)
+            {
+              grad_phi[i]          = fe_values.shape_grad(i, q);
+              const unsigned int c = component[i];
+              pressure_coupling[i] = JH[c] * grad_phi[i];
+              cell_residual(i) += (P[c] * grad_phi[i]) * JxW;
+            }
+          else
+            cell_residual(i) -= (J - 1.0) * phi[i] * JxW;
+        }
+    }
+
+    /** A quadrature point's part of the cell Jacobian's lower triangle (A and J F^-T terms). */
+    void
+    add_point_jacobian(const Tensor<4, 3>              &A,
+                       const std::vector<unsigned int> &component,
+                       const std::vector<double>       &phi,
+                       const std::vector<Tensor<1, 3>> &grad_phi,
+                       const std::vector<double>       &pressure_coupling,
+                       const double                     JxW,
+                       std::vector<Tensor<2, 3>>       &A_grad,
+                       FullMatrix<double>              &cell_matrix)
+    {
+      const unsigned int n_dofs = component.size();
+      for (unsigned int j = 0; j < n_dofs; ++j)
+        if (component[j] < 3)
+          {
+            const unsigned int d = component[j];
+            for (unsigned int k = 0; k < 3; ++k)
+              for (unsigned int K = 0; K < 3; ++K)
+                A_grad[j][k][K] = A[k][K][d] * grad_phi[j];
+          }
+
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        {
+          const unsigned int c = component[i];
+          if (c < 3)
+            {
+              for (unsigned int j = 0; j <= i; ++j)
+                if (component[j] < 3)
+                  cell_matrix(i, j) += (A_grad[j][c] * grad_phi[i]) * JxW;
+                else
+                  cell_matrix(i, j) -= pressure_coupling[i] * phi[j] * JxW;
+            }
+          else
+            for (unsigned int j = 0; j <= i; ++j)
+              if (component[j] < 3)
+                cell_matrix(i, j) -= pressure_coupling[j] * phi[i] * JxW;
+        }
+    }
+
+    /** The cell Jacobian's upper triangle: the mirror image of its lower one. */
+    void
+    mirror_lower_triangle(const unsigned int n_dofs, FullMatrix<double> &cell_matrix)
+    {
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        for (unsigned int j = i + 1; j < n_dofs; ++j)
+          cell_matrix(i, j) = cell_matrix(j, i);
+    }
+  } // namespace
+
   template <typename MatrixType>
   AssemblyReport
   Assembler::assemble_internal(const BlockVector &x,
@@ -80,55 +161,30 @@ namespace buckle
               const Tensor<2, 3> JH  = J * transpose(invert(F));
               const double       JxW = fe_values.JxW(q);
 
-              for (unsigned int i = 0; i < n_dofs; ++i)
-                {
-                  phi[i] = fe_values.shape_value(i, q);
-                  if (component[i] < 3)
-                    {
-                      grad_phi[i]          = fe_values.shape_grad(i, q);
-                      const unsigned int c = component[i];
-                      pressure_coupling[i] = JH[c] * grad_phi[i];
-                      cell_residual(i) += (P[c] * grad_phi[i]) * JxW;
-                    }
-                  else
-                    cell_residual(i) -= (J - 1.0) * phi[i] * JxW;
-                }
-
+              add_point_residual(fe_values,
+                                 q,
+                                 component,
+                                 P,
+                                 JH,
+                                 J,
+                                 JxW,
+                                 phi,
+                                 grad_phi,
+                                 pressure_coupling,
+                                 cell_residual);
               if (jacobian)
-                {
-                  const Tensor<4, 3> A = material.tangent(F, p);
-                  for (unsigned int j = 0; j < n_dofs; ++j)
-                    if (component[j] < 3)
-                      {
-                        const unsigned int d = component[j];
-                        for (unsigned int k = 0; k < 3; ++k)
-                          for (unsigned int K = 0; K < 3; ++K)
-                            A_grad[j][k][K] = A[k][K][d] * grad_phi[j];
-                      }
-
-                  for (unsigned int i = 0; i < n_dofs; ++i)
-                    {
-                      const unsigned int c = component[i];
-                      if (c < 3)
-                        {
-                          for (unsigned int j = 0; j <= i; ++j)
-                            if (component[j] < 3)
-                              cell_matrix(i, j) += (A_grad[j][c] * grad_phi[i]) * JxW;
-                            else
-                              cell_matrix(i, j) -= pressure_coupling[i] * phi[j] * JxW;
-                        }
-                      else
-                        for (unsigned int j = 0; j <= i; ++j)
-                          if (component[j] < 3)
-                            cell_matrix(i, j) -= pressure_coupling[j] * phi[i] * JxW;
-                    }
-                }
+                add_point_jacobian(material.tangent(F, p),
+                                   component,
+                                   phi,
+                                   grad_phi,
+                                   pressure_coupling,
+                                   JxW,
+                                   A_grad,
+                                   cell_matrix);
             }
 
           if (jacobian)
-            for (unsigned int i = 0; i < n_dofs; ++i)
-              for (unsigned int j = i + 1; j < n_dofs; ++j)
-                cell_matrix(i, j) = cell_matrix(j, i);
+            mirror_lower_triangle(n_dofs, cell_matrix);
 
           cell->get_dof_indices(dof_indices);
           if (jacobian)

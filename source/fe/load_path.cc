@@ -84,6 +84,47 @@ namespace buckle
     , log(log)
   {}
 
+  namespace
+  {
+    /** The predictor: @p guess (the reference) plus the displacement extrapolated to @p load. */
+    void
+    predict(const std::string                                 &predictor,
+            const std::vector<std::pair<double, BlockVector>> &history,
+            const double                                       load,
+            BlockVector                                       &guess)
+    {
+      const auto &[l1, d1] = history.back();
+      double factor        = 1;
+      if (predictor == "none")
+        factor = 1;
+      else if (history.size() == 1)
+        factor = load / l1;
+      else
+        {
+          const auto &[l0, d0] = history[history.size() - 2];
+          if (predictor == "secant")
+            {
+              // d = d1 + (d1 - d0) (load - l1) / (l1 - l0)
+              const double w = (load - l1) / (l1 - l0);
+              guess.add(1.0 + w, d1);
+              guess.add(-w, d0);
+              factor = 0;
+            }
+          else
+            {
+              const double n1 = d1.l2_norm(), n0 = d0.l2_norm();
+              double       beta = 1;
+              if (n0 > 0 && n1 > 0)
+                beta = std::log(n1 / n0) / std::log(l1 / l0);
+              beta   = std::clamp(beta, 0.0, 2.0);
+              factor = std::pow(load / l1, beta);
+            }
+        }
+      if (factor != 0)
+        guess.add(factor, d1);
+    }
+  } // namespace
+
   NewtonResult
   LoadPath::run(NonlinearSystem                             &system,
                 const BlockVector                           &reference,
@@ -112,37 +153,7 @@ namespace buckle
         // Predictor.
         guess = reference;
         if (!history.empty())
-          {
-            const auto &[l1, d1] = history.back();
-            double factor        = 1;
-            if (parameters.predictor == "none")
-              factor = 1;
-            else if (history.size() == 1)
-              factor = load / l1;
-            else
-              {
-                const auto &[l0, d0] = history[history.size() - 2];
-                if (parameters.predictor == "secant")
-                  {
-                    // d = d1 + (d1 - d0) (load - l1) / (l1 - l0)
-                    const double w = (load - l1) / (l1 - l0);
-                    guess.add(1.0 + w, d1);
-                    guess.add(-w, d0);
-                    factor = 0;
-                  }
-                else
-                  {
-                    const double n1 = d1.l2_norm(), n0 = d0.l2_norm();
-                    double       beta = 1;
-                    if (n0 > 0 && n1 > 0)
-                      beta = std::log(n1 / n0) / std::log(l1 / l0);
-                    beta   = std::clamp(beta, 0.0, 2.0);
-                    factor = std::pow(load / l1, beta);
-                  }
-              }
-            if (factor != 0)
-              guess.add(factor, d1);
-          }
+          predict(parameters.predictor, history, load, guess);
 
         log << "  load step " << std::setw(3) << step << ": load factor " << std::scientific
             << std::setprecision(4) << load << std::defaultfloat << std::endl;

@@ -302,6 +302,119 @@ namespace buckle
     return false;
   }
 
+  namespace
+  {
+    /** The forcing term of this step's linear solve, set on the system (adaptive tolerance). */
+    double
+    adapt_linear_tolerance(NonlinearSystem    &system,
+                           const NewtonResult &result,
+                           const double        eta_max,
+                           const double        residual,
+                           const double        last_residual,
+                           const double        tolerance)
+    {
+      const bool   full_step = !result.steps.empty() && result.steps.back().step_length == 1.0;
+      const double eta =
+        forcing_term(eta_max, residual, full_step ? last_residual : 0.0, tolerance);
+      system.set_linear_tolerance(eta);
+      return eta;
+    }
+
+    /** Solve for the Newton update (earlier Jacobian or new); false, with why, if it throws. */
+    bool
+    solve_for_step(NonlinearSystem &system,
+                   const bool       kept_jacobian,
+                   BlockVector     &dx,
+                   unsigned int    &linear,
+                   NewtonResult    &result)
+    {
+      try
+        {
+          linear =
+            kept_jacobian ? system.solve_with_earlier_jacobian(dx) : system.solve_for_update(dx);
+        }
+      catch (const std::exception &e)
+        {
+          // A singular or broken Jacobian: the iteration cannot go on.
+          result.reason = "the linear solve failed at iteration " +
+                          std::to_string(result.iterations + 1) + " (" + one_line(e) + ")";
+          return false;
+        }
+      return true;
+    }
+
+    /** True if the update @p dx is finite; otherwise false, with the reason. */
+    bool
+    finite_update(const BlockVector &dx, NewtonResult &result)
+    {
+      if (!std::isfinite(dx.l2_norm()))
+        {
+          result.reason = "the linear solve gave a non-finite update at iteration " +
+                          std::to_string(result.iterations + 1);
+          return false;
+        }
+      return true;
+    }
+
+    /** Evaluate residual and Jacobian at the accepted state (the line search did not), timed. */
+    void
+    evaluate_accepted(NonlinearSystem             &system,
+                      const BlockVector           &x,
+                      const double                 load,
+                      NonlinearSystem::Evaluation &current,
+                      NewtonStep                  &record)
+    {
+      // The accepted state's residual, if evaluated, was the search's.
+      record.line_search_seconds += record.assembly_seconds;
+      Timer assembly_timer;
+      current                 = system.evaluate(x, load, true);
+      record.assembly_seconds = assembly_timer.wall_time();
+      ++record.evaluations;
+      ++record.jacobians;
+    }
+
+    /** Count the iteration; complete its step's record (|R|, length, times) and keep it. */
+    void
+    finish_iteration(const NonlinearSystem::Evaluation &current,
+                     const double                       step,
+                     const unsigned int                 linear,
+                     const Timer                       &timer,
+                     const double                       solve_time,
+                     const double                       setup_time,
+                     NewtonStep                        &record,
+                     NewtonResult                      &result)
+    {
+      ++result.iterations;
+      result.residual          = current.residual_norm;
+      record.residual          = current.residual_norm;
+      record.step_length       = step;
+      record.linear_iterations = linear;
+      record.min_J             = current.min_J;
+      record.seconds           = timer.wall_time();
+      record.solve_seconds     = solve_time;
+      record.setup_seconds     = setup_time;
+      result.steps.push_back(record);
+    }
+
+    /** True (and said) if the accepted update is below the step tolerance times |u|. */
+    bool
+    below_step_tolerance(const double              step_tolerance,
+                         const ConditionalOStream &log,
+                         const double              step,
+                         const BlockVector        &dx,
+                         const BlockVector        &x)
+    {
+      const double update = step * dx.block(Problem::u_block).l2_norm();
+      if (step_tolerance > 0 && update > 0 &&
+          update <= step_tolerance * x.block(Problem::u_block).l2_norm())
+        {
+          log << "      converged: the update is below the step tolerance" << std::endl;
+          return true;
+        }
+      return false;
+    }
+  } // namespace
+
   NewtonResult
   NewtonSolver::solve(NonlinearSystem &system,
                       BlockVector     &x,
@@ -341,39 +454,19 @@ namespace buckle
         // (preconditioner or factorisation included) and the evaluations of
         // the line search (residual and Jacobian assembly).
         if (adapt)
-          {
-            const bool full_step = !result.steps.empty() && result.steps.back().step_length == 1.0;
-            eta                  = forcing_term(eta_max,
-                               current.residual_norm,
-                               full_step ? last_residual : 0.0,
-                               tolerance);
-            system.set_linear_tolerance(eta);
-          }
+          eta = adapt_linear_tolerance(
+            system, result, eta_max, current.residual_norm, last_residual, tolerance);
         last_residual = current.residual_norm;
         timer.restart();
         const double setup_before = system.linear_setup_seconds();
         unsigned int linear       = 0;
-        try
-          {
-            linear =
-              kept_jacobian ? system.solve_with_earlier_jacobian(dx) : system.solve_for_update(dx);
-          }
-        catch (const std::exception &e)
-          {
-            // A singular or broken Jacobian: the iteration cannot go on.
-            result.reason = "the linear solve failed at iteration " +
-                            std::to_string(result.iterations + 1) + " (" + one_line(e) + ")";
-            return result;
-          }
+        if (!solve_for_step(system, kept_jacobian, dx, linear, result))
+          return result;
         const double solve_time = timer.wall_time();
         const double setup_time = system.linear_setup_seconds() - setup_before;
         result.linear_iterations += linear;
-        if (!std::isfinite(dx.l2_norm()))
-          {
-            result.reason = "the linear solve gave a non-finite update at iteration " +
-                            std::to_string(result.iterations + 1);
-            return result;
-          }
+        if (!finite_update(dx, result))
+          return result;
         if (hooks.transform_update)
           hooks.transform_update(x, dx, current, result.iterations);
 
@@ -414,32 +507,12 @@ namespace buckle
         if (search.last_evaluated || kept_jacobian)
           current = search.evaluation;
         else
-          {
-            // The accepted state's residual, if evaluated, was the search's.
-            record.line_search_seconds += record.assembly_seconds;
-            Timer assembly_timer;
-            current                 = system.evaluate(x, load, true);
-            record.assembly_seconds = assembly_timer.wall_time();
-            ++record.evaluations;
-            ++record.jacobians;
-          }
-        ++result.iterations;
-        result.residual          = current.residual_norm;
-        record.residual          = current.residual_norm;
-        record.step_length       = step;
-        record.linear_iterations = linear;
-        record.min_J             = current.min_J;
-        record.seconds           = timer.wall_time();
-        record.solve_seconds     = solve_time;
-        record.setup_seconds     = setup_time;
-        result.steps.push_back(record);
+          evaluate_accepted(system, x, load, current, record);
+        finish_iteration(current, step, linear, timer, solve_time, setup_time, record, result);
         log_step(record, result.iterations);
 
-        const double update = step * dx.block(Problem::u_block).l2_norm();
-        if (parameters.step_tolerance > 0 && update > 0 &&
-            update <= parameters.step_tolerance * x.block(Problem::u_block).l2_norm())
+        if (below_step_tolerance(parameters.step_tolerance, log, step, dx, x))
           {
-            log << "      converged: the update is below the step tolerance" << std::endl;
             result.converged = true;
             return result;
           }

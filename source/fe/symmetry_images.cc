@@ -48,52 +48,57 @@ namespace buckle
                std::llround(p[1] / resolution),
                std::llround(p[2] / resolution)}};
     }
-  } // namespace
 
-  SymmetryImages::SymmetryImages(const Problem &problem, const std::vector<Symmetry> &symmetries)
-    : problem(problem)
-    , symmetries(symmetries)
-  {
-    std::map<types::global_dof_index, Point<3>> support_points;
-    DoFTools::map_dofs_to_support_points(problem.mapping, problem.dof_handler, support_points);
+    /** (point, component) -> DoF. */
+    using DofTable = std::unordered_map<Key, types::global_dof_index, KeyHash>;
 
-    // The component of every owned DoF (the block numbering is component-wise).
-    std::vector<types::global_dof_index>            indices(problem.fe.n_dofs_per_cell());
-    std::map<types::global_dof_index, unsigned int> component;
-    for (const auto &cell : problem.dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          cell->get_dof_indices(indices);
-          for (unsigned int i = 0; i < indices.size(); ++i)
-            if (problem.owned_dofs.is_element(indices[i]))
-              component[indices[i]] = problem.fe.system_to_component_index(i).first;
-        }
-    std::vector<Point<3>> points;
-    for (const auto &[dof, c] : component)
-      {
-        dofs.push_back(dof);
-        components.push_back(c);
-        points.push_back(support_points.at(dof));
-      }
-    if (symmetries.empty())
-      return;
+    /** The component of every owned DoF (the block numbering is component-wise). */
+    std::map<types::global_dof_index, unsigned int>
+    owned_components(const Problem &problem)
+    {
+      std::vector<types::global_dof_index>            indices(problem.fe.n_dofs_per_cell());
+      std::map<types::global_dof_index, unsigned int> component;
+      for (const auto &cell : problem.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(indices);
+            for (unsigned int i = 0; i < indices.size(); ++i)
+              if (problem.owned_dofs.is_element(indices[i]))
+                component[indices[i]] = problem.fe.system_to_component_index(i).first;
+          }
+      return component;
+    }
 
-    // Every rank's (point, component) -> DoF, to find the DoF at a mirrored
-    // point wherever it is owned.
-    std::vector<std::array<double, 4>> mine(points.size());
-    for (unsigned int i = 0; i < points.size(); ++i)
-      mine[i] = {{points[i][0], points[i][1], points[i][2], double(components[i])}};
-    const auto all_points = Utilities::MPI::all_gather(problem.comm, mine);
-    const auto all_dofs   = Utilities::MPI::all_gather(problem.comm, dofs);
-    std::unordered_map<Key, types::global_dof_index, KeyHash> dof_at;
-    for (unsigned int r = 0; r < all_points.size(); ++r)
-      for (unsigned int i = 0; i < all_points[r].size(); ++i)
-        {
-          const auto &a = all_points[r][i];
-          dof_at[Key{quantise(Point<3>(a[0], a[1], a[2])), static_cast<unsigned int>(a[3])}] =
-            all_dofs[r][i];
-        }
-    auto lookup = [&](const Point<3> &p, const unsigned int c, types::global_dof_index &dof) {
+    /** Every rank's (support point, component) -> DoF, gathered from the owned ones. */
+    DofTable
+    all_ranks_dofs(const MPI_Comm                              comm,
+                   const std::vector<Point<3>>                &points,
+                   const std::vector<unsigned int>            &components,
+                   const std::vector<types::global_dof_index> &dofs)
+    {
+      std::vector<std::array<double, 4>> mine(points.size());
+      for (unsigned int i = 0; i < points.size(); ++i)
+        mine[i] = {{points[i][0], points[i][1], points[i][2], double(components[i])}};
+      const auto all_points = Utilities::MPI::all_gather(comm, mine);
+      const auto all_dofs   = Utilities::MPI::all_gather(comm, dofs);
+      DofTable   dof_at;
+      for (unsigned int r = 0; r < all_points.size(); ++r)
+        for (unsigned int i = 0; i < all_points[r].size(); ++i)
+          {
+            const auto &a = all_points[r][i];
+            dof_at[Key{quantise(Point<3>(a[0], a[1], a[2])), static_cast<unsigned int>(a[3])}] =
+              all_dofs[r][i];
+          }
+      return dof_at;
+    }
+
+    /** The DoF of component @p c at the point @p p (or a neighbour on the grid); false if none. */
+    bool
+    lookup(const DofTable          &dof_at,
+           const Point<3>          &p,
+           const unsigned int       c,
+           types::global_dof_index &dof)
+    {
       const auto q = quantise(p);
       for (int dx = -1; dx <= 1; ++dx) // neighbours, against rounding at cell edges
         for (int dy = -1; dy <= 1; ++dy)
@@ -107,7 +112,40 @@ namespace buckle
                 }
             }
       return false;
-    };
+    }
+
+    /** The images of @p points under @p symmetry. */
+    std::vector<Point<3>>
+    mirror(const Symmetry &symmetry, const std::vector<Point<3>> &points)
+    {
+      std::vector<Point<3>> mirrored(points.size());
+      for (unsigned int i = 0; i < points.size(); ++i)
+        mirrored[i] = Point<3>(symmetry.reflection * points[i] + symmetry.shift);
+      return mirrored;
+    }
+  } // namespace
+
+  SymmetryImages::SymmetryImages(const Problem &problem, const std::vector<Symmetry> &symmetries)
+    : problem(problem)
+    , symmetries(symmetries)
+  {
+    std::map<types::global_dof_index, Point<3>> support_points;
+    DoFTools::map_dofs_to_support_points(problem.mapping, problem.dof_handler, support_points);
+
+    const std::map<types::global_dof_index, unsigned int> component = owned_components(problem);
+    std::vector<Point<3>>                                 points;
+    for (const auto &[dof, c] : component)
+      {
+        dofs.push_back(dof);
+        components.push_back(c);
+        points.push_back(support_points.at(dof));
+      }
+    if (symmetries.empty())
+      return;
+
+    // Every rank's (point, component) -> DoF, to find the DoF at a mirrored
+    // point wherever it is owned.
+    const DofTable dof_at = all_ranks_dofs(problem.comm, points, components, dofs);
 
     for (const auto &symmetry : symmetries)
       {
@@ -127,7 +165,7 @@ namespace buckle
                 types::global_dof_index j;
                 if (weight == 0)
                   continue;
-                if (lookup(mirrored, d, j))
+                if (lookup(dof_at, mirrored, d, j))
                   map.terms.push_back({i, j, weight});
                 else
                   matched = false;
@@ -149,9 +187,7 @@ namespace buckle
 
         // Otherwise interpolate: evaluate the solution at the mirrored points
         // on whichever rank owns them.
-        std::vector<Point<3>> mirrored(points.size());
-        for (unsigned int i = 0; i < points.size(); ++i)
-          mirrored[i] = Point<3>(symmetry.reflection * points[i] + symmetry.shift);
+        const std::vector<Point<3>> mirrored = mirror(symmetry, points);
         auto cache = std::make_unique<Utilities::MPI::RemotePointEvaluation<3>>(1e-8);
         cache->reinit(mirrored, problem.triangulation, problem.mapping);
         AssertThrow(cache->all_points_found(),

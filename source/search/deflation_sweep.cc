@@ -455,6 +455,130 @@ namespace buckle
       }
   }
 
+  namespace
+  {
+    /** Begin a round of the alpha schedule: restart from its home (a start or the first one). */
+    void
+    start_round(const ConditionalOStream &log,
+                const BlockVector        &home,
+                const unsigned int        home_id,
+                const bool                no_starts,
+                BlockVector              &base,
+                unsigned int             &base_id)
+    {
+      base    = home;
+      base_id = home_id;
+      if (!no_starts)
+        log << "  deflation: from "
+            << (home_id > 0 ? "start " + std::to_string(home_id) :
+                              std::string("the first solution"))
+            << std::endl;
+    }
+
+    /** Say that the sweep ran out of time at shift @p alpha, and mark the statistics so. */
+    void
+    stop_at_time_limit(const ConditionalOStream   &log,
+                       const double                time_limit,
+                       const double                alpha,
+                       DeflationSweep::Statistics &statistics)
+    {
+      log << "  deflation: time limit of " << time_limit << " s reached, sweep stopped at alpha "
+          << alpha << std::endl;
+      statistics.time_limited = true;
+    }
+
+    /** A journaled solve's outcome (iterations, |F|, converged or capped) and converged state. */
+    void
+    take_journaled_outcome(const SweepCheckpoint::Entry &e,
+                           const SweepCheckpoint        &checkpoint,
+                           const Problem                &problem,
+                           const unsigned int            replayed,
+                           DeflationSweep::Found        &found,
+                           BlockVector                  &x,
+                           bool                         &converged,
+                           bool                         &capped)
+    {
+      found.iterations = e.iterations;
+      found.residual   = e.residual;
+      converged        = e.outcome == SweepCheckpoint::Outcome::converged;
+      capped           = e.outcome == SweepCheckpoint::Outcome::capped;
+      if (converged)
+        x = checkpoint.state(replayed, problem);
+    }
+
+    /** Journal a finished deflated solve: shift index, seed, outcome, iterations, |F|, state. */
+    void
+    journal_solve(SweepCheckpoint             &checkpoint,
+                  const unsigned int           shift_index,
+                  const unsigned int           seed,
+                  const bool                   converged,
+                  const bool                   capped,
+                  const DeflationSweep::Found &found,
+                  const BlockVector           &x,
+                  const Problem               &problem)
+    {
+      checkpoint.record({shift_index,
+                         seed,
+                         converged ? SweepCheckpoint::Outcome::converged :
+                         capped    ? SweepCheckpoint::Outcome::capped :
+                                     SweepCheckpoint::Outcome::failed,
+                         found.iterations,
+                         found.residual},
+                        x,
+                        problem);
+    }
+
+    /** Log one deflated solve (shift, iterations, |F|, time, outcome); add it to the statistics. */
+    void
+    report_solve(const ConditionalOStream    &log,
+                 const double                 alpha,
+                 const DeflationSweep::Found &found,
+                 const Timer                 &timer,
+                 const bool                   converged,
+                 const bool                   capped,
+                 const bool                   from_journal,
+                 const unsigned int           n_new,
+                 DeflationSweep::Statistics  &statistics)
+    {
+      log << "  deflation: alpha " << std::setprecision(4) << alpha << ", " << found.iterations
+          << " iterations"
+          << (found.kept_jacobians > 0 ?
+                " (" + std::to_string(found.kept_jacobians) + " with an earlier Jacobian)" :
+                std::string())
+          << ", |F| " << std::scientific << std::setprecision(3) << found.residual
+          << std::defaultfloat << ", " << std::setprecision(3) << timer.wall_time() << " s: "
+          << (converged ? "converged" :
+              capped    ? "residual cap, reset" :
+                          "failed")
+          << (from_journal ? " [replayed from the checkpoint]" : "") << " (" << n_new + 1
+          << " solution(s) kept before this solve)" << std::endl;
+      statistics.solves.push_back({alpha,
+                                   found.iterations,
+                                   found.residual,
+                                   converged ? "converged" :
+                                   capped    ? "residual cap" :
+                                               "failed",
+                                   timer.wall_time(),
+                                   from_journal,
+                                   found.kept_jacobians});
+    }
+
+    /** Deflate a converged state and the images the classifier adds; returns its verdict. */
+    DeflationSweep::Verdict
+    deflate_converged(Deflation<BlockVector>           &deflation,
+                      const DeflationSweep::Classifier &classify,
+                      const BlockVector                &x,
+                      const DeflationSweep::Found      &found)
+    {
+      deflation.add_known_solution(x);
+      std::vector<BlockVector>      images;
+      const DeflationSweep::Verdict verdict = classify(x, found, images);
+      for (const auto &y : images)
+        deflation.add_known_solution(y);
+      return verdict;
+    }
+  } // namespace
+
   DeflationSweep::Statistics
   DeflationSweep::run(NonlinearSystem                &system,
                       const Problem                  &problem,
@@ -497,23 +621,13 @@ namespace buckle
           const unsigned int home_id = round < starts.size() ? round + 1 : 0;
           const BlockVector &home    = round < starts.size() ? starts[round] : first;
           if (alpha == parameters.initial_shift)
-            {
-              base    = home;
-              base_id = home_id;
-              if (!starts.empty())
-                log << "  deflation: from "
-                    << (home_id > 0 ? "start " + std::to_string(home_id) :
-                                      std::string("the first solution"))
-                    << std::endl;
-            }
+            start_round(log, home, home_id, starts.empty(), base, base_id);
           deflation.set_shift(alpha);
           while (true)
             {
               if (out_of_time())
                 {
-                  log << "  deflation: time limit of " << parameters.time_limit
-                      << " s reached, sweep stopped at alpha " << alpha << std::endl;
-                  statistics.time_limited = true;
+                  stop_at_time_limit(log, parameters.time_limit, alpha, statistics);
                   return statistics;
                 }
               timer.restart();
@@ -530,12 +644,8 @@ namespace buckle
                                          "(solve " +
                                          std::to_string(replayed) + ")"));
                   ++seed;
-                  found.iterations = e.iterations;
-                  found.residual   = e.residual;
-                  converged        = e.outcome == SweepCheckpoint::Outcome::converged;
-                  capped           = e.outcome == SweepCheckpoint::Outcome::capped;
-                  if (converged)
-                    x = checkpoint->state(replayed, problem);
+                  take_journaled_outcome(
+                    e, *checkpoint, problem, replayed, found, x, converged, capped);
                   ++replayed;
                 }
               else
@@ -545,38 +655,11 @@ namespace buckle
                   if (!converged && out_of_time())
                     continue; // cut short: not journaled, a resumed run solves it again
                   if (checkpoint)
-                    checkpoint->record({shift_index,
-                                        seed - 1,
-                                        converged ? SweepCheckpoint::Outcome::converged :
-                                        capped    ? SweepCheckpoint::Outcome::capped :
-                                                    SweepCheckpoint::Outcome::failed,
-                                        found.iterations,
-                                        found.residual},
-                                       x,
-                                       problem);
+                    journal_solve(
+                      *checkpoint, shift_index, seed - 1, converged, capped, found, x, problem);
                 }
-              log << "  deflation: alpha " << std::setprecision(4) << alpha << ", "
-                  << found.iterations << " iterations"
-                  << (found.kept_jacobians > 0 ?
-                        " (" + std::to_string(found.kept_jacobians) + " with an earlier Jacobian)" :
-                        std::string())
-                  << ", |F| " << std::scientific << std::setprecision(3) << found.residual
-                  << std::defaultfloat << ", " << std::setprecision(3) << timer.wall_time()
-                  << " s: "
-                  << (converged ? "converged" :
-                      capped    ? "residual cap, reset" :
-                                  "failed")
-                  << (from_journal ? " [replayed from the checkpoint]" : "") << " (" << n_new + 1
-                  << " solution(s) kept before this solve)" << std::endl;
-              statistics.solves.push_back({alpha,
-                                           found.iterations,
-                                           found.residual,
-                                           converged ? "converged" :
-                                           capped    ? "residual cap" :
-                                                       "failed",
-                                           timer.wall_time(),
-                                           from_journal,
-                                           found.kept_jacobians});
+              report_solve(
+                log, alpha, found, timer, converged, capped, from_journal, n_new, statistics);
               if (!converged)
                 {
                   if (capped && base_id != home_id)
@@ -586,12 +669,7 @@ namespace buckle
                     }
                   break;
                 }
-              deflation.add_known_solution(x);
-              std::vector<BlockVector> images;
-              const Verdict            verdict = classify(x, found, images);
-              for (const auto &y : images)
-                deflation.add_known_solution(y);
-              if (verdict == Verdict::new_solution)
+              if (deflate_converged(deflation, classify, x, found) == Verdict::new_solution)
                 {
                   ++n_new;
                   base    = x;

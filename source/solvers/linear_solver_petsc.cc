@@ -217,6 +217,69 @@ namespace buckle
         }
       check(KSPSetTolerances(ksp, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, sweeps));
     }
+
+    /** The AMG's near-null space on @p A: the @p dimension modes (owned rows), orthonormalised. */
+    void
+    set_near_null_space(const MPI_Comm             comm,
+                        const Mat                  A,
+                        const unsigned int         dimension,
+                        const std::vector<double> &modes,
+                        const std::size_t          n_owned)
+    {
+      std::vector<Vec> vectors(dimension);
+      for (unsigned int k = 0; k < dimension; ++k)
+        {
+          check(MatCreateVecs(A, &vectors[k], nullptr));
+          PetscScalar *v;
+          check(VecGetArray(vectors[k], &v));
+          for (std::size_t i = 0; i < n_owned; ++i)
+            v[i] = modes[k * n_owned + i];
+          check(VecRestoreArray(vectors[k], &v));
+        }
+      PETScTools::orthonormalise(vectors);
+      MatNullSpace near_null_space;
+      check(MatNullSpaceCreate(comm, PETSC_FALSE, dimension, vectors.data(), &near_null_space));
+      check(MatSetNearNullSpace(A, near_null_space));
+      check(MatNullSpaceDestroy(&near_null_space));
+      for (auto &v : vectors)
+        check(VecDestroy(&v));
+    }
+
+    /** The column levels' PCMG on @p pc: the smoother on A, then P^T A P by the PC @p ml. */
+    void
+    set_up_column_levels(const MPI_Comm     comm,
+                         const Mat          A,
+                         PETScColumnLevel  &columns,
+                         const std::string &smoother_type,
+                         const unsigned int sweeps,
+                         const PC           pc,
+                         PC                &ml)
+    {
+      if (columns.coarse)
+        check(MatPtAP(A, columns.prolongator, MAT_REUSE_MATRIX, 2.0, &columns.coarse));
+      else
+        {
+          check(MatPtAP(A, columns.prolongator, MAT_INITIAL_MATRIX, 2.0, &columns.coarse));
+          MatNullSpace coarse_space;
+          check(MatNullSpaceCreate(
+            comm, PETSC_FALSE, columns.modes.size(), columns.modes.data(), &coarse_space));
+          check(MatSetNearNullSpace(columns.coarse, coarse_space));
+          check(MatNullSpaceDestroy(&coarse_space));
+        }
+
+      check(PCSetType(pc, PCMG));
+      check(PCMGSetLevels(pc, 2, nullptr));
+      check(PCMGSetGalerkin(pc, PC_MG_GALERKIN_NONE));
+      check(PCMGSetInterpolation(pc, 1, columns.prolongator));
+      KSP smoother, coarse;
+      check(PCMGGetSmoother(pc, 1, &smoother));
+      check(KSPSetOperators(smoother, A, A));
+      set_up_smoother(smoother, smoother_type, sweeps);
+      check(PCMGGetCoarseSolve(pc, &coarse));
+      check(KSPSetType(coarse, KSPPREONLY));
+      check(KSPSetOperators(coarse, columns.coarse, columns.coarse));
+      check(KSPGetPC(coarse, &ml));
+    }
   } // namespace
 
   struct LinearSolver::BackEnd
@@ -330,24 +393,7 @@ namespace buckle
         if (space.node_by_node)
           check(MatSetBlockSize(A, 3));
 
-        std::vector<Vec> vectors(space.dimension);
-        for (unsigned int k = 0; k < space.dimension; ++k)
-          {
-            check(MatCreateVecs(A, &vectors[k], nullptr));
-            PetscScalar *v;
-            check(VecGetArray(vectors[k], &v));
-            for (std::size_t i = 0; i < n_owned; ++i)
-              v[i] = space.modes[k * n_owned + i];
-            check(VecRestoreArray(vectors[k], &v));
-          }
-        PETScTools::orthonormalise(vectors);
-        MatNullSpace near_null_space;
-        check(MatNullSpaceCreate(
-          problem.comm, PETSC_FALSE, space.dimension, vectors.data(), &near_null_space));
-        check(MatSetNearNullSpace(A, near_null_space));
-        check(MatNullSpaceDestroy(&near_null_space));
-        for (auto &v : vectors)
-          check(VecDestroy(&v));
+        set_near_null_space(problem.comm, A, space.dimension, space.modes, n_owned);
 
         // ML's coordinate aggregation: the nodes' coordinates, interleaved
         // (the condition is the same on all ranks).
@@ -385,33 +431,8 @@ namespace buckle
       {
         // Two levels: the smoother on A, then P^T A P solved by one ML cycle.
         PETScColumnLevel &columns = *back_end->columns;
-        if (columns.coarse)
-          check(MatPtAP(A, columns.prolongator, MAT_REUSE_MATRIX, 2.0, &columns.coarse));
-        else
-          {
-            check(MatPtAP(A, columns.prolongator, MAT_INITIAL_MATRIX, 2.0, &columns.coarse));
-            MatNullSpace coarse_space;
-            check(MatNullSpaceCreate(problem.comm,
-                                     PETSC_FALSE,
-                                     columns.modes.size(),
-                                     columns.modes.data(),
-                                     &coarse_space));
-            check(MatSetNearNullSpace(columns.coarse, coarse_space));
-            check(MatNullSpaceDestroy(&coarse_space));
-          }
-
-        check(PCSetType(pc, PCMG));
-        check(PCMGSetLevels(pc, 2, nullptr));
-        check(PCMGSetGalerkin(pc, PC_MG_GALERKIN_NONE));
-        check(PCMGSetInterpolation(pc, 1, columns.prolongator));
-        KSP smoother, coarse;
-        check(PCMGGetSmoother(pc, 1, &smoother));
-        check(KSPSetOperators(smoother, A, A));
-        set_up_smoother(smoother, parameters.smoother, parameters.smoother_sweeps);
-        check(PCMGGetCoarseSolve(pc, &coarse));
-        check(KSPSetType(coarse, KSPPREONLY));
-        check(KSPSetOperators(coarse, columns.coarse, columns.coarse));
-        check(KSPGetPC(coarse, &ml));
+        set_up_column_levels(
+          problem.comm, A, columns, parameters.smoother, parameters.smoother_sweeps, pc, ml);
         ml_coordinates = &columns.coordinates;
       }
     check(PCSetOptionsPrefix(ml, "buckle_amg_"));

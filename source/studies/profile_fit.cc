@@ -363,6 +363,127 @@ namespace buckle
     return w;
   }
 
+  namespace
+  {
+    /** The fit's residual: the model's deflections @p w minus the measured ones. */
+    std::vector<double>
+    misfit(const std::vector<double> &w, const MeasuredProfile &data, const unsigned int n)
+    {
+      std::vector<double> r(n);
+      for (unsigned int i = 0; i < n; ++i)
+        r[i] = w[i] - data.deflection[i];
+      return r;
+    }
+
+    /** Log an accepted Gauss-Newton iterate (values, rms residual, model solves); pass it on. */
+    struct IterateReport
+    {
+      const ConditionalOStream                               &log;
+      const std::string                                      &stage;
+      const std::vector<std::string>                         &names;
+      const unsigned int                                      level;
+      const unsigned int                                      p;
+      const unsigned int                                      n;
+      const std::vector<double>                              &theta;
+      const std::vector<double>                              &r;
+      ProfileFit::Iterate                                    &iterate;
+      const std::function<void(const ProfileFit::Iterate &)> &on_iterate;
+
+      void
+      operator()(const unsigned int it, const unsigned int evaluations) const
+      {
+        iterate.iteration    = it;
+        iterate.evaluations  = evaluations;
+        iterate.values       = theta;
+        iterate.rms_residual = norm(r) / std::sqrt(double(n));
+        log << "  fit " << stage << ", mesh level " << level << ", iteration " << it << ":";
+        for (unsigned int k = 0; k < p; ++k)
+          log << ' ' << names[k] << " = " << std::setprecision(8) << theta[k];
+        log << ", rms residual " << std::setprecision(4) << iterate.rms_residual << " ("
+            << iterate.evaluations << " model solves)" << std::endl;
+        on_iterate(iterate);
+      }
+    };
+
+    /** Gauss-Newton's normal equations: add J^T J to @p A and -J^T r to @p b. */
+    void
+    normal_equations(const std::vector<std::vector<double>> &J,
+                     const std::vector<double>              &r,
+                     const unsigned int                      n,
+                     const unsigned int                      p,
+                     FullMatrix<double>                     &A,
+                     Vector<double>                         &b)
+    {
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < p; ++j)
+          {
+            b[j] -= J[i][j] * r[i];
+            for (unsigned int k = 0; k < p; ++k)
+              A(j, k) += J[i][j] * J[i][k];
+          }
+    }
+
+    /** The Levenberg-Marquardt step of damping @p damping; its largest relative change. */
+    Vector<double>
+    damped_step(const FullMatrix<double>  &A,
+                const Vector<double>      &b,
+                const std::vector<double> &theta,
+                const unsigned int         p,
+                const double               damping,
+                double                    &largest)
+    {
+      FullMatrix<double> M(A);
+      for (unsigned int j = 0; j < p; ++j)
+        M(j, j) += damping * A(j, j);
+      M.gauss_jordan();
+      Vector<double> delta(p);
+      M.vmult(delta, b);
+      largest = 0;
+      for (unsigned int j = 0; j < p; ++j)
+        largest = std::max(largest, std::abs(delta[j]) / std::abs(theta[j]));
+      return delta;
+    }
+
+    /** The trial values: @p delta added to @p trial; @p positive stays true if all are positive. */
+    void
+    add_step(const Vector<double> &delta,
+             const unsigned int    p,
+             std::vector<double>  &trial,
+             bool                 &positive)
+    {
+      for (unsigned int j = 0; j < p; ++j)
+        {
+          trial[j] += delta[j];
+          positive = positive && trial[j] > 0;
+        }
+    }
+
+    /** The stage's estimates with standard errors, their correlation and the rms residual. */
+    void
+    estimate_errors(const std::vector<std::vector<double>> &J,
+                    const std::vector<double>              &r,
+                    const std::vector<std::string>         &names,
+                    const std::vector<double>              &theta,
+                    const unsigned int                      n,
+                    const unsigned int                      p,
+                    ProfileFit::Stage                      &stage)
+    {
+      // Standard errors: the covariance s^2 (J^T J)^-1, s^2 = |r|^2 / (n - p).
+      FullMatrix<double> A(p, p);
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < p; ++j)
+          for (unsigned int k = 0; k < p; ++k)
+            A(j, k) += J[i][j] * J[i][k];
+      A.gauss_jordan();
+      const double s2 = n > p ? std::pow(norm(r), 2) / (n - p) : 0.0;
+      stage.estimates.clear();
+      for (unsigned int j = 0; j < p; ++j)
+        stage.estimates.push_back({names[j], theta[j], std::sqrt(s2 * A(j, j))});
+      stage.correlation  = p == 2 ? A(0, 1) / std::sqrt(A(0, 0) * A(1, 1)) : 0.0;
+      stage.rms_residual = norm(r) / std::sqrt(double(n));
+    }
+  } // namespace
+
   void
   ProfileFit::fit(const Unknowns                             &unknowns,
                   Model                                      &model,
@@ -378,57 +499,22 @@ namespace buckle
       return ConvergenceFailure("the fit of the " + unknowns.stage + " profile on mesh level " +
                                 std::to_string(level) + ": " + what);
     };
-    const auto residual = [&](const std::vector<double> &w) {
-      std::vector<double> r(n);
-      for (unsigned int i = 0; i < n; ++i)
-        r[i] = w[i] - data.deflection[i];
-      return r;
-    };
     if (!solve(model, unknowns.loads(theta)))
       throw failure("Newton failed at the starting values");
     std::vector<std::vector<double>> J;
-    std::vector<double>              r = residual(deflections(unknowns, model, theta, &J));
+    std::vector<double>              r = misfit(deflections(unknowns, model, theta, &J), data, n);
     Iterate                          iterate{unknowns.stage, level, 0, 0, theta, 0};
-    const auto                       report = [&](const unsigned int it) {
-      iterate.iteration    = it;
-      iterate.evaluations  = model.evaluations - evaluations0;
-      iterate.values       = theta;
-      iterate.rms_residual = norm(r) / std::sqrt(double(n));
-      log << "  fit " << unknowns.stage << ", mesh level " << level << ", iteration " << it << ":";
-      for (unsigned int k = 0; k < p; ++k)
-        log << ' ' << unknowns.names[k] << " = " << std::setprecision(8) << theta[k];
-      log << ", rms residual " << std::setprecision(4) << iterate.rms_residual << " ("
-          << iterate.evaluations << " model solves)" << std::endl;
-      on_iterate(iterate);
-    };
-    report(0);
+    const IterateReport              report{
+      log, unknowns.stage, unknowns.names, level, p, n, theta, r, iterate, on_iterate};
+    report(0, model.evaluations - evaluations0);
     double mu = 0; // Levenberg-Marquardt damping, relative to diag(J^T J)
     for (unsigned int it = 1;; ++it)
       {
         FullMatrix<double> A(p, p);
         Vector<double>     b(p);
-        for (unsigned int i = 0; i < n; ++i)
-          for (unsigned int j = 0; j < p; ++j)
-            {
-              b[j] -= J[i][j] * r[i];
-              for (unsigned int k = 0; k < p; ++k)
-                A(j, k) += J[i][j] * J[i][k];
-            }
-        // The step of damping mu, and its largest relative change of a value.
-        const auto step = [&](const double damping, double &largest) {
-          FullMatrix<double> M(A);
-          for (unsigned int j = 0; j < p; ++j)
-            M(j, j) += damping * A(j, j);
-          M.gauss_jordan();
-          Vector<double> delta(p);
-          M.vmult(delta, b);
-          largest = 0;
-          for (unsigned int j = 0; j < p; ++j)
-            largest = std::max(largest, std::abs(delta[j]) / std::abs(theta[j]));
-          return delta;
-        };
+        normal_equations(J, r, n, p, A, b);
         double gauss_newton = 0;
-        step(0.0, gauss_newton);
+        damped_step(A, b, theta, p, 0.0, gauss_newton);
         if (gauss_newton < parameters.tolerance)
           break; // converged: the undamped step changes no value by more
         if (it > parameters.max_iterations)
@@ -438,21 +524,17 @@ namespace buckle
         for (unsigned int attempt = 0; attempt < 12 && !accepted; ++attempt)
           {
             double               largest  = 0;
-            const Vector<double> delta    = step(mu, largest);
+            const Vector<double> delta    = damped_step(A, b, theta, p, mu, largest);
             std::vector<double>  trial    = theta;
             bool                 positive = true;
-            for (unsigned int j = 0; j < p; ++j)
-              {
-                trial[j] += delta[j];
-                positive = positive && trial[j] > 0;
-              }
+            add_step(delta, p, trial, positive);
             const BlockVector    saved = model.x;
             const ElectrodeLoads loads = model.loads;
             if (positive && solve(model, unknowns.loads(trial)))
               {
                 std::vector<std::vector<double>> J_trial;
                 const std::vector<double>        r_trial =
-                  residual(deflections(unknowns, model, trial, &J_trial));
+                  misfit(deflections(unknowns, model, trial, &J_trial), data, n);
                 if (norm(r_trial) <= norm(r))
                   {
                     theta = trial, r = r_trial, J = J_trial;
@@ -475,26 +557,14 @@ namespace buckle
                 << "minimum" << std::endl;
             break;
           }
-        report(it);
+        report(it, model.evaluations - evaluations0);
         ++stage.iterations;
       }
     stage.evaluations += model.evaluations - evaluations0;
 
-    // Standard errors: the covariance s^2 (J^T J)^-1, s^2 = |r|^2 / (n - p).
-    FullMatrix<double> A(p, p);
-    for (unsigned int i = 0; i < n; ++i)
-      for (unsigned int j = 0; j < p; ++j)
-        for (unsigned int k = 0; k < p; ++k)
-          A(j, k) += J[i][j] * J[i][k];
-    A.gauss_jordan();
-    const double s2 = n > p ? std::pow(norm(r), 2) / (n - p) : 0.0;
-    stage.estimates.clear();
-    for (unsigned int j = 0; j < p; ++j)
-      stage.estimates.push_back({unknowns.names[j], theta[j], std::sqrt(s2 * A(j, j))});
-    stage.correlation  = p == 2 ? A(0, 1) / std::sqrt(A(0, 0) * A(1, 1)) : 0.0;
-    stage.rms_residual = norm(r) / std::sqrt(double(n));
-    stage.data         = data;
-    stage.model        = deflections(unknowns, model, theta, nullptr);
+    estimate_errors(J, r, unknowns.names, theta, n, p, stage);
+    stage.data  = data;
+    stage.model = deflections(unknowns, model, theta, nullptr);
   }
 
   ProfileFit::Result

@@ -1,3 +1,3 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // amg_rebuild with the PETSc back end (ML through PCML, rebuilt every step).
-#include "../amg_rebuild.cc"
+#include "../solvers/amg_rebuild.cc"

@@ -1,3 +1,3 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // solver_choice with the PETSc back end (the switch from FGMRES to MUMPS).
-#include "../solver_choice.cc"
+#include "../solvers/solver_choice.cc"

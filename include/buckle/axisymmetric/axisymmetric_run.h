@@ -7,8 +7,8 @@
 #include <buckle/fe/load_path.h>
 #include <buckle/fe/newton_solver.h>
 #include <buckle/output/output_writer.h>
+#include <buckle/output/run_summary.h>
 #include <buckle/run/configuration.h>
-#include <buckle/run/run_summary.h>
 #include <buckle/studies/voltage_series.h>
 
 #include <deal.II/base/conditional_ostream.h>

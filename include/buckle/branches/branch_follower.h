@@ -4,6 +4,7 @@
 #include <buckle/core/linear_algebra.h>
 #include <buckle/core/parameter_tools.h>
 #include <buckle/fe/nonlinear_system.h>
+#include <buckle/records/branch_result.h>
 #include <buckle/stability/stability.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -68,14 +69,8 @@ namespace buckle
       check();
     };
 
-    /** The measures of a point the branch table lists. */
-    struct Measures
-    {
-      double energy             = 0;
-      double central_deflection = 0;
-      double ripples            = -1; // -1: the scene does not count them
-      double ripple_amplitude   = 0;
-    };
+    /** The measures of a point (records/branch_result.h). */
+    using Measures = BranchMeasures;
 
     /** What the follower needs of a parametrised problem. */
     class Problem
@@ -136,52 +131,11 @@ namespace buckle
       tolerance() const = 0;
     };
 
-    /** One point of a branch, as the branch table lists it. */
-    struct Point
-    {
-      unsigned int branch;
-      unsigned int number;
-      double       parameter;
-      Measures     measures;
-      int          index;
-      double       smallest_eigenvalue;
-      std::string  type; // start, regular, fold, bifurcation, end
-    };
-
-    /** A located fold or bifurcation. */
-    struct SpecialPoint
-    {
-      std::string  type; // fold or bifurcation
-      unsigned int branch;
-      double       parameter;
-      int          index_before, index_after;
-      double       wavenumber = 0, wavelength = 0; // of the critical mode
-      // A bifurcation lies between these parameters (the index changes
-      // between them); a fold's are both its parameter.
-      std::pair<double, double> parameter_bracket = {0, 0};
-      // The parameter of 'state' (an end of the bracket; a fold's own).
-      double state_parameter = 0;
-      // False for an index change that was not located (no branch would be
-      // switched onto there): its parameter is the middle of its bracket.
-      bool        located = true;
-      BlockVector state, mode;
-    };
-
-    /** A state of a switched branch at the target parameter (see run()). */
-    struct Crossing
-    {
-      unsigned int branch;
-      BlockVector  state;
-      double       energy;
-    };
-
-    struct Result
-    {
-      std::vector<Point>        points;
-      std::vector<SpecialPoint> special_points;
-      std::vector<Crossing>     crossings;
-      unsigned int              n_branches = 0;
-    };
+    /** A branch's points, special points, crossings and all of them (records/branch_result.h). */
+    using Point        = BranchPoint;
+    using SpecialPoint = BranchSpecialPoint;
+    using Crossing     = BranchCrossing;
+    using Result       = BranchResult;
 
     BranchFollower(const Parameters &parameters, const dealii::ConditionalOStream &log);
 

@@ -4,7 +4,7 @@
 #include <buckle/core/material.h>
 #include <buckle/fe/newton_solver.h>
 #include <buckle/output/output_writer.h>
-#include <buckle/run/run_summary.h>
+#include <buckle/output/run_summary.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>

@@ -5,6 +5,7 @@
 #include <buckle/fe/deflation_norm.h>
 #include <buckle/fe/nonlinear_system.h>
 #include <buckle/fe/problem.h>
+#include <buckle/records/search_statistics.h>
 #include <buckle/search/deflation.h>
 #include <buckle/search/sweep_checkpoint.h>
 
@@ -89,22 +90,8 @@ namespace buckle
                    double                            relative_tolerance,
                    const dealii::ConditionalOStream &log);
 
-    /** What a sweep did: each deflated solve, and whether the time limit stopped it. */
-    struct Statistics
-    {
-      struct Solve
-      {
-        double       shift;
-        unsigned int iterations;
-        double       residual;
-        std::string  outcome; // converged, residual cap, failed
-        double       seconds;
-        bool         replayed;              // from the checkpoint's journal
-        unsigned int earlier_jacobians = 0; // steps with an earlier Jacobian (modified Newton)
-      };
-      std::vector<Solve> solves;
-      bool               time_limited = false;
-    };
+    /** What a sweep did (records/search_statistics.h). */
+    using Statistics = SweepStatistics;
 
     /**
      * Says what a converged state is; may add further states to deflate

@@ -5,6 +5,7 @@
 #include <buckle/fe/load_parameter.h>
 #include <buckle/fe/newton_solver.h>
 #include <buckle/level/level.h>
+#include <buckle/records/search_statistics.h>
 #include <buckle/search/deflation_sweep.h>
 #include <buckle/search/parameter_continuation.h>
 #include <buckle/search/solution_recorder.h>
@@ -104,14 +105,8 @@ namespace buckle
       const Stability::Parameters *stability = nullptr;
     };
 
-    /** What the search did, for the run summary. */
-    struct Statistics
-    {
-      DeflationSweep::Statistics sweep;
-      unsigned int               same       = 0; // converged to a known solution
-      unsigned int               equivalent = 0; // converged to a known solution's image
-      unsigned int not_finished             = 0; // new on the search mesh, failed on the final one
-    };
+    /** What a search did besides its solutions (records/search_statistics.h). */
+    using Statistics = SearchStatistics;
 
     SolutionSearch(const Parameters &parameters,
                    const Context    &context,

@@ -5,6 +5,7 @@
 #include <buckle/core/parameter_tools.h>
 #include <buckle/fe/newton_solver.h>
 #include <buckle/level/level.h>
+#include <buckle/records/fit_result.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
@@ -16,28 +17,6 @@
 namespace buckle
 {
   class Scene;
-
-  /**
-   * A measured profile: deflection against position along a diameter of
-   * the sheet (the distance from the centre; negative positions are the
-   * other half of the diameter), both in D0.
-   */
-  struct MeasuredProfile
-  {
-    std::string         file;
-    std::vector<double> position;
-    std::vector<double> deflection;
-
-    /**
-     * Read @p file: comma-separated rows "position,deflection", an optional
-     * header line first, '#' comments and blank lines skipped; both columns
-     * multiplied by @p scale (1/D0 for a file in mm). Throws InputError
-     * naming the file and the row for a row that does not parse, a value
-     * that is not finite, or fewer than @p least_points rows.
-     */
-    static MeasuredProfile
-    read(const std::string &file, double scale, unsigned int least_points);
-  };
 
   /**
    * Fitting the model to measured profiles, the paper's procedure automated
@@ -91,26 +70,9 @@ namespace buckle
       }
     };
 
-    /** A fitted quantity and its standard error. */
-    struct Estimate
-    {
-      std::string name;
-      double      value          = 0;
-      double      standard_error = 0;
-    };
-
-    /** One stage of the fit, as it ended on the final mesh. */
-    struct Stage
-    {
-      std::string           name; // "gravity" or "reference"
-      std::vector<Estimate> estimates;
-      double                rms_residual = 0;
-      double                correlation  = 0; // of the two estimates, if two
-      unsigned int          iterations   = 0; // Gauss-Newton, all meshes
-      unsigned int          evaluations  = 0; // model solves, all meshes
-      MeasuredProfile       data;
-      std::vector<double>   model; // the deflection at each stretched data position
-    };
+    /** A fitted quantity and one stage of the fit (records/fit_result.h). */
+    using Estimate = FitEstimate;
+    using Stage    = FitStage;
 
     /** One Gauss-Newton iterate, for the log and fit.csv. */
     struct Iterate
@@ -123,13 +85,8 @@ namespace buckle
       double              rms_residual = 0;
     };
 
-    struct Result
-    {
-      std::vector<Stage> stages;
-      ElectrodeLoads     loads; // the fitted loads at the reference voltage
-      double             stretch           = 1;
-      unsigned int       newton_iterations = 0;
-    };
+    /** What a fit found (records/fit_result.h). */
+    using Result = FitResult;
 
     /** @p given: the loads of subsection 'Loads', the starting guesses. */
     ProfileFit(const Parameters                 &parameters,

@@ -5,6 +5,7 @@
 #include <buckle/core/parameter_tools.h>
 #include <buckle/fe/newton_solver.h>
 #include <buckle/fe/solution_measures.h>
+#include <buckle/records/voltage_point.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
@@ -59,17 +60,8 @@ namespace buckle
       }
     };
 
-    /** One voltage's equilibrium. */
-    struct Point
-    {
-      double       voltage           = 0;
-      double       tau_n             = 0;
-      double       tau_t             = 0;
-      double       thickness         = 0; // D at the centre
-      unsigned int iterations        = 0; // of the fixed point
-      unsigned int newton_iterations = 0; // all of its Newton solves
-      unsigned int switches          = 0; // times it left an unstable state
-    };
+    /** One voltage's equilibrium (records/voltage_point.h). */
+    using Point = VoltagePoint;
 
     /**
      * Given an equilibrium, replace it by a more stable one at the same loads

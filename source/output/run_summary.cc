@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/core/atomic_file.h>
-#include <buckle/run/run_summary.h>
+#include <buckle/output/run_summary.h>
 
 #include <cmath>
 #include <iomanip>
@@ -186,7 +186,7 @@ namespace buckle
     }
 
     void
-    write_search(Json &json, const SolutionSearch::Statistics &search)
+    write_search(Json &json, const SearchStatistics &search)
     {
       json.key("search")
         .open('{')
@@ -210,7 +210,7 @@ namespace buckle
     }
 
     void
-    write_branches(Json &json, const BranchFollower::Result &branches)
+    write_branches(Json &json, const BranchResult &branches)
     {
       json.key("branches")
         .open('{')
@@ -259,7 +259,7 @@ namespace buckle
     }
 
     void
-    write_fit(Json &json, const ProfileFit::Result &fit)
+    write_fit(Json &json, const FitResult &fit)
     {
       json.key("fit").open('{').entry("stretch_factor", fit.stretch);
       json.entry("newton_iterations", fit.newton_iterations).key("stages").open('[');

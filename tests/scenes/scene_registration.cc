@@ -113,7 +113,7 @@ namespace
 
   const buckle::Scene::Registration registration(
     "test plate",
-    "a clamped square sheet, defined and registered by tests/scene_registration.cc",
+    "a clamped square sheet, defined and registered by tests/scenes/scene_registration.cc",
     [](const buckle::ElectrodeLoads &loads) { return std::make_unique<TestPlate>(loads); });
 } // namespace
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
-#include <buckle/run/run_summary.h>
+#include <buckle/output/run_summary.h>
 
 #include <deal.II/base/conditional_ostream.h>
 

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
-#include <buckle/branches/branch_follower.h>
 #include <buckle/fe/load_path.h>
 #include <buckle/fe/newton_solver.h>
 #include <buckle/fe/solution_measures.h>
-#include <buckle/search/solution_search.h>
-#include <buckle/studies/profile_fit.h>
-#include <buckle/studies/voltage_series.h>
+#include <buckle/records/branch_result.h>
+#include <buckle/records/fit_result.h>
+#include <buckle/records/search_statistics.h>
+#include <buckle/records/voltage_point.h>
+#include <buckle/stability/stability.h>
 
 #include <deal.II/base/types.h>
 
@@ -44,27 +45,27 @@ namespace buckle
     std::string  linear_solver; // its description, as in the log
     unsigned int n_ranks = 1;
 
-    dealii::types::global_dof_index           n_dofs                 = 0; // final mesh
-    unsigned int                              n_cells                = 0;
-    unsigned int                              load_steps             = 0; // converged
-    unsigned int                              newton_iterations      = 0; // all meshes, all steps
-    unsigned int                              fine_newton_iterations = 0; // on the final mesh
-    std::vector<LoadStep>                     load_path;                  // every attempted step
-    std::vector<Mesh>                         meshes; // the load path's mesh, then each refined one
-    SolutionRecord                            solution;  // the first one found
-    std::vector<SolutionRecord>               solutions; // all, in the order found
-    std::optional<ErrorNorms>                 errors;
-    std::optional<SolutionSearch::Statistics> search;
-    std::optional<BranchFollower::Result>     branches; // if followed
+    dealii::types::global_dof_index n_dofs                 = 0; // final mesh
+    unsigned int                    n_cells                = 0;
+    unsigned int                    load_steps             = 0; // converged
+    unsigned int                    newton_iterations      = 0; // all meshes, all steps
+    unsigned int                    fine_newton_iterations = 0; // on the final mesh
+    std::vector<LoadStep>           load_path;                  // every attempted step
+    std::vector<Mesh>               meshes;    // the load path's mesh, then each refined one
+    SolutionRecord                  solution;  // the first one found
+    std::vector<SolutionRecord>     solutions; // all, in the order found
+    std::optional<ErrorNorms>       errors;
+    std::optional<SearchStatistics> search;
+    std::optional<BranchResult>     branches; // if followed
     std::vector<FourierMode> fourier_modes; // the axisymmetric model's first solution, m = 0 ... M
     /** One voltage of a voltage series: the law's solution and the state's measures. */
     struct Voltage
     {
-      VoltageSeries::Point point;
-      SolutionRecord       measures;
+      VoltagePoint   point;
+      SolutionRecord measures;
     };
-    std::vector<Voltage>              voltage_series; // in the order run
-    std::optional<ProfileFit::Result> fit;            // if profiles were fitted
+    std::vector<Voltage>     voltage_series; // in the order run
+    std::optional<FitResult> fit;            // if profiles were fitted
 
     std::map<std::string, double> timings; // wall seconds per section of the timer
     double                        wall_time       = 0;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/run/run_report.h>
+#include <buckle/output/run_report.h>
 
 #include <algorithm>
 #include <iomanip>
