@@ -20,9 +20,11 @@ namespace buckle
                          const unsigned int layers,
                          const unsigned int arc_cells,
                          const double       first_circle,
-                         const double       core_size)
+                         const double       core_size,
+                         const unsigned int symmetry_order)
     : outer_radius(outer_radius)
     , domain(domain)
+    , symmetry_order(domain == "sector" ? symmetry_order : 2)
     , layers(layers)
     , n_angular(std::max(2u, 2 * ((arc_cells + 1) / 2)))
     , core_side(0.6 * first_circle)
@@ -46,13 +48,20 @@ namespace buckle
                        "the rings between the electrode and the clamp");
   }
 
+  double
+  PolarSheet::angle() const
+  {
+    return domain == "half" ? M_PI : domain == "full" ? 2 * M_PI : M_PI / symmetry_order;
+  }
+
   std::string
   PolarSheet::description() const
   {
     std::ostringstream s;
-    s << n_angular << " cells per quarter arc, " << n_angular / 2 << "^2 core cells, "
-      << n_transition << " transition rings, " << ring_radii.faces().size() - 1 << " polar rings, "
-      << layers << " layer(s) through the thickness";
+    s << n_angular << " cells per " << (domain == "sector" ? "sector" : "quarter") << " arc, "
+      << n_angular / 2 << "^2 core cells" << (domain == "sector" ? " (a kite at the apex)" : "")
+      << ", " << n_transition << " transition rings, " << ring_radii.faces().size() - 1
+      << " polar rings, " << layers << " layer(s) through the thickness";
     return s.str();
   }
 
@@ -60,7 +69,7 @@ namespace buckle
   PolarSheet::n_cells() const
   {
     const double n      = n_angular / 2;
-    const double copies = domain == "quarter" ? 1 : domain == "half" ? 2 : 4;
+    const double copies = domain == "half" ? 2 : domain == "full" ? 4 : 1;
     const double rings  = n_transition + ring_radii.faces().size() - 1;
     return copies * layers * (n * n + rings * n_angular);
   }
@@ -121,11 +130,24 @@ namespace buckle
         }
     }
 
+    /** Every vertex of a quarter disc turned to the polar angle theta @p angle / (pi/2). */
+    void
+    turn_to_sector(const double angle, std::vector<Point<2>> &vertices)
+    {
+      for (auto &v : vertices)
+        {
+          const double r     = v.norm();
+          const double theta = std::atan2(v[1], v[0]) * angle / (0.5 * M_PI);
+          v                  = Point<2>(r * std::cos(theta), r * std::sin(theta));
+        }
+    }
+
     /** The polar cells' manifold (outside @p first_circle) and the boundary ids of the sheet. */
     void
     label_sheet(const double       first_circle,
                 const double       tol,
                 const std::string &domain,
+                const double       angle,
                 Triangulation<3>  &sheet)
     {
       for (const auto &cell : sheet.active_cell_iterators())
@@ -146,8 +168,9 @@ namespace buckle
                   id = PolarSheet::bottom;
                 else if (std::abs(c[2] - ElectrodeLoads::thickness) < tol)
                   id = PolarSheet::top;
-                else if (std::abs(c[0]) < tol && domain != "full")
-                  id = PolarSheet::symmetry_x;
+                else if (std::abs(-std::sin(angle) * c[0] + std::cos(angle) * c[1]) < tol &&
+                         domain != "full")
+                  id = PolarSheet::symmetry_x; // x = 0, or the sector's face theta = angle
                 else if (std::abs(c[1]) < tol && domain != "full")
                   id = PolarSheet::symmetry_y;
                 else
@@ -204,8 +227,11 @@ namespace buckle
     for (unsigned int k = 1; k < ring_radii.faces().size(); ++k)
       add_ring([&](unsigned int m) { return circle_point(ring_radii.faces()[k], m); });
 
-    // Mirror copies for the half and full disc.
-    if (domain != "quarter")
+    // A sector: the quarter turned to its angle. Mirror copies for the half
+    // and full disc.
+    if (domain == "sector")
+      turn_to_sector(angle(), vertices);
+    if (domain != "quarter" && domain != "sector")
       reflect(0, vertices, cells);
     if (domain == "full")
       reflect(1, vertices, cells);
@@ -221,7 +247,11 @@ namespace buckle
     Triangulation<3> sheet;
     GridGenerator::extrude_triangulation(plane, layers + 1, ElectrodeLoads::thickness, sheet);
 
-    label_sheet(ring_radii.faces()[0], 1e-8 * outer_radius, domain, sheet);
+    label_sheet(ring_radii.faces()[0],
+                1e-8 * outer_radius,
+                domain,
+                domain == "quarter" || domain == "sector" ? angle() : 0.5 * M_PI,
+                sheet);
     tria.copy_triangulation(sheet);
     tria.set_manifold(1, CylindricalManifold<3>(2));
   }

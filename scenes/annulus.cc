@@ -128,6 +128,7 @@ namespace buckle
     ParameterTools::require(inner_size > 0, section, "Element size inside", "must be positive");
     ParameterTools::require(clamp_size > 0, section, "Element size at clamp", "must be positive");
     ParameterTools::element_count(fringe_elements, section, "Elements across fringe band");
+    check_sector_arc(outer_electrode_radius, active_size, "Element size in active region");
 
     const double s0      = loads.fringe_width;
     const double inward  = loads.band_inward_extent();
@@ -154,12 +155,12 @@ namespace buckle
     // The arc bounds the counts over the electrode (R0 / h_a), inner_lo / h_i
     // those inside it.
     const unsigned int arc_cells =
-      ParameterTools::element_count(std::ceil(0.5 * M_PI * outer_electrode_radius / active_size),
+      ParameterTools::element_count(std::ceil(sector_arc() * outer_electrode_radius / active_size),
                                     section,
                                     "Element size in active region");
     ParameterTools::element_count(std::ceil(inner_lo / inner_size), section, "Element size inside");
     sheet = std::make_unique<PolarSheet>(
-      outer_radius, domain, layers, arc_cells, 0.5 * inner_lo, inner_size);
+      outer_radius, domain, layers, arc_cells, 0.5 * inner_lo, inner_size, sector_order);
     sheet->rings().add_sized(inner_lo, inner_size);
 
     if (s0 > 0)
@@ -185,7 +186,7 @@ namespace buckle
                             double                &length) const
   {
     const double radius = ripple_radius();
-    const double sector = domain == "quarter" ? 0.5 * M_PI : domain == "half" ? M_PI : 2 * M_PI;
+    const double sector = sector_angle();
     points.resize(samples + 1);
     for (unsigned int k = 0; k <= samples; ++k)
       {
@@ -202,7 +203,7 @@ namespace buckle
   AnnulusScene::description() const
   {
     std::ostringstream s;
-    s << "annulus (" << domain << "): diameter " << 2 * outer_radius << ", electrode "
+    s << "annulus (" << domain_label() << "): diameter " << 2 * outer_radius << ", electrode "
       << inner_radius << " <= r <= " << outer_electrode_radius
       << " (l0 = " << outer_electrode_radius - inner_radius << "), thickness 1\n"
       << "  coarse mesh: " << sheet->description();

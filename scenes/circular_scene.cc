@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace buckle
 {
@@ -29,10 +30,20 @@ namespace buckle
     entries.add("Domain",
                 domain,
                 "quarter",
-                Patterns::Selection("quarter|half|full"),
+                Patterns::Selection("quarter|half|full|sector"),
                 "Part of the disc simulated: 'quarter' (symmetry planes x = 0 and "
                 "y = 0), 'half' (y >= 0, symmetry plane y = 0; admits longer ripple "
-                "wavelengths) or 'full'.");
+                "wavelengths), 'full', or 'sector': the sector 0 <= theta <= pi/k of "
+                "'Symmetry order' k, mirror planes (zero normal displacement) on both "
+                "radial faces, for states of k-fold mirror symmetry (k ripples around "
+                "the full disc); k = 2 is the quarter.");
+    entries.add("Symmetry order",
+                sector_order,
+                "2",
+                Patterns::Integer(2),
+                "k of Domain = sector: the sector spans pi/k and its arc cells follow "
+                "the quarter's element size. Energies and ripple counts are those of "
+                "the sector (Pi of the full disc is 2k times it).");
     entries.add("Element size at clamp",
                 clamp_size,
                 "40",
@@ -107,11 +118,47 @@ namespace buckle
   CircularScene::dirichlet_conditions() const
   {
     std::vector<DirichletCondition> d = {{PolarSheet::clamp, {{true, true, true}}}};
+    if (domain == "sector")
+      return d; // the radial faces: mirror_boundaries()
     if (domain == "quarter")
       d.push_back({PolarSheet::symmetry_x, {{true, false, false}}});
     if (domain != "full")
       d.push_back({PolarSheet::symmetry_y, {{false, true, false}}});
     return d;
+  }
+
+  void
+  CircularScene::check_sector_arc(const double       radius,
+                                  const double       size,
+                                  const std::string &size_entry) const
+  {
+    if (domain != "sector")
+      return;
+    std::ostringstream why;
+    why << "a sector of pi/" << sector_order << " spans " << sector_angle() * radius
+        << " D0 of arc at the electrode (radius " << radius << "), less than one element ('"
+        << size_entry << "' " << size << "): its mesh cannot carry the ripples";
+    ParameterTools::require(sector_angle() * radius >= size,
+                            subsection_name,
+                            "Symmetry order",
+                            why.str());
+  }
+
+  std::vector<types::boundary_id>
+  CircularScene::mirror_boundaries() const
+  {
+    if (domain == "sector")
+      return {PolarSheet::symmetry_x, PolarSheet::symmetry_y};
+    return {};
+  }
+
+  double
+  CircularScene::sector_angle() const
+  {
+    return domain == "quarter" ? 0.5 * M_PI :
+           domain == "half"    ? M_PI :
+           domain == "full"    ? 2 * M_PI :
+                                 M_PI / sector_order;
   }
 
   bool
@@ -170,6 +217,17 @@ namespace buckle
         Symmetry diagonal{"diagonal x = y", Tensor<2, 3>(), none};
         diagonal.reflection[0][1] = diagonal.reflection[1][0] = diagonal.reflection[2][2] = 1;
         generators.push_back(diagonal);
+      }
+    else if (domain == "sector")
+      {
+        // The mirror about the bisector theta = pi/(2k).
+        const double phi = sector_angle();
+        Symmetry     bisector{"bisector theta = pi/2k", Tensor<2, 3>(), none};
+        bisector.reflection[0][0] = std::cos(phi);
+        bisector.reflection[0][1] = bisector.reflection[1][0] = std::sin(phi);
+        bisector.reflection[1][1]                             = -std::cos(phi);
+        bisector.reflection[2][2]                             = 1;
+        generators.push_back(bisector);
       }
     else
       {

@@ -100,6 +100,7 @@ namespace buckle
                             "Element size at clamp",
                             "must be at least the element size in the active region");
     ParameterTools::element_count(fringe_elements, section, "Elements across fringe band");
+    check_sector_arc(electrode_radius, active_size, "Element size in active region");
 
     const double inward  = loads.band_inward_extent();
     const double outward = loads.fringe_width - inward;
@@ -130,11 +131,11 @@ namespace buckle
       (s0 > 0) ? band_lo : std::max(electrode_radius - active_size, 0.5 * electrode_radius);
     // The arc bounds every other count over the electrode (radius / h_a).
     const unsigned int arc_cells =
-      ParameterTools::element_count(std::ceil(0.5 * M_PI * electrode_radius / active_size),
+      ParameterTools::element_count(std::ceil(sector_arc() * electrode_radius / active_size),
                                     section,
                                     "Element size in active region");
     sheet = std::make_unique<PolarSheet>(
-      outer_radius, domain, layers, arc_cells, first_circle, active_size);
+      outer_radius, domain, layers, arc_cells, first_circle, active_size, sector_order);
 
     if (s0 > 0)
       add_fringe_band(electrode_radius, band_hi, fringe_elements);
@@ -151,7 +152,7 @@ namespace buckle
   DiscScene::description() const
   {
     std::ostringstream s;
-    s << "disc (" << domain << "): diameter " << 2 * outer_radius << ", electrode diameter "
+    s << "disc (" << domain_label() << "): diameter " << 2 * outer_radius << ", electrode diameter "
       << 2 * electrode_radius << ", thickness 1\n"
       << "  coarse mesh: " << sheet->description();
     if (loads.fringe_width > 0)

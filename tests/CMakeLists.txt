@@ -10,9 +10,14 @@ if(BUCKLE_LINEAR_ALGEBRA STREQUAL "PETSc")
   # A PETSc build runs only the tests of the linear algebra, from petsc/.
   add_subdirectory(petsc)
 else()
-  # One folder a subsystem, as in source/ (doc/architecture.md).
-  foreach(_folder core scenes fe solvers stability search branches studies axisymmetric)
-    add_subdirectory(${_folder})
+  # One folder a subsystem, as in source/ (doc/architecture.md): every
+  # subfolder with a CMakeLists.txt but petsc/ (a new folder is picked up).
+  file(GLOB _folders LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  foreach(_folder ${_folders})
+    if(NOT _folder STREQUAL "petsc" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_folder}/CMakeLists.txt)
+      add_subdirectory(${_folder})
+    endif()
   endforeach()
   # The picture scripts (postprocess/) on a real run, with Debian's Python
   # and matplotlib (scripts/install-dependencies.sh installs them).

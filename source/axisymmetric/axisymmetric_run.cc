@@ -89,8 +89,13 @@ namespace buckle
     std::unique_ptr<FourierStability> analysis;
     if (config.stability.enabled)
       {
-        analysis = std::make_unique<FourierStability>(
-          system, material, config.stability, fourier, scene.simulated_domain(), log);
+        analysis = std::make_unique<FourierStability>(system,
+                                                      material,
+                                                      config.stability,
+                                                      fourier,
+                                                      scene.simulated_domain(),
+                                                      log,
+                                                      scene.symmetry_order());
         analyse(*analysis, state, first, true, writer, summary);
       }
     else
@@ -148,7 +153,7 @@ namespace buckle
     stability.enabled               = true;
     stability.n_eigenvalues         = std::max(1u, stability.n_eigenvalues);
     const FourierStability analysis(
-      system, material, stability, fourier, scene.simulated_domain(), log);
+      system, material, stability, fourier, scene.simulated_domain(), log, scene.symmetry_order());
     const BranchFollower::Parameters &parameters = config.branches;
     const bool                        factor     = parameters.parameter == "load factor";
     std::unique_ptr<LoadParameter>    parameter;

@@ -86,12 +86,14 @@ namespace buckle
                                      const Stability::Parameters &stability,
                                      const Parameters            &parameters,
                                      const std::string           &domain,
-                                     const ConditionalOStream    &log)
+                                     const ConditionalOStream    &log,
+                                     const unsigned int           symmetry_order)
     : system(system)
     , material(material)
     , stability(stability)
     , parameters(parameters)
     , domain(domain)
+    , symmetry_order(symmetry_order)
     , log(log)
     , fe(FE_Q<2>(system.degree()), 3, FE_Q<2>(system.degree() - 1), 1)
     , dof_handler(system.mesh())
@@ -106,7 +108,7 @@ namespace buckle
       return m == 0 ? 1 : 2;
     if (domain == "half")
       return 1;
-    return m % 2 == 0 ? 1 : 0; // quarter
+    return m % symmetry_order == 0 ? 1 : 0; // quarter (k = 2) or sector: m in kZ
   }
 
   std::vector<FourierStability::BaseState>
@@ -336,7 +338,7 @@ namespace buckle
     std::vector<std::pair<double, unsigned int>> admitted; // (eigenvalue, m)
     std::vector<double>                          residuals;
     std::vector<BlockVector>                     vectors; // m = 0: the state's; else empty
-    result.full_circle_index                  = domain == "quarter" ? -1 : 0;
+    result.full_circle_index                  = domain == "quarter" || domain == "sector" ? -1 : 0;
     const std::vector<BaseState> base         = base_state(x);
     int                          domain_index = 0;
     for (unsigned int m = 0; m <= parameters.max_wavenumber; ++m)
@@ -403,6 +405,8 @@ namespace buckle
       log << ", " << result.full_circle_index << " on the full circle";
     else if (domain == "quarter")
       log << " (even m)";
+    else if (domain == "sector")
+      log << " (m in " << symmetry_order << "Z)";
     std::string unstable;
     for (const auto &mode : result.modes)
       if (mode.index > 0)

@@ -10,6 +10,7 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/lac/block_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/numerics/vector_tools.h>
 #ifndef BUCKLE_USE_PETSC
 #  include <deal.II/lac/trilinos_sparsity_pattern.h>
 #endif
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <set>
 #include <sstream>
 
 namespace buckle
@@ -171,6 +173,14 @@ namespace buckle
         VectorTools::interpolate_boundary_values(
           mapping, dof_handler, condition.id, Functions::ZeroFunction<3>(4), constraints, mask);
       }
+    const std::vector<types::boundary_id> mirrors = scene.mirror_boundaries();
+    if (!mirrors.empty())
+      VectorTools::compute_no_normal_flux_constraints(dof_handler,
+                                                      0,
+                                                      std::set<types::boundary_id>(mirrors.begin(),
+                                                                                   mirrors.end()),
+                                                      constraints,
+                                                      mapping);
     constraints.close();
   }
 

@@ -7,6 +7,11 @@ namespace buckle
 {
   using namespace dealii;
 
+  RunParameters::RunParameters()
+  {
+    ParameterTools::take_defaults(*this);
+  }
+
   void
   RunParameters::add_parameters(ParameterHandler &prm)
   {

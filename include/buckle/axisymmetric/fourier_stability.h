@@ -64,14 +64,16 @@ namespace buckle
 
     /**
      * For @p system's mesh as it is now (call again after its setup());
-     * @p domain the scene's ('quarter', 'half' or 'full').
+     * @p domain the scene's ('quarter', 'half', 'full' or 'sector', of
+     * @p symmetry_order k: it admits the modes m in kZ).
      */
     FourierStability(const AxisymmetricSystem         &system,
                      const MooneyRivlin               &material,
                      const Stability::Parameters      &stability,
                      const Parameters                 &parameters,
                      const std::string                &domain,
-                     const dealii::ConditionalOStream &log);
+                     const dealii::ConditionalOStream &log,
+                     unsigned int                      symmetry_order = 2);
 
     /** Analyse every mode at the equilibrium @p x; logs one line. */
     Result
@@ -116,6 +118,7 @@ namespace buckle
     const Stability::Parameters      &stability;
     const Parameters                 &parameters;
     const std::string                 domain;
+    const unsigned int                symmetry_order;
     const dealii::ConditionalOStream &log;
     dealii::FESystem<2>               fe;
     dealii::DoFHandler<2>             dof_handler;

@@ -45,9 +45,10 @@ namespace buckle
    * hexahedral mesh with boundary ids, which boundary parts are held and which
    * are loaded, the loads at full strength, where the electrodes are (for the
    * region marker), and where the central point and midline lie. A new scene
-   * is one file in scenes/ that defines its class and registers it with a
-   * static Scene::Registration (name, documentation, parameters, factory);
-   * the 'Scene' entry, the declarations and create() come from the registry.
+   * is one file in scenes/ that defines its class (its entries bound in
+   * add_parameters(), checked in set_up()) and registers it with a static
+   * Scene::Registration (name, documentation, factory); the 'Scene' entry
+   * and create_all() come from the registry.
    */
   class Scene
   {
@@ -76,6 +77,17 @@ namespace buckle
     circular()
     {
       return nullptr;
+    }
+
+    /**
+     * Boundaries on which the normal displacement vanishes (mirror planes at
+     * any angle, VectorTools::compute_no_normal_flux_constraints), besides
+     * the component conditions of dirichlet_conditions().
+     */
+    virtual std::vector<dealii::types::boundary_id>
+    mirror_boundaries() const
+    {
+      return {};
     }
 
     /** Several lines for the log: geometry, mesh sizes, boundary conditions. */
@@ -213,7 +225,7 @@ namespace buckle
 
     /**
      * Made once per scene file, at static initialisation: enters the scene
-     * in the registry that declare_parameters(), create() and the 'Scene'
+     * in the registry that create_all() and the 'Scene'
      * entry use.
      */
     struct Registration

@@ -20,6 +20,13 @@ namespace buckle
    * can be mesh-aligned. Polar cells carry manifold id 1 (a cylinder about
    * the z axis). Boundary ids: 0 clamp (outer cylinder), 1 plane x = 0,
    * 2 plane y = 0, 3 bottom, 4 top.
+   *
+   * A 'sector' of angle pi/k (symmetry order k) is the quarter's mesh with
+   * its arc cells counted on the sector's arc, every vertex turned to the
+   * polar angle theta (pi/k) / (pi/2): the rings stay circles with the
+   * quarter's element sizes, the square core becomes a kite of angle pi/k
+   * at the apex (its cells narrowed by the same factor). Its radial faces
+   * are theta = 0 (id 2) and theta = pi/k (id 1); k = 2 is the quarter.
    */
   class PolarSheet
   {
@@ -35,17 +42,23 @@ namespace buckle
     };
 
     /**
-     * @p domain is quarter, half or full; @p arc_cells the cells along a
-     * quarter arc (rounded up to even); the core blends into the circle of
-     * radius @p first_circle with transition rings of radial size about
-     * @p core_size.
+     * @p domain is quarter, half, full or sector (of angle pi /
+     * @p symmetry_order); @p arc_cells the cells along a quarter arc, or
+     * along the sector's arc (rounded up to even); the core blends into the
+     * circle of radius @p first_circle with transition rings of radial size
+     * about @p core_size.
      */
     PolarSheet(double             outer_radius,
                const std::string &domain,
                unsigned int       layers,
                unsigned int       arc_cells,
                double             first_circle,
-               double             core_size);
+               double             core_size,
+               unsigned int       symmetry_order = 2);
+
+    /** The polar angle the mesh spans: pi/2, pi, 2 pi, or pi/k for a sector. */
+    double
+    angle() const;
 
     /**
      * The ring radii, from the first circle outwards: the scene adds its
@@ -95,6 +108,7 @@ namespace buckle
   private:
     double       outer_radius;
     std::string  domain;
+    unsigned int symmetry_order;
     unsigned int layers;
     unsigned int n_angular;
     double       core_side;

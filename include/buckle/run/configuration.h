@@ -32,6 +32,8 @@ namespace buckle
    */
   struct RunParameters
   {
+    RunParameters();
+
     std::string scene;
     std::string model;
     std::string output_directory;
@@ -47,11 +49,12 @@ namespace buckle
    * Every entry of a parameter file, bound to the members of the components
    * that use them: the constructor declares them all in @p prm (with their
    * documentation and defaults), parsing the file fills them, check() checks
-   * them, each component's own entries first, then the rules that join two
-   * subsections (input_checks.cc), then the chosen model's. Every registered
-   * scene and model is made, so that all their subsections are declared; the
-   * ones the file names are the run's. Not copyable: @p prm holds references
-   * to its members.
+   * them: each component's own entries first, then the chosen scene is set
+   * up, then the rules that join two subsections (input_checks.cc), among
+   * them the chosen model's check() and the stages it offers. Every
+   * registered scene and model is made, so that all their subsections are
+   * declared; the ones the file names are the run's. Not copyable: @p prm
+   * holds references to its members.
    */
   class Configuration
   {

@@ -51,6 +51,9 @@ namespace buckle
     subsection() const override;
     std::vector<DirichletCondition>
     dirichlet_conditions() const override;
+    /** Domain = sector: both radial faces are mirror planes (no normal displacement). */
+    std::vector<dealii::types::boundary_id>
+    mirror_boundaries() const override;
     bool
     is_loaded_boundary(dealii::types::boundary_id id) const override;
     dealii::Tensor<1, 3>
@@ -72,7 +75,32 @@ namespace buckle
     std::vector<Symmetry>
     symmetries() const override;
 
-    /** The simulated sector: 'quarter', 'half' or 'full'. */
+    /** The polar angle of the simulated domain: pi/2, pi, 2 pi, or pi/k for a sector. */
+    double
+    sector_angle() const;
+
+    /** k of a sector (2 otherwise): the Fourier modes it admits are m in kZ. */
+    unsigned int
+    symmetry_order() const
+    {
+      return domain == "sector" ? sector_order : 2;
+    }
+
+    /** The domain for the log: 'quarter', 'half', 'full' or 'sector pi/k'. */
+    std::string
+    domain_label() const
+    {
+      return domain == "sector" ? "sector pi/" + std::to_string(sector_order) : domain;
+    }
+
+    /**
+     * InputError unless a sector's arc at radius @p radius holds at least one
+     * coarse element of size @p size (entry @p size_entry).
+     */
+    void
+    check_sector_arc(double radius, double size, const std::string &size_entry) const;
+
+    /** The simulated sector: 'quarter', 'half', 'full' or 'sector'. */
     const std::string &
     simulated_domain() const
     {
@@ -106,6 +134,13 @@ namespace buckle
     void
     add_fringe_band(double edge, double band_end, unsigned int elements);
 
+    /** The polar angle along which a mesh plans its arc cells: a quarter's, or the sector's. */
+    double
+    sector_arc() const
+    {
+      return domain == "sector" ? sector_angle() : 0.5 * M_PI;
+    }
+
     /** The radial unit vector at @p X (zero on the axis). */
     static dealii::Tensor<1, 3>
     radial_direction(const dealii::Point<3> &X);
@@ -113,6 +148,7 @@ namespace buckle
     const std::string           subsection_name;
     double                      outer_radius    = 0;
     std::string                 domain          = "quarter";
+    unsigned int                sector_order    = 2; // k of Domain = sector
     double                      clamp_size      = 0;
     double                      growth_ratio    = 1;
     unsigned int                fringe_elements = 2;
