@@ -79,6 +79,8 @@ namespace buckle
   void
   AxisymmetricRun::run(OutputWriter &writer, TimerOutput &timer, RunSummary &summary) const
   {
+    summary.domain           = scene.domain_label();
+    summary.full_disc_factor = 1; // the meridian's Pi is that of the full disc
     AxisymmetricSystem system(scene, material, config.discretisation.degree, timer);
     double             residual = 0;
     const BlockVector  state    = follow_load_path(system, writer, summary, residual);

@@ -298,6 +298,8 @@ namespace buckle
       .entry("exit_reason", exit_reason)
       .entry("scene", scene)
       .entry("model", model)
+      .entry("domain", domain)
+      .entry("full_disc_factor", full_disc_factor)
       .entry("back_end", back_end)
       .entry("linear_solver", linear_solver)
       .entry("ranks", n_ranks)

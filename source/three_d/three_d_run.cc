@@ -12,6 +12,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <limits>
 #include <memory>
@@ -53,6 +54,11 @@ namespace buckle
                  TimerOutput        &timer,
                  RunSummary         &summary)
   {
+    if (const CircularScene *circular = scene.circular())
+      {
+        summary.domain           = circular->domain_label();
+        summary.full_disc_factor = 2 * M_PI / circular->sector_angle();
+      }
     Level       level(comm, scene, material, config.discretisation.degree, timer, pcout);
     double      residual = 0;
     BlockVector state;

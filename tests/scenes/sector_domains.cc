@@ -58,10 +58,15 @@ namespace
         const std::string refine =
           "subsection Discretisation\n  set Global refinements = " + std::to_string(level) +
           "\nend\n";
-        const auto   quarter = buckle_test::run(buckle_test::small_disc(refine));
-        const auto   k4 = buckle_test::run(buckle_test::small_disc(sector("Disc", 4) + refine));
-        const double full_quarter = 4 * quarter.solution.energy.total();
-        const double full_sector  = 8 * k4.solution.energy.total();
+        const auto quarter = buckle_test::run(buckle_test::small_disc(refine));
+        const auto k4      = buckle_test::run(buckle_test::small_disc(sector("Disc", 4) + refine));
+        // The summary's factor to the full disc: 4 for the quarter, 2k = 8 here.
+        const double full_quarter = quarter.full_disc_factor * quarter.solution.energy.total();
+        const double full_sector  = k4.full_disc_factor * k4.solution.energy.total();
+        if (level == 0)
+          out << "summary: domain '" << k4.domain << "', full-disc factor " << k4.full_disc_factor
+              << " (quarter: '" << quarter.domain << "', " << quarter.full_disc_factor << ")"
+              << std::endl;
         energy_gap.push_back(relative_gap(full_sector, full_quarter));
         deflection_gap.push_back(
           relative_gap(k4.solution.central_deflection, quarter.solution.central_deflection));

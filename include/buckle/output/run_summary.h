@@ -40,9 +40,11 @@ namespace buckle
     };
 
     std::string  scene;
-    std::string  model;         // 3d or axisymmetric (whose Pi is that of the full disc)
-    std::string  back_end;      // Trilinos or PETSc
-    std::string  linear_solver; // its description, as in the log
+    std::string  model;                // 3d or axisymmetric (whose Pi is that of the full disc)
+    std::string  domain;               // circular scenes: quarter, half, full or 'sector pi/k'
+    double       full_disc_factor = 0; // Pi of the full disc / the reported Pi (0: not a disc)
+    std::string  back_end;             // Trilinos or PETSc
+    std::string  linear_solver;        // its description, as in the log
     unsigned int n_ranks = 1;
 
     dealii::types::global_dof_index n_dofs                 = 0; // final mesh
