@@ -1,22 +1,17 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/core/model.h>
+#include <buckle/core/registry.h>
 
 namespace buckle
 {
   namespace
   {
-    struct Entry
-    {
-      std::string                 documentation;
-      Model::Registration::Create create;
-    };
+    using Models = Registry<Model::Registration::Create>;
 
-    /** The registered models by name (built before main, at static initialisation). */
-    std::map<std::string, Entry> &
+    std::map<std::string, Models::Entry> &
     registry()
     {
-      static std::map<std::string, Entry> models;
-      return models;
+      return Models::entries();
     }
   } // namespace
 
@@ -24,16 +19,13 @@ namespace buckle
                                     const std::string &documentation,
                                     const Create      &create)
   {
-    registry()[name] = Entry{documentation, create};
+    registry()[name] = {documentation, create};
   }
 
   std::string
   Model::names()
   {
-    std::string list;
-    for (const auto &[name, entry] : registry())
-      list += (list.empty() ? "" : "|") + name;
-    return list;
+    return Models::names();
   }
 
   std::string

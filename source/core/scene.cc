@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/core/electrode_loads.h>
 #include <buckle/core/parameter_tools.h>
+#include <buckle/core/registry.h>
 #include <buckle/core/scene.h>
 
 #include <deal.II/base/symmetric_tensor.h>
@@ -42,18 +43,12 @@ namespace buckle
 
   namespace
   {
-    struct Entry
-    {
-      std::string                 documentation;
-      Scene::Registration::Create create;
-    };
+    using Scenes = Registry<Scene::Registration::Create>;
 
-    /** The registered scenes by name (built before main, at static initialisation). */
-    std::map<std::string, Entry> &
+    std::map<std::string, Scenes::Entry> &
     registry()
     {
-      static std::map<std::string, Entry> scenes;
-      return scenes;
+      return Scenes::entries();
     }
   } // namespace
 
@@ -61,16 +56,13 @@ namespace buckle
                                     const std::string &documentation,
                                     const Create      &create)
   {
-    registry()[name] = Entry{documentation, create};
+    registry()[name] = {documentation, create};
   }
 
   std::string
   Scene::names()
   {
-    std::string list;
-    for (const auto &[name, entry] : registry())
-      list += (list.empty() ? "" : "|") + name;
-    return list;
+    return Scenes::names();
   }
 
   std::string
