@@ -43,10 +43,9 @@ namespace buckle
                 Patterns::Integer(2),
                 "k of Domain = sector: the sector spans pi/k and its arc cells follow "
                 "the quarter's element size. Energies and ripple counts are those of "
-                "the sector (Pi of the full disc is 2k times it). Its searches find "
-                "rippled states the quarter's did not reach; that they are states of "
-                "the whole annulus is not yet shown for k > 2 (doc/findings/"
-                "sectors.md).");
+                "the sector (Pi of the full disc is 2k times it, summary.json's "
+                "full_disc_factor). A state of m-fold mirror symmetry lives on every "
+                "sector whose k divides m.");
     entries.add("Element size at clamp",
                 clamp_size,
                 "40",

@@ -49,9 +49,7 @@ namespace buckle
     if (scene.ripple_path(720, path, length))
       {
         m.ripples = SolutionMeasures::ripple_count(level.problem, g, path, length, wavelength);
-        const std::vector<double> uz = SolutionMeasures::path_values(level.problem, g, path, 2);
-        m.ripple_amplitude =
-          0.5 * (*std::max_element(uz.begin(), uz.end()) - *std::min_element(uz.begin(), uz.end()));
+        m.ripple_amplitude = SolutionMeasures::ripple_amplitude(level.problem, g, path);
       }
     return m;
   }

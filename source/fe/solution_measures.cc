@@ -144,6 +144,25 @@ namespace buckle
     }
 
     double
+    ripple_amplitude(const Problem               &problem,
+                     const BlockVector           &ghosted,
+                     const std::vector<Point<3>> &points)
+    {
+      const std::vector<double> uz = path_values(problem, ghosted, points, 2);
+      return 0.5 *
+             (*std::max_element(uz.begin(), uz.end()) - *std::min_element(uz.begin(), uz.end()));
+    }
+
+    double
+    constraint_violation(const Problem &problem, const BlockVector &owned)
+    {
+      BlockVector admissible(owned);
+      problem.constraints.distribute(admissible);
+      admissible -= owned;
+      return admissible.linfty_norm();
+    }
+
+    double
     ripple_count(const Problem               &problem,
                  const BlockVector           &ghosted,
                  const std::vector<Point<3>> &points,

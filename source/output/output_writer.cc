@@ -54,6 +54,18 @@ namespace buckle
       return s.str();
     }
 
+    /** @p text as one CSV field: quoted (quotes doubled) if it holds a comma or a quote. */
+    std::string
+    csv(const std::string &text)
+    {
+      if (text.find_first_of(",\"\n") == std::string::npos)
+        return text;
+      std::string quoted = "\"";
+      for (const char c : text)
+        quoted += (c == '"' ? std::string("\"\"") : std::string(1, c));
+      return quoted + '"';
+    }
+
     /** Throw ConvergenceFailure on every rank if any rank holds @p bad. */
     void
     refuse_if(const bool bad, MPI_Comm comm, const std::string &what)
@@ -218,15 +230,17 @@ namespace buckle
     std::ostringstream s;
     s << "id,energy,strain_energy,gravity_potential,traction_potential,central_deflection,"
          "max_deflection,newton_iterations,residual,found_by,alpha,ripples,wavelength,"
-         "minimum_energy,index,smallest_eigenvalue\n";
+         "ripple_amplitude,minimum_energy,index,smallest_eigenvalue\n";
     for (const auto &r : records)
       s << r.id << ',' << csv(r.energy.total()) << ',' << csv(r.energy.strain) << ','
         << csv(r.energy.gravity) << ',' << csv(r.energy.traction) << ','
         << csv(r.central_deflection) << ',' << csv(r.max_deflection) << ',' << r.newton_iterations
-        << ',' << csv(r.residual) << ',' << r.found_by << ',' << csv(r.shift) << ','
+        << ',' << csv(r.residual) << ',' << csv(r.found_by) << ',' << csv(r.shift) << ','
         << (r.ripples < 0 ? std::string() : std::to_string(r.ripples)) << ','
-        << (r.ripples < 0 ? std::string() : csv(r.wavelength)) << ',' << (r.minimum_energy ? 1 : 0)
-        << ',' << (r.index < 0 ? std::string() : std::to_string(r.index)) << ','
+        << (r.ripples < 0 ? std::string() : csv(r.wavelength)) << ','
+        << (r.ripples < 0 ? std::string() : csv(r.ripple_amplitude)) << ','
+        << (r.minimum_energy ? 1 : 0) << ','
+        << (r.index < 0 ? std::string() : std::to_string(r.index)) << ','
         << (r.eigenvalues.empty() ? std::string() : csv(r.eigenvalues.front())) << '\n';
     write_file("solutions.csv", s.str());
   }

@@ -171,7 +171,9 @@ namespace buckle
         .entry("found_by", r.found_by)
         .entry("shift", r.shift);
       if (r.ripples >= 0)
-        json.entry("ripples", r.ripples).entry("wavelength", r.wavelength);
+        json.entry("ripples", r.ripples)
+          .entry("wavelength", r.wavelength)
+          .entry("ripple_amplitude", r.ripple_amplitude);
       if (r.index >= 0)
         {
           json.entry("index", r.index).key("eigenvalues").open('[');

@@ -245,7 +245,7 @@ namespace buckle
                              SmoothPerturbation(box, seed, 1.0),
                              field);
     field.block(Problem::p_block) = 0;
-    problem.constraints.set_zero(field); // keep the Dirichlet values
+    problem.constraints.distribute(field); // admissible: clamped, mirror faces u . n = 0
     return field;
   }
 
@@ -290,7 +290,7 @@ namespace buckle
             y = 0;
             system.solve_linear(rhs, y);
             y.block(Problem::p_block) = 0;
-            problem.constraints.set_zero(y);
+            problem.constraints.distribute(y);
             // Rayleigh quotient of J v = lambda M v for |v| = 1.
             const double y_norm = deflation.norm(y);
             soft.eigenvalues[j] = (y * rhs) / (y_norm * y_norm);

@@ -41,8 +41,19 @@ namespace buckle
     std::vector<Point<3>> ripple_points;
     double                ripple_length;
     if (scene.ripple_path(ripple_samples, ripple_points, ripple_length))
-      r.ripples =
-        SolutionMeasures::ripple_count(problem, g, ripple_points, ripple_length, r.wavelength);
+      {
+        r.ripples =
+          SolutionMeasures::ripple_count(problem, g, ripple_points, ripple_length, r.wavelength);
+        r.ripple_amplitude = SolutionMeasures::ripple_amplitude(problem, g, ripple_points);
+      }
+    // Every state Newton reaches keeps the constraints of its start: a start
+    // that broke them (a mode or a perturbation not made admissible) gives a
+    // converged state of the wrong problem, so it is refused here.
+    const double violation = SolutionMeasures::constraint_violation(problem, x);
+    AssertThrow(violation <= 1e-8 * std::max(1.0, x.block(0).linfty_norm()),
+                ExcMessage("internal error: a solution breaks the constraints (clamp, mirror "
+                           "faces) by " +
+                           std::to_string(violation) + " D0"));
     stable = stability.analyse(level, x);
     if (stable.computed)
       {

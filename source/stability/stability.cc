@@ -164,6 +164,10 @@ namespace buckle
         for (const auto j : problem.owned_dofs)
           mode(j) = values[k++];
         mode.compress(VectorOperation::insert);
+        // The eigenvector lives on the unconstrained DoFs (zero on the
+        // others); the constraints give the rest, as a sector's mirror face
+        // needs (u . n = 0 ties u_x to u_y there).
+        problem.constraints.distribute(mode);
         result.modes.push_back(std::move(mode));
       }
 

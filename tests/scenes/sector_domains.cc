@@ -9,7 +9,9 @@
 // the quarter's to the discretisation's accuracy (the meshes differ), the
 // gap shrinking as O(h^2) under refinement. (3) The stability of a sector, k = 4, on the small
 // annulus: the lowest 3D eigenvalues are the axisymmetric model's Fourier eigenvalues of the modes
-// m in 4Z (what the sector admits), within the 3D mesh's azimuthal resolution. (4) A k whose sector
+// m in 4Z (what the sector admits), within the 3D mesh's azimuthal resolution. (4) Rippled states
+// (from the sector's unstable modes): the same 8-fold state on the sectors pi/4 and pi/8, the same
+// full-disc energy and amplitude to solver tolerance. (5) A k whose sector
 // holds less than one element along the electrode's arc is an input error naming 'Symmetry order'.
 #include "test_tools.h"
 
@@ -128,6 +130,43 @@ end
   }
 
   void
+  rippled_states_on_two_sectors(std::ostream &out)
+  {
+    // The flat small annulus beyond its buckling load, deflated Newton along
+    // the sector's two most unstable modes. A state of 8-fold mirror
+    // symmetry lives on both sectors pi/4 and pi/8: the full-disc energy and
+    // the ripple amplitude must agree to solver tolerance. A mode or start
+    // that breaks the mirror condition u . n = 0 on the face theta = pi/k
+    // gives converged states of another problem, which disagree (and which
+    // the solution recorder refuses).
+    const std::string modes = buckle_test::buckling_annulus(R"(
+subsection Deflation
+  set Enabled                   = false
+  set Start from unstable modes = 2
+end
+)");
+    const auto        k4    = buckle_test::run(modes + sector("Annulus", 4));
+    const auto        k8    = buckle_test::run(modes + sector("Annulus", 8));
+    bool              found = false;
+    for (const auto &a : k4.solutions)
+      if (a.ripples == 1.0) // one ripple on pi/4: 8 around the disc
+        for (const auto &b : k8.solutions)
+          if (b.ripples == 0.5 &&
+              relative_gap(k8.full_disc_factor * b.energy.total(),
+                           k4.full_disc_factor * a.energy.total()) < 1e-7 &&
+              relative_gap(b.ripple_amplitude, a.ripple_amplitude) < 1e-6)
+            {
+              out << "8-fold state: full-disc Pi "
+                  << buckle_test::round(k4.full_disc_factor * a.energy.total(), 6)
+                  << ", ripple amplitude " << buckle_test::round(a.ripple_amplitude, 5)
+                  << " on pi/4 (" << a.found_by << ") and on pi/8" << std::endl;
+              found = true;
+            }
+    out << "  an 8-fold state of the sector pi/4 found on pi/8 with the same energy: "
+        << (found ? "yes" : "NO") << std::endl;
+  }
+
+  void
   too_narrow_a_sector(std::ostream &out)
   {
     try
@@ -150,5 +189,6 @@ main(int argc, char **argv)
   quarter_and_sector_2(out);
   sector_4_against_quarter(out);
   sector_stability_against_fourier(out);
+  rippled_states_on_two_sectors(out);
   too_narrow_a_sector(out);
 }

@@ -38,10 +38,11 @@ namespace buckle
     unsigned int newton_iterations  = 0;
     double       residual           = 0;
     std::string  found_by;
-    double       shift          = 0;  // deflation alpha that found it (0: not deflation)
-    double       ripples        = -1; // ripples in the simulated sector (-1: not counted)
-    double       wavelength     = 0;
-    bool         minimum_energy = false;
+    double       shift            = 0;  // deflation alpha that found it (0: not deflation)
+    double       ripples          = -1; // ripples in the simulated sector (-1: not counted)
+    double       wavelength       = 0;
+    double       ripple_amplitude = 0; // half the range of u_z along the ripple path
+    bool         minimum_energy   = false;
     // Stability (-1: not analysed): the index, and the softest eigenvalues
     // with their relative residuals, ascending.
     int                 index = -1;
@@ -95,6 +96,19 @@ namespace buckle
                  const std::vector<dealii::Point<3>> &points,
                  double                               length,
                  double                              &wavelength);
+
+    /** Half the range (largest minus smallest) of u_z at @p points: a ripple's amplitude. */
+    double
+    ripple_amplitude(const Problem                       &problem,
+                     const BlockVector                   &ghosted,
+                     const std::vector<dealii::Point<3>> &points);
+
+    /**
+     * The largest change the constraints (clamp, mirror faces, hanging
+     * nodes; all homogeneous) make to @p owned: 0 for an admissible state.
+     */
+    double
+    constraint_violation(const Problem &problem, const BlockVector &owned);
 
     ErrorNorms
     errors(const Problem &problem, const BlockVector &ghosted, const dealii::Function<3> &exact);
