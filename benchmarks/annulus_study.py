@@ -84,7 +84,7 @@ def run(width, args, executable):
                      f"Branches/Maximum branches={1 + args.branches}",
                      "Branches/Switch amplitude=0.2", "Stability/Eigenvalues=2",
                      "Stability/Unstable eigenpairs=4"]
-    text = (f"include {prm}\nset Output directory = {output}\n"
+    text = (f"include {prm}\nset Output directory = {output}\n" + buckle_runs.NO_SELECTION
             + buckle_runs.overrides(settings))
     log = os.path.join(buckle_runs.RESULTS, f"annulus_study{tag(args)}-{width}.log")
     status, _, elapsed = buckle_runs.run(text, args.ranks, executable, log,

@@ -189,6 +189,11 @@ def parse_log(log):
     }
 
 
+# The annulus files prm/paper/annulus-l0-W.prm run a wavenumber selection as shipped; the
+# scripts that take their geometry and loads for a run of their own switch it off.
+NO_SELECTION = "subsection Wavenumber selection\n  set Enabled = false\nend\n"
+
+
 def overrides(settings):
     """prm text for "subsection path/entry=value" items (the scripts' --set)."""
     text = ""

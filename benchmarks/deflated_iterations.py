@@ -59,7 +59,8 @@ end
 def run(case, label, executable, ranks, iterations, reuse, settings=()):
     output = f"output/deflated-{case}-{label}"
     text = (f"include {os.path.join(buckle_runs.ROOT, CASES[case])}\n"
-            f"set Output directory = {output}\n" + SWEEP.format(iterations=iterations))
+            f"set Output directory = {output}\n" + buckle_runs.NO_SELECTION
+            + SWEEP.format(iterations=iterations))
     text += buckle_runs.overrides(settings)
     log_path = os.path.join(buckle_runs.RESULTS, f"deflated_iterations-{case}-{label}.log")
     if reuse and os.path.exists(log_path):

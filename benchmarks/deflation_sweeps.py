@@ -113,7 +113,7 @@ def log_path(case, tag, refinements):
 def run(case, ranks, refinements, time_limit, executable, settings=(), tag=""):
     prm = os.path.join(ROOT, "prm", "paper", case + ".prm")
     output = output_directory(case, tag)
-    text = f"include {prm}\nset Output directory = {output}\n"
+    text = f"include {prm}\nset Output directory = {output}\n" + buckle_runs.NO_SELECTION
     if refinements is not None:  # else the prm file as shipped
         text += (f"subsection Discretisation\n  set Global refinements = {refinements}\nend\n"
                  f"subsection Deflation\n  set Enabled = true\n"

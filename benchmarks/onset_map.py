@@ -58,6 +58,7 @@ def run(width, kappa, gravity, check, executable):
         settings += ["Branches/Switch branches=true", "Branches/Switched halves=one",
                      "Branches/Maximum branches=2", "Branches/Switch amplitude=1"]
     text = (f"include {prm}\nset Model = axisymmetric\nset Output directory = {output}\n"
+            + buckle_runs.NO_SELECTION
             + buckle_runs.overrides(settings))
     log_path = os.path.join(buckle_runs.RESULTS, "onset_map", name + ".log")
     status, _, elapsed = buckle_runs.run(text, 1, executable, log_path, output_directory=output,

@@ -72,7 +72,7 @@ def run(width, gravity, mesh, start, maximum, maximum_step, ranks, executable, p
                      "Branches/Maximum branches=2", "Branches/Switch amplitude=1"]
     if probe:
         settings += ["Branches/Enabled=false", "Stability/Enabled=true"]
-    text = (f"include {prm}\nset Output directory = {output}\n"
+    text = (f"include {prm}\nset Output directory = {output}\n" + buckle_runs.NO_SELECTION
             + buckle_runs.overrides(settings))
     log_path = os.path.join(buckle_runs.RESULTS, name + ".log")
     status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path,

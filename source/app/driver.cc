@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/app/driver.h>
+#include <buckle/app/wavenumber_study.h>
 #include <buckle/output/run_report.h>
 #include <buckle/run/run_context.h>
 
@@ -22,7 +23,15 @@ namespace buckle
   {
     Configuration &config = configuration;
     config.check();
-    Timer       wall;
+    Timer wall;
+    if (config.wavenumber_selection.enabled)
+      {
+        TimerOutput none(pcout, TimerOutput::never, TimerOutput::wall_times);
+        RunSummary  summary   = WavenumberStudy(config, pcout).run();
+        summary.linear_solver = config.model().linear_solver(config);
+        complete_summary(summary, none, wall.wall_time());
+        return summary;
+      }
     TimerOutput timer(pcout, TimerOutput::summary, TimerOutput::wall_times);
     RunSummary  summary;
     summary.scene         = config.run.scene;

@@ -261,6 +261,38 @@ namespace buckle
     }
 
     void
+    write_wavenumber_selection(Json &json, const RunSummary::WavenumberSelection &selection)
+    {
+      json.key("wavenumber_selection")
+        .open('{')
+        .entry("critical_wavenumber", selection.critical_wavenumber)
+        .entry("onset", selection.onset)
+        .entry("load", selection.load)
+        .entry("selected_k", selection.selected < 0 ? 0u : selection.rows[selection.selected].k)
+        .key("rows")
+        .open('[');
+      for (const auto &r : selection.rows)
+        json.open('{')
+          .entry("k", r.k)
+          .entry("wavelength", r.wavelength)
+          .entry("onset", r.onset)
+          .entry("bifurcation_wavenumber", r.bifurcation_wavenumber)
+          .entry("energy_axisymmetric", r.energy_axisymmetric)
+          .entry("energy", r.energy)
+          .entry("gain", r.gain)
+          .entry("ripple_amplitude", r.ripple_amplitude)
+          .entry("index", r.index)
+          .entry("crossings", r.crossings)
+          .entry("status", r.status)
+          .entry("branch", r.branch_notes)
+          .entry("dofs", r.dofs)
+          .entry("wall_time", r.wall_time)
+          .entry("selected", r.selected)
+          .close('}');
+      json.close(']').close('}');
+    }
+
+    void
     write_fit(Json &json, const FitResult &fit)
     {
       json.key("fit").open('{').entry("stretch_factor", fit.stretch);
@@ -364,6 +396,8 @@ namespace buckle
       write_voltage_series(json, voltage_series);
     if (fit)
       write_fit(json, *fit);
+    if (wavenumber_selection)
+      write_wavenumber_selection(json, *wavenumber_selection);
     json.key("timings").open('{');
     for (const auto &[section, seconds] : timings)
       json.entry(section, seconds);

@@ -55,6 +55,7 @@ namespace buckle
     branches.add_parameters(prm);
     voltage.add_parameters(prm);
     fit.add_parameters(prm);
+    wavenumber_selection.add_parameters(prm);
     scenes = Scene::create_all(loads, prm);
     models = Model::create_all(prm);
   }
@@ -71,6 +72,7 @@ namespace buckle
     branches.check();
     voltage.check();
     fit.check();
+    wavenumber_selection.check();
     scene().set_up();
     check_across_subsections();
   }

@@ -106,6 +106,33 @@ namespace buckle
                                 "the " + c.run.model + " model has no " + what +
                                   " yet: run it with Model = 3d");
     }
+
+    void
+    check_wavenumber_selection(const Configuration &c)
+    {
+      const auto &selection = c.wavenumber_selection;
+      if (!selection.enabled)
+        return;
+      ParameterTools::require(c.scene().circular() != nullptr && c.run.model == "3d",
+                              "Wavenumber selection",
+                              "Enabled",
+                              "needs a circular scene (disc or annulus; the sectors pi/k) in the "
+                              "3d model");
+      ParameterTools::require(c.loads.tau_n > 0,
+                              "Wavenumber selection",
+                              "Enabled",
+                              "needs a normal traction (Loads/Normal traction > 0): the load "
+                              "the branches are followed to");
+      ParameterTools::require(!selection.start_load.given() ||
+                                selection.start_load.value() < c.loads.tau_n,
+                              "Wavenumber selection",
+                              "Start load",
+                              "must lie below the load (Loads/Normal traction)");
+      ParameterTools::require(!c.voltage.enabled() && !c.fit.enabled(),
+                              "Wavenumber selection",
+                              "Enabled",
+                              "not with a voltage series or a fit in the same run");
+    }
   } // namespace
 
   void
@@ -145,6 +172,7 @@ namespace buckle
                                 "not with a deflation sweep, continuation or fit, which need the "
                                 "load path's coarse mesh");
       }
+    check_wavenumber_selection(*this);
     scene().check_resolution(discretisation.global_refinements);
   }
 } // namespace buckle

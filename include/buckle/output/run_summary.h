@@ -8,6 +8,7 @@
 #include <buckle/records/fit_result.h>
 #include <buckle/records/search_statistics.h>
 #include <buckle/records/voltage_point.h>
+#include <buckle/records/wavenumber_row.h>
 #include <buckle/stability/stability.h>
 
 #include <deal.II/base/types.h>
@@ -68,6 +69,16 @@ namespace buckle
     };
     std::vector<Voltage>     voltage_series; // in the order run
     std::optional<FitResult> fit;            // if profiles were fitted
+    /** A wavenumber selection: the onset's critical wavenumber and load, and one row a k. */
+    struct WavenumberSelection
+    {
+      double                     critical_wavenumber = 0; // 0: no onset below the load
+      double                     onset               = 0;
+      double                     load                = 0;
+      std::vector<WavenumberRow> rows;
+      int                        selected = -1; // the row, or -1: the axisymmetric state
+    };
+    std::optional<WavenumberSelection> wavenumber_selection;
 
     std::map<std::string, double> timings; // wall seconds per section of the timer
     double                        wall_time       = 0;

@@ -16,6 +16,7 @@
 #include <buckle/stability/stability.h>
 #include <buckle/studies/profile_fit.h>
 #include <buckle/studies/voltage_series.h>
+#include <buckle/studies/wavenumber_selection.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -89,19 +90,20 @@ namespace buckle
     dealii::ParameterHandler &prm;
     MPI_Comm                  comm;
 
-    RunParameters              run;
-    MooneyRivlin::Parameters   material;
-    ElectrodeLoads             loads;
-    Problem::Parameters        discretisation;
-    NewtonSolver::Parameters   newton;
-    LoadPath::Parameters       load_path;
-    LinearSolver::Parameters   linear_solver;
-    OutputWriter::Parameters   output;
-    SolutionSearch::Parameters search;
-    Stability::Parameters      stability;
-    BranchFollower::Parameters branches;
-    VoltageSeries::Parameters  voltage;
-    ProfileFit::Parameters     fit;
+    RunParameters                   run;
+    MooneyRivlin::Parameters        material;
+    ElectrodeLoads                  loads;
+    Problem::Parameters             discretisation;
+    NewtonSolver::Parameters        newton;
+    LoadPath::Parameters            load_path;
+    LinearSolver::Parameters        linear_solver;
+    OutputWriter::Parameters        output;
+    SolutionSearch::Parameters      search;
+    Stability::Parameters           stability;
+    BranchFollower::Parameters      branches;
+    VoltageSeries::Parameters       voltage;
+    ProfileFit::Parameters          fit;
+    WavenumberSelection::Parameters wavenumber_selection;
 
   private:
     /** The rules that join two subsections, one message each (input_checks.cc). */

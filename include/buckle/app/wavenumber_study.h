@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#pragma once
+
+#include <buckle/output/run_summary.h>
+#include <buckle/run/configuration.h>
+
+#include <deal.II/base/conditional_ostream.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace buckle
+{
+  /**
+   * The runs of a wavenumber selection ('Wavenumber selection/Enabled'):
+   * the onset in the axisymmetric model, then one sector run per k, each a
+   * complete run of the program (a Driver on the run's own parameters with
+   * a few entries changed) in a folder of the output directory with its own
+   * log and summary; the rows (studies/wavenumber_selection.h) go to
+   * wavenumbers.csv and the summary, and the selection to the log.
+   */
+  class WavenumberStudy
+  {
+  public:
+    WavenumberStudy(const Configuration &config, const dealii::ConditionalOStream &log);
+
+    /** All runs; the study's summary (its rows and selection, no solutions). */
+    RunSummary
+    run() const;
+
+  private:
+    /** An entry ("Annulus/Domain") and the value a sub-run gives it. */
+    using Setting = std::pair<std::string, std::string>;
+
+    /** One complete run in @p folder of the output directory, the file's entries with @p settings. */
+    RunSummary
+    sub_run(const std::string &folder, const std::vector<Setting> &settings) const;
+
+    /** The onset run: its summary, from which the critical wavenumber and load are read. */
+    RunSummary
+    onset_run(double start_load) const;
+
+    /** The row of wavenumber @p k (its sector run, or why there is none). */
+    WavenumberRow
+    sector_row(unsigned int k, double start_load) const;
+
+    /** The table of the rows and the selection, to the log. */
+    void
+    report(const RunSummary::WavenumberSelection &selection) const;
+
+    const Configuration              &config;
+    const dealii::ConditionalOStream &log;
+    std::string                       parameters; // the run's entries, as parsed
+    double                            load;       // tau_n of subsection 'Loads'
+  };
+} // namespace buckle

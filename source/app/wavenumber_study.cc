@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+#include <buckle/app/driver.h>
+#include <buckle/app/wavenumber_study.h>
+#include <buckle/core/atomic_file.h>
+#include <buckle/core/input_error.h>
+#include <buckle/studies/wavenumber_selection.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace buckle
+{
+  using namespace dealii;
+
+  namespace
+  {
+    std::string
+    number(const double x)
+    {
+      std::ostringstream s;
+      s << std::setprecision(10) << x;
+      return s.str();
+    }
+
+    /** Set "Sub/section/Entry" of @p prm to @p value. */
+    void
+    set_entry(ParameterHandler &prm, const std::string &path, const std::string &value)
+    {
+      const std::vector<std::string> parts = Utilities::split_string_list(path, '/');
+      for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+        prm.enter_subsection(parts[i]);
+      prm.set(parts.back(), value);
+      for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+        prm.leave_subsection();
+    }
+  } // namespace
+
+  WavenumberStudy::WavenumberStudy(const Configuration &config, const ConditionalOStream &log)
+    : config(config)
+    , log(log)
+    , load(config.loads.tau_n)
+  {
+    std::ostringstream text;
+    config.prm.print_parameters(text, ParameterHandler::ShortPRM);
+    parameters = text.str();
+  }
+
+  RunSummary
+  WavenumberStudy::sub_run(const std::string &folder, const std::vector<Setting> &settings) const
+  {
+    const MPI_Comm     comm = config.comm;
+    const bool         root = Utilities::MPI::this_mpi_process(comm) == 0;
+    const std::string  dir  = config.run.output_directory + "/" + folder;
+    std::ofstream      file;
+    std::ostringstream elsewhere; // the other ranks' log stays empty
+    if (root)
+      {
+        std::filesystem::create_directories(dir);
+        file.open(dir + "/log.txt");
+      }
+    ParameterHandler prm;
+    Driver           driver(comm, prm, root ? static_cast<std::ostream &>(file) : elsewhere);
+    prm.parse_input_from_string(parameters);
+    set_entry(prm, "Output directory", dir);
+    set_entry(prm, "Wavenumber selection/Enabled", "false");
+    for (const auto &[path, value] : settings)
+      set_entry(prm, path, value);
+    return driver.run();
+  }
+
+  RunSummary
+  WavenumberStudy::onset_run(const double start_load) const
+  {
+    // The axisymmetric model on the full circle (every m admitted): the
+    // axisymmetric branch from the start load up to the load, stopped at its
+    // first bifurcation.
+    return sub_run("onset",
+                   {{"Model", "axisymmetric"},
+                    {config.scene().subsection() + "/Domain", "full"},
+                    {"Deflation/Enabled", "false"},
+                    {"Deflation/Start from branches", "false"},
+                    {"Deflation/Start from unstable modes", "0"},
+                    {"Branches/Enabled", "true"},
+                    {"Branches/Parameter", "tau_n"},
+                    {"Branches/Direction", "up"},
+                    {"Branches/Start at", number(start_load)},
+                    {"Branches/Minimum", number(0.5 * start_load)},
+                    {"Branches/Maximum", number(load)},
+                    {"Branches/Stop at first bifurcation", "true"},
+                    {"Branches/Switch branches", "false"}});
+  }
+
+  WavenumberRow
+  WavenumberStudy::sector_row(const unsigned int k, const double start_load) const
+  {
+    std::ostringstream folder;
+    folder << "k-" << std::setw(2) << std::setfill('0') << k;
+    const std::string scene = config.scene().subsection();
+    try
+      {
+        const RunSummary s = sub_run(folder.str(),
+                                     {{"Model", "3d"},
+                                      {scene + "/Domain", "sector"},
+                                      {scene + "/Symmetry order", std::to_string(k)},
+                                      {"Deflation/Enabled", "false"},
+                                      {"Deflation/Start from branches", "true"},
+                                      {"Deflation/Start from unstable modes", "0"},
+                                      {"Branches/Enabled", "true"},
+                                      {"Branches/Parameter", "tau_n"},
+                                      {"Branches/Direction", "up"},
+                                      {"Branches/Start at", number(start_load)},
+                                      {"Branches/Minimum", number(0.5 * start_load)},
+                                      {"Branches/Maximum", number(1.05 * load)},
+                                      {"Branches/Stop at first bifurcation", "false"},
+                                      {"Branches/Switch branches", "true"},
+                                      {"Branches/Switched halves", "one"},
+                                      {"Branches/Maximum branches", "2"}});
+        return WavenumberSelection::read_sector_run(k, s);
+      }
+    catch (const InputError &e)
+      {
+        WavenumberRow row;
+        row.k      = k;
+        row.status = std::string("not run: ") + e.what();
+        return row;
+      }
+    catch (const ConvergenceFailure &e)
+      {
+        WavenumberRow row;
+        row.k      = k;
+        row.status = std::string("failed: ") + e.what();
+        return row;
+      }
+  }
+
+  RunSummary
+  WavenumberStudy::run() const
+  {
+    const WavenumberSelection::Parameters &p = config.wavenumber_selection;
+    const double start_load = p.start_load.given() ? p.start_load.value() : 0.5 * load;
+    RunSummary   summary;
+    summary.scene  = config.run.scene;
+    summary.model  = "3d";
+    summary.domain = "sectors";
+    summary.n_ranks = Utilities::MPI::n_mpi_processes(config.comm);
+    RunSummary::WavenumberSelection selection;
+    selection.load = load;
+
+    log << "wavenumber selection: " << config.scene().description() << "\n  at tau_n = " << load
+        << ", branches from tau_n = " << start_load << "; each run's log in "
+        << config.run.output_directory << "/{onset,k-NN}/log.txt" << std::endl;
+    Timer            timer;
+    const RunSummary onset = onset_run(start_load);
+    if (onset.branches)
+      for (const auto &s : onset.branches->special_points)
+        if (s.type == "bifurcation" && s.located)
+          {
+            selection.onset               = s.parameter;
+            selection.critical_wavenumber = s.wavenumber;
+            break;
+          }
+    log << "  onset (axisymmetric model): ";
+    if (selection.critical_wavenumber > 0)
+      log << "tau_n = " << selection.onset << ", critical wavenumber m_c = "
+          << selection.critical_wavenumber;
+    else
+      log << "no bifurcation between " << start_load << " and the load";
+    log << " (" << std::setprecision(3) << timer.wall_time() << " s)" << std::setprecision(6)
+        << std::endl;
+
+    const bool has_band = selection.critical_wavenumber > 0 || !p.wavenumbers.empty();
+    if (has_band)
+      for (const unsigned int k :
+           WavenumberSelection::wavenumbers(p, std::lround(selection.critical_wavenumber)))
+        {
+          selection.rows.push_back(sector_row(k, start_load));
+          const WavenumberRow &r = selection.rows.back();
+          log << "  k = " << std::setw(3) << k << ": " << r.status;
+          if (r.status == "crossed")
+            log << ", gain " << std::setprecision(5) << r.gain << ", amplitude " << r.ripple_amplitude
+                << ", index " << r.index << std::setprecision(6);
+          log << " (" << std::setprecision(3) << r.wall_time << " s)" << std::setprecision(6)
+              << std::endl;
+        }
+    selection.selected = WavenumberSelection::select(selection.rows);
+    if (Utilities::MPI::this_mpi_process(config.comm) == 0)
+      write_atomically(config.run.output_directory + "/wavenumbers.csv",
+                       WavenumberSelection::csv(selection.rows));
+    report(selection);
+    summary.wavenumber_selection = selection;
+    return summary;
+  }
+
+  void
+  WavenumberStudy::report(const RunSummary::WavenumberSelection &selection) const
+  {
+    log << "Results (full disc; gain = Pi_k - Pi_axisymmetric on the sector's mesh):\n"
+        << "     k  wavelength  onset tau_n        gain  amplitude  index  status\n";
+    for (const auto &r : selection.rows)
+      {
+        log << (r.selected ? "  * " : "    ") << std::setw(2) << r.k << std::fixed
+            << std::setprecision(2) << std::setw(12) << r.wavelength << std::setprecision(5)
+            << std::setw(13) << r.onset;
+        if (r.status == "crossed")
+          log << std::setprecision(4) << std::setw(12) << r.gain << std::setw(11)
+              << r.ripple_amplitude << std::setw(7) << r.index << "  " << r.branch_notes;
+        else
+          log << "  " << r.status;
+        log << std::defaultfloat << std::setprecision(6) << "\n";
+      }
+    if (selection.selected >= 0)
+      {
+        const WavenumberRow &s = selection.rows[selection.selected];
+        log << "  selected: k = " << s.k << " (wavelength " << s.wavelength << ", gain " << s.gain
+            << (s.index == 0 ? ", stable on its sector" : ", unstable on its sector") << ")";
+        if (selection.selected == 0 || selection.selected + 1 == int(selection.rows.size()))
+          log << "; at the band's edge: the minimum may lie beyond it (widen 'Band')";
+        log << "\n";
+      }
+    else
+      log << "  selected: the axisymmetric state (no rippled state below it at the load)\n";
+    log << std::flush;
+  }
+} // namespace buckle
