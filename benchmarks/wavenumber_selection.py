@@ -105,9 +105,12 @@ def fmt(x, digits=2):
 
 
 def report(results, args):
+    measured = results[0].get("measured", "?") if results else "?"
+    ranks = results[0].get("ranks", args.ranks) if results else args.ranks
     lines = [
-        f"Wavenumber selection on the paper's annuli ({buckle_runs.stamp()}; command "
-        f"`{buckle_runs.command_line()}`): prm/paper/annulus-l0-L0.prm as shipped (kappa 0.6, "
+        f"Wavenumber selection on the paper's annuli (runs measured {measured}; report "
+        f"{buckle_runs.stamp()}, command `{buckle_runs.command_line()}`; {ranks} ranks): "
+        f"prm/paper/annulus-l0-L0.prm as shipped (kappa 0.6, "
         f"rho_g 3.6e-4, Global refinements 0, the quarter study's element sizes on every "
         f"sector), at the common tau_n = {COMMON} and at {args.factor:g} times each width's "
         "onset (benchmarks/results/onset_runs.json, coarse mesh). m_c: the critical "
@@ -173,19 +176,24 @@ def picture(series):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    styles = {"common": ("C0", "common tau_n = 0.6176"), "onset": ("C1", "1.2 x onset")}
+    styles = {"common": ("C0", "o", 11, "common tau_n = 0.6176"),
+              "onset": ("C1", ".", 9, "1.2 x onset")}
     for name, points in series.items():
         if not points:
             continue
-        colour, label = styles[name]
+        colour, marker, size, label = styles[name]
         x = [p[0] for p in points]
-        ax.plot(x, [p[1] for p in points], "o-", color=colour, label=f"selected, {label}")
-        ax.plot(x, [p[2] for p in points], "x--", color=colour, label=f"onset's critical")
+        ax.plot(x, [p[1] for p in points], marker + "-", color=colour, ms=size,
+                mfc="none" if marker == "o" else colour, label=f"selected, {label}")
         q = [(p[0], p[3]) for p in points if p[3]]
         if q:
-            ax.plot(*zip(*q), "s", mfc="none", color=colour, label=f"quarter study's minimum")
+            ax.plot(*zip(*q), "s", ms=size - 3, mfc="none", color=colour,
+                    label=f"quarter study's minimum, {label}")
+    # The onset's critical wavelength does not depend on the load.
+    onset = sorted({(p[0], p[2]) for points in series.values() for p in points})
+    ax.plot(*zip(*onset), "x--", color="grey", label="onset's critical (axisymmetric model)")
     ax.set_xlabel("electrode width l0 (D0)")
-    ax.set_ylabel("ripple wavelength (D0)")
+    ax.set_ylabel("ripple wavelength 2 pi (r0 + l0/2) / k (D0)")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()

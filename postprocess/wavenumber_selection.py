@@ -47,7 +47,6 @@ def main():
     for r in best:
         top.plot(r["wavelength"], r["gain"], "*", ms=16, color="C3",
                  label=f"selected: k = {int(r['k'])}, wavelength {r['wavelength']:.1f}")
-    top.axhline(0, color="grey", lw=0.8)
     top.set_ylabel("Pi_k - Pi_axisymmetric (full disc)")
     missing = [str(int(r["k"])) for r in rows if r["status"] != "crossed"]
     note = f" (no state at the load: k = {', '.join(missing)})" if missing else ""
