@@ -145,9 +145,9 @@ namespace buckle
     const WavenumberSelection::Parameters &p = config.wavenumber_selection;
     const double start_load = p.start_load.given() ? p.start_load.value() : 0.5 * load;
     RunSummary   summary;
-    summary.scene  = config.run.scene;
-    summary.model  = "3d";
-    summary.domain = "sectors";
+    summary.scene   = config.run.scene;
+    summary.model   = "3d";
+    summary.domain  = "sectors";
     summary.n_ranks = Utilities::MPI::n_mpi_processes(config.comm);
     RunSummary::WavenumberSelection selection;
     selection.load = load;
@@ -167,8 +167,8 @@ namespace buckle
           }
     log << "  onset (axisymmetric model): ";
     if (selection.critical_wavenumber > 0)
-      log << "tau_n = " << selection.onset << ", critical wavenumber m_c = "
-          << selection.critical_wavenumber;
+      log << "tau_n = " << selection.onset
+          << ", critical wavenumber m_c = " << selection.critical_wavenumber;
     else
       log << "no bifurcation between " << start_load << " and the load";
     log << " (" << std::setprecision(3) << timer.wall_time() << " s)" << std::setprecision(6)
@@ -183,8 +183,8 @@ namespace buckle
           const WavenumberRow &r = selection.rows.back();
           log << "  k = " << std::setw(3) << k << ": " << r.status;
           if (r.status == "crossed")
-            log << ", gain " << std::setprecision(5) << r.gain << ", amplitude " << r.ripple_amplitude
-                << ", index " << r.index << std::setprecision(6);
+            log << ", gain " << std::setprecision(5) << r.gain << ", amplitude "
+                << r.ripple_amplitude << ", index " << r.index << std::setprecision(6);
           log << " (" << std::setprecision(3) << r.wall_time << " s)" << std::setprecision(6)
               << std::endl;
         }

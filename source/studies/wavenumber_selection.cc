@@ -69,9 +69,9 @@ namespace buckle
     wavenumbers.clear();
     for (const std::string &item : Utilities::split_string_list(wavenumber_list, ','))
       {
-        char        *end = nullptr;
-        const long   k   = std::strtol(item.c_str(), &end, 10);
-        const bool   ok  = end != item.c_str() && *end == '\0' && k >= 2 && k <= 1000;
+        char      *end = nullptr;
+        const long k   = std::strtol(item.c_str(), &end, 10);
+        const bool ok  = end != item.c_str() && *end == '\0' && k >= 2 && k <= 1000;
         ParameterTools::require(ok,
                                 "Wavenumber selection",
                                 "Wavenumbers",
@@ -113,8 +113,8 @@ namespace buckle
         notes << "subcritical; ";
       for (const auto &s : branches.special_points)
         if (s.branch == 1)
-          notes << s.type << " at tau_n " << s.parameter << " (index " << s.index_before
-                << " -> " << s.index_after << "); ";
+          notes << s.type << " at tau_n " << s.parameter << " (index " << s.index_before << " -> "
+                << s.index_after << "); ";
       if (!points.empty())
         notes << "ends at tau_n " << points.back()->parameter << " (" << points.back()->type
               << ", index " << points.back()->index << ")";
@@ -126,11 +126,11 @@ namespace buckle
   WavenumberSelection::read_sector_run(const unsigned int k, const RunSummary &sector)
   {
     WavenumberRow row;
-    row.k         = k;
-    row.dofs      = sector.n_dofs;
-    row.wall_time = sector.wall_time;
-    const double factor = sector.full_disc_factor;
-    row.energy_axisymmetric = factor * sector.solution.energy.total();
+    row.k                           = k;
+    row.dofs                        = sector.n_dofs;
+    row.wall_time                   = sector.wall_time;
+    const double factor             = sector.full_disc_factor;
+    row.energy_axisymmetric         = factor * sector.solution.energy.total();
     const BranchSpecialPoint *onset = nullptr;
     if (sector.branches)
       for (const auto &s : sector.branches->special_points)
@@ -148,7 +148,7 @@ namespace buckle
     row.bifurcation_wavenumber = onset->wavenumber;
     if (onset->wavenumber > 0)
       row.wavelength = onset->wavelength * onset->wavenumber / k;
-    row.branch_notes = branch_notes(*sector.branches, onset->parameter);
+    row.branch_notes           = branch_notes(*sector.branches, onset->parameter);
     const SolutionRecord *best = nullptr;
     for (const auto &r : sector.solutions)
       if (r.found_by == "branch switching")
@@ -204,15 +204,15 @@ namespace buckle
     for (const auto &r : rows)
       {
         const bool crossed = r.status == "crossed";
-        s << r.k << ',' << r.wavelength << ',' << r.onset << ',' << r.bifurcation_wavenumber
-          << ',' << r.energy_axisymmetric << ',';
+        s << r.k << ',' << r.wavelength << ',' << r.onset << ',' << r.bifurcation_wavenumber << ','
+          << r.energy_axisymmetric << ',';
         if (crossed)
           s << r.energy << ',' << r.gain << ',' << r.ripple_amplitude << ','
             << (r.index < 0 ? std::string() : std::to_string(r.index));
         else
           s << ",,,";
-        s << ',' << r.crossings << ',' << quoted(r.status) << ',' << quoted(r.branch_notes)
-          << ',' << r.dofs << ',' << r.wall_time << ',' << (r.selected ? 1 : 0) << '\n';
+        s << ',' << r.crossings << ',' << quoted(r.status) << ',' << quoted(r.branch_notes) << ','
+          << r.dofs << ',' << r.wall_time << ',' << (r.selected ? 1 : 0) << '\n';
       }
     return s.str();
   }

@@ -55,7 +55,7 @@ end
     out << "onset (axisymmetric): m_c " << s.critical_wavenumber << ", tau_n "
         << buckle_test::round(s.onset, 3) << std::endl;
     bool   all_crossed = true, own_modes = true, onsets_near = true;
-    double lowest      = 0;
+    double lowest = 0;
     for (const auto &r : s.rows)
       {
         out << "  k " << r.k << ": " << r.status << ", first mode " << r.bifurcation_wavenumber
@@ -79,8 +79,7 @@ end
         << std::endl
         << "  onsets within 10 % of the axisymmetric model's: " << (onsets_near ? "yes" : "NO")
         << std::endl
-        << "  the selected k has the lowest gain: " << (selected_lowest ? "yes" : "NO")
-        << std::endl
+        << "  the selected k has the lowest gain: " << (selected_lowest ? "yes" : "NO") << std::endl
         << "  wavenumbers.csv: header and one row a k: " << (lines == 4 ? "yes" : "NO")
         << std::endl;
   }

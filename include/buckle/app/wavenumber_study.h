@@ -33,7 +33,8 @@ namespace buckle
     /** An entry ("Annulus/Domain") and the value a sub-run gives it. */
     using Setting = std::pair<std::string, std::string>;
 
-    /** One complete run in @p folder of the output directory, the file's entries with @p settings. */
+    /** One complete run in @p folder of the output directory, the file's entries with @p settings.
+     */
     RunSummary
     sub_run(const std::string &folder, const std::vector<Setting> &settings) const;
 

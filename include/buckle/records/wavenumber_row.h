@@ -27,10 +27,10 @@ namespace buckle
     unsigned int crossings              = 0;  // times the branch passes the load
     // crossed; no bifurcation below the load; the branch ends before the
     // load; the mesh cannot carry k; failed: ...
-    std::string  status;
-    std::string  branch_notes; // subcritical, folds, secondary bifurcations, where it ended
-    double       dofs      = 0;
-    double       wall_time = 0;
-    bool         selected  = false; // the lowest gain of the crossed rows, if below 0
+    std::string status;
+    std::string branch_notes; // subcritical, folds, secondary bifurcations, where it ended
+    double      dofs      = 0;
+    double      wall_time = 0;
+    bool        selected  = false; // the lowest gain of the crossed rows, if below 0
   };
 } // namespace buckle

@@ -27,11 +27,11 @@ namespace buckle
     {
       Parameters();
 
-      bool                             enabled;
-      std::string                      wavenumber_list; // 'Wavenumbers' as given
-      std::vector<unsigned int>        wavenumbers;     // empty: the band
-      unsigned int                     band;
-      ParameterTools::OptionalNumber   start_load;
+      bool                           enabled;
+      std::string                    wavenumber_list; // 'Wavenumbers' as given
+      std::vector<unsigned int>      wavenumbers;     // empty: the band
+      unsigned int                   band;
+      ParameterTools::OptionalNumber start_load;
 
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
       void
@@ -56,7 +56,8 @@ namespace buckle
     static WavenumberRow
     read_sector_run(unsigned int k, const RunSummary &sector);
 
-    /** Mark the crossed row of lowest gain (if below 0) as selected; returns its position (or -1). */
+    /** Mark the crossed row of lowest gain (if below 0) as selected; returns its position (or -1).
+     */
     static int
     select(std::vector<WavenumberRow> &rows);
 
