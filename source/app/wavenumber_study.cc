@@ -69,6 +69,8 @@ namespace buckle
     prm.parse_input_from_string(parameters);
     set_entry(prm, "Output directory", dir);
     set_entry(prm, "Wavenumber selection/Enabled", "false");
+    for (const auto &[path, value] : loads)
+      set_entry(prm, path, value);
     for (const auto &[path, value] : settings)
       set_entry(prm, path, value);
     return driver.run();
@@ -96,6 +98,28 @@ namespace buckle
                     {"Branches/Switch branches", "false"}});
   }
 
+  void
+  WavenumberStudy::load_from_voltage(const double voltage)
+  {
+    const RunSummary s = sub_run("voltage",
+                                 {{"Model", "axisymmetric"},
+                                  {config.scene().subsection() + "/Domain", "full"},
+                                  {"Deflation/Enabled", "false"},
+                                  {"Deflation/Start from branches", "false"},
+                                  {"Deflation/Start from unstable modes", "0"},
+                                  {"Branches/Enabled", "false"},
+                                  {"Voltage/Voltages", number(voltage)}});
+    AssertThrow(!s.voltage_series.empty(),
+                ExcMessage("the voltage run gave no point of the voltage law"));
+    load  = s.voltage_series.back().point.tau_n;
+    loads = {{"Loads/Normal traction", number(load)}};
+    if (config.loads.tau_t > 0)
+      loads.insert(loads.end(),
+                   {{"Loads/Tangential traction", ""},
+                    {"Loads/Fringing strength", number(config.loads.kappa)},
+                    {"Loads/Fringe width", number(config.loads.fringe_width)}});
+  }
+
   WavenumberRow
   WavenumberStudy::sector_row(const unsigned int k, const double start_load) const
   {
@@ -108,6 +132,10 @@ namespace buckle
                                      {{"Model", "3d"},
                                       {scene + "/Domain", "sector"},
                                       {scene + "/Symmetry order", std::to_string(k)},
+                                      // The branches on the final mesh (with nested
+                                      // iteration they would be followed on the coarse one).
+                                      {"Discretisation/Nested iteration", "false"},
+                                      {"Discretisation/Start from axisymmetric", "false"},
                                       {"Deflation/Enabled", "false"},
                                       {"Deflation/Start from branches", "true"},
                                       {"Deflation/Start from unstable modes", "0"},
@@ -140,11 +168,22 @@ namespace buckle
   }
 
   RunSummary
-  WavenumberStudy::run() const
+  WavenumberStudy::run()
   {
     const WavenumberSelection::Parameters &p = config.wavenumber_selection;
+    if (p.voltage.given())
+      {
+        load_from_voltage(p.voltage.value());
+        log << "wavenumber selection at the voltage " << p.voltage.value()
+            << ": the law gives tau_n = " << load << " (axisymmetric state; voltage/log.txt)"
+            << std::endl;
+      }
     const double start_load = p.start_load.given() ? p.start_load.value() : 0.5 * load;
-    RunSummary   summary;
+    ParameterTools::require(start_load < load,
+                            "Wavenumber selection",
+                            "Start load",
+                            "must lie below the load (" + number(load) + ")");
+    RunSummary summary;
     summary.scene   = config.run.scene;
     summary.model   = "3d";
     summary.domain  = "sectors";

@@ -123,7 +123,7 @@ namespace buckle
                               "Enabled",
                               "needs a normal traction (Loads/Normal traction > 0): the load "
                               "the branches are followed to");
-      ParameterTools::require(!selection.start_load.given() ||
+      ParameterTools::require(!selection.start_load.given() || selection.voltage.given() ||
                                 selection.start_load.value() < c.loads.tau_n,
                               "Wavenumber selection",
                               "Start load",

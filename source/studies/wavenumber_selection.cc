@@ -61,6 +61,16 @@ namespace buckle
                 "The normal traction tau_n where every branch is picked up: below the "
                 "onsets of all k (the first bifurcation on the sector must lie above it). "
                 "Empty: half the load.");
+    section.add("Voltage",
+                voltage,
+                "",
+                Patterns::Anything(),
+                "Empty: the load is subsection 'Loads' (its normal traction). A voltage (in "
+                "the unit of 'Voltage/Reference voltage'): the load is the tau_n the "
+                "voltage law gives there (subsection 'Voltage'; Loads/Normal traction is "
+                "then the reference voltage's traction), solved for the axisymmetric state "
+                "in the axisymmetric model (its centre thickness); tau_t follows at fixed "
+                "kappa and s0. Written to the log and summary.json as the load.");
   }
 
   void
@@ -78,6 +88,11 @@ namespace buckle
                                 "'" + item + "' is not a wavenumber from 2 to 1000");
         wavenumbers.push_back(k);
       }
+    if (voltage.given())
+      ParameterTools::require(voltage.value() > 0,
+                              "Wavenumber selection",
+                              "Voltage",
+                              "must be positive");
     if (start_load.given())
       ParameterTools::require(start_load.value() > 0,
                               "Wavenumber selection",
@@ -151,7 +166,7 @@ namespace buckle
     row.branch_notes           = branch_notes(*sector.branches, onset->parameter);
     const SolutionRecord *best = nullptr;
     for (const auto &r : sector.solutions)
-      if (r.found_by == "branch switching")
+      if (r.found_by.rfind("branch switching", 0) == 0) // also "... + nested iteration"
         {
           ++row.crossings;
           if (best == nullptr || r.energy.total() < best->energy.total())

@@ -7,7 +7,8 @@
 // the load with a state below the axisymmetric one (gain < 0), its first
 // bifurcation must be the mode k, the onsets near the axisymmetric model's
 // (the 3D sector's azimuthal resolution stiffens the higher k), and the
-// selected k the one of lowest gain; wavenumbers.csv holds one row a k. Bad
+// selected k the one of lowest gain; wavenumbers.csv holds one row a k. At a
+// voltage, the load is the voltage law's tau_n. Bad
 // input: a scene without rotational symmetry, the axisymmetric model, a
 // wavenumber below 2 and a start load above the load get one line each.
 #include "test_tools.h"
@@ -85,6 +86,27 @@ end
   }
 
   void
+  at_a_voltage(std::ostream &out)
+  {
+    // 'Voltage' 3.15 against the reference voltage 3 (whose traction is the
+    // 0.75 of Loads): the law gives tau_n = 0.75 (3.15/3)^2 (D_ref/D)^3, a
+    // little more than 0.75 x 1.1025 as the sheet thins; the one sector run
+    // follows its branch to that load.
+    const auto summary = buckle_test::run(
+      annulus + "subsection Wavenumber selection\n  set Voltage = 3.15\n  set Wavenumbers = 6\n"
+                "end\nset Output directory = selection-voltage\n");
+    const auto  &s       = *summary.wavenumber_selection;
+    const double squared = 0.75 * 1.1025;
+    out << "at 3.15 kV: tau_n " << buckle_test::round(s.load, 4)
+        << " (the voltage squared alone: " << buckle_test::round(squared, 4) << "), k 6 "
+        << s.rows.at(0).status << std::endl
+        << "  a little above the voltage squared alone, the branch at that load: "
+        << (s.load > squared && s.load < 1.1 * squared && s.rows.at(0).status == "crossed" ? "yes" :
+                                                                                             "NO")
+        << std::endl;
+  }
+
+  void
   bad_input(std::ostream &out, const std::string &what, const std::string &text)
   {
     try
@@ -105,6 +127,7 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostream                            &out = buckle_test::output();
   selection(out);
+  at_a_voltage(out);
   const std::string on = "subsection Wavenumber selection\n  set Enabled = true\nend\n";
   bad_input(out, "the strip", "set Scene = strip\n" + on);
   bad_input(out, "axisymmetric model", annulus + "set Model = axisymmetric\n");

@@ -27,7 +27,7 @@ namespace buckle
 
     /** All runs; the study's summary (its rows and selection, no solutions). */
     RunSummary
-    run() const;
+    run();
 
   private:
     /** An entry ("Annulus/Domain") and the value a sub-run gives it. */
@@ -42,6 +42,14 @@ namespace buckle
     RunSummary
     onset_run(double start_load) const;
 
+    /**
+     * 'Voltage': the tau_n of the law at that voltage (a voltage series of
+     * one voltage in the axisymmetric model), which becomes the load of every
+     * later run (with kappa and s0 kept).
+     */
+    void
+    load_from_voltage(double voltage);
+
     /** The row of wavenumber @p k (its sector run, or why there is none). */
     WavenumberRow
     sector_row(unsigned int k, double start_load) const;
@@ -53,6 +61,7 @@ namespace buckle
     const Configuration              &config;
     const dealii::ConditionalOStream &log;
     std::string                       parameters; // the run's entries, as parsed
-    double                            load;       // tau_n of subsection 'Loads'
+    double                            load;       // tau_n the branches are followed to
+    std::vector<Setting>              loads; // the Loads entries of every run (empty: the file's)
   };
 } // namespace buckle

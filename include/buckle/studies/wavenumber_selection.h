@@ -32,6 +32,7 @@ namespace buckle
       std::vector<unsigned int>      wavenumbers;     // empty: the band
       unsigned int                   band;
       ParameterTools::OptionalNumber start_load;
+      ParameterTools::OptionalNumber voltage;
 
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
       void
