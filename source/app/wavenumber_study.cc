@@ -194,6 +194,11 @@ namespace buckle
     log << "wavenumber selection: " << config.scene().description() << "\n  at tau_n = " << load
         << ", branches from tau_n = " << start_load << "; each run's log in "
         << config.run.output_directory << "/{onset,k-NN}/log.txt" << std::endl;
+    if (Utilities::MPI::this_mpi_process(config.comm) == 0)
+      {
+        std::filesystem::create_directories(config.run.output_directory);
+        write_atomically(config.run.output_directory + "/parameters.prm", parameters);
+      }
     Timer            timer;
     const RunSummary onset = onset_run(start_load);
     if (onset.branches)

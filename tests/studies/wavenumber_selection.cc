@@ -81,7 +81,11 @@ end
         << "  onsets within 10 % of the axisymmetric model's: " << (onsets_near ? "yes" : "NO")
         << std::endl
         << "  the selected k has the lowest gain: " << (selected_lowest ? "yes" : "NO") << std::endl
-        << "  wavenumbers.csv: header and one row a k: " << (lines == 4 ? "yes" : "NO")
+        << "  wavenumbers.csv: header and one row a k: " << (lines == 4 ? "yes" : "NO") << std::endl
+        << "  parameters.prm and summary.json written: "
+        << (std::ifstream("selection/parameters.prm") && std::ifstream("selection/summary.json") ?
+              "yes" :
+              "NO")
         << std::endl;
   }
 
