@@ -127,6 +127,10 @@ def main():
         points, data = vtu.read_pvtu(files[int(row["id"])])
         x, y, uz = mid_surface(points, data["displacement"])
         if args.relative_to is not None:
+            if len(x) != len(base[0]) or not (numpy.allclose(x, base[0]) and
+                                              numpy.allclose(y, base[1])):
+                sys.exit(f"--relative-to {args.relative_to}: solution {int(row['id'])} is on "
+                         "another mesh")
             uz = uz - base[2]
         if k:
             x, y, uz = unfold(x, y, uz, k)

@@ -9,6 +9,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -199,20 +200,30 @@ namespace buckle
         std::filesystem::create_directories(config.run.output_directory);
         write_atomically(config.run.output_directory + "/parameters.prm", parameters);
       }
-    Timer            timer;
-    const RunSummary onset = onset_run(start_load);
+    Timer                     timer;
+    const RunSummary          onset = onset_run(start_load);
+    const BranchSpecialPoint *first = nullptr;
     if (onset.branches)
       for (const auto &s : onset.branches->special_points)
         if (s.type == "bifurcation" && s.located)
           {
-            selection.onset               = s.parameter;
-            selection.critical_wavenumber = s.wavenumber;
+            first = &s;
             break;
           }
+    if (first != nullptr && std::lround(first->wavenumber) > 0)
+      {
+        selection.onset               = first->parameter;
+        selection.critical_wavenumber = first->wavenumber;
+      }
     log << "  onset (axisymmetric model): ";
     if (selection.critical_wavenumber > 0)
       log << "tau_n = " << selection.onset
           << ", critical wavenumber m_c = " << selection.critical_wavenumber;
+    else if (first != nullptr)
+      log << "the first bifurcation, at tau_n = " << first->parameter
+          << ", is axisymmetric (m = 0: the sheet bulges first; the ripples come later on the "
+             "bulged branch, which this selection does not follow): give 'Wavenumbers' to run "
+             "sectors all the same";
     else
       log << "no bifurcation between " << start_load << " and the load";
     log << " (" << std::setprecision(3) << timer.wall_time() << " s)" << std::setprecision(6)
@@ -224,6 +235,9 @@ namespace buckle
            WavenumberSelection::wavenumbers(p, std::lround(selection.critical_wavenumber)))
         {
           selection.rows.push_back(sector_row(k, start_load));
+          if (Utilities::MPI::this_mpi_process(config.comm) == 0) // the rows so far
+            write_atomically(config.run.output_directory + "/wavenumbers.csv",
+                             WavenumberSelection::csv(selection.rows));
           const WavenumberRow &r = selection.rows.back();
           log << "  k = " << std::setw(3) << k << ": " << r.status;
           if (r.status == "crossed")
@@ -232,7 +246,10 @@ namespace buckle
           log << " (" << std::setprecision(3) << r.wall_time << " s)" << std::setprecision(6)
               << std::endl;
         }
-    selection.selected = WavenumberSelection::select(selection.rows);
+    selection.selected   = WavenumberSelection::select(selection.rows);
+    selection.band_edges = p.wavenumbers.empty() && !selection.rows.empty() ?
+                             std::make_pair(selection.rows.front().k, selection.rows.back().k) :
+                             std::make_pair(0u, 0u);
     if (Utilities::MPI::this_mpi_process(config.comm) == 0)
       write_atomically(config.run.output_directory + "/wavenumbers.csv",
                        WavenumberSelection::csv(selection.rows));
@@ -262,13 +279,21 @@ namespace buckle
       {
         const WavenumberRow &s = selection.rows[selection.selected];
         log << "  selected: k = " << s.k << " (wavelength " << s.wavelength << ", gain " << s.gain
-            << (s.index == 0 ? ", stable on its sector" : ", unstable on its sector") << ")";
-        if (selection.selected == 0 || selection.selected + 1 == int(selection.rows.size()))
+            << (s.index < 0  ? ", stability not analysed" :
+                s.index == 0 ? ", stable on its sector" :
+                               ", unstable on its sector")
+            << ")";
+        const auto [low, high] = selection.band_edges;
+        if ((s.k == low && low > 2) || s.k == high)
           log << "; at the band's edge: the minimum may lie beyond it (widen 'Band')";
         log << "\n";
       }
-    else
+    else if (std::any_of(selection.rows.begin(), selection.rows.end(), [](const auto &r) {
+               return r.status == "crossed";
+             }))
       log << "  selected: the axisymmetric state (no rippled state below it at the load)\n";
+    else
+      log << "  selected: none (no k's branch reached the load)\n";
     log << std::flush;
   }
 } // namespace buckle

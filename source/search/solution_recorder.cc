@@ -53,7 +53,7 @@ namespace buckle
     AssertThrow(violation <= 1e-8 * std::max(1.0, x.block(0).linfty_norm()),
                 ExcMessage("internal error: a solution breaks the constraints (clamp, mirror "
                            "faces) by " +
-                           std::to_string(violation) + " D0"));
+                           std::to_string(violation) + " (largest change of an unknown)"));
     stable = stability.analyse(level, x);
     if (stable.computed)
       {

@@ -37,9 +37,10 @@ namespace buckle
                 "(subsection 'Branches' gives the steps, 'Stability' the index), and the "
                 "state where it passes the load kept. Writes wavenumbers.csv (per k: the "
                 "onset, the energy gain Pi_k - Pi_axisymmetric of the full disc, the ripple "
-                "amplitude, the index on the sector, what the branch did) with the lowest "
-                "energy marked as selected, and each run's own output in the folders onset/ "
-                "and k-NN/. Picture: postprocess/wavenumber_selection.py.");
+                "amplitude, the index on the sector, what the branch did), the k of lowest "
+                "gain (if below 0) marked as selected, and each run's own output in the "
+                "folders onset/, k-NN/ (and voltage/, see 'Voltage'). Picture: "
+                "postprocess/wavenumber_selection.py.");
     section.add("Wavenumbers",
                 wavenumber_list,
                 "",
@@ -161,6 +162,14 @@ namespace buckle
       }
     row.onset                  = onset->parameter;
     row.bifurcation_wavenumber = onset->wavenumber;
+    const long m               = std::lround(onset->wavenumber);
+    if (m == 0 || m % long(k) != 0)
+      {
+        // A bulge (m = 0) first, or a mode the sector cannot hold (a
+        // counting artefact): its branch is not the ripples of k.
+        row.status = "the first bifurcation is m = " + std::to_string(m) + ", not k or a multiple";
+        return row;
+      }
     if (onset->wavenumber > 0)
       row.wavelength = onset->wavelength * onset->wavenumber / k;
     row.branch_notes           = branch_notes(*sector.branches, onset->parameter);

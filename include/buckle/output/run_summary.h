@@ -16,6 +16,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace buckle
@@ -77,6 +78,8 @@ namespace buckle
       double                     load                = 0;
       std::vector<WavenumberRow> rows;
       int                        selected = -1; // the row, or -1: the axisymmetric state
+      // The band's first and last k (0, 0: the given 'Wavenumbers').
+      std::pair<unsigned int, unsigned int> band_edges = {0, 0};
     };
     std::optional<WavenumberSelection> wavenumber_selection;
 
