@@ -29,6 +29,13 @@ namespace buckle
       return s.str();
     }
 
+    template <typename T>
+    void
+    append(std::vector<T> &to, const std::vector<T> &more)
+    {
+      to.insert(to.end(), more.begin(), more.end());
+    }
+
     /** Set "Sub/section/Entry" of @p prm to @p value. */
     void
     set_entry(ParameterHandler &prm, const std::string &path, const std::string &value)
@@ -77,48 +84,58 @@ namespace buckle
     return driver.run();
   }
 
+  std::vector<WavenumberStudy::Setting>
+  WavenumberStudy::no_search()
+  {
+    return {{"Deflation/Enabled", "false"},
+            {"Deflation/Start from branches", "false"},
+            {"Deflation/Start from unstable modes", "0"}};
+  }
+
+  std::vector<WavenumberStudy::Setting>
+  WavenumberStudy::branches_up(const double start_load, const double maximum)
+  {
+    return {{"Branches/Enabled", "true"},
+            {"Branches/Parameter", "tau_n"},
+            {"Branches/Direction", "up"},
+            {"Branches/Start at", number(start_load)},
+            {"Branches/Minimum", number(0.5 * start_load)},
+            {"Branches/Maximum", number(maximum)}};
+  }
+
   RunSummary
   WavenumberStudy::onset_run(const double start_load) const
   {
     // The axisymmetric model on the full circle (every m admitted): the
     // axisymmetric branch from the start load up to the load, stopped at its
     // first bifurcation.
-    return sub_run("onset",
-                   {{"Model", "axisymmetric"},
-                    {config.scene().subsection() + "/Domain", "full"},
-                    {"Deflation/Enabled", "false"},
-                    {"Deflation/Start from branches", "false"},
-                    {"Deflation/Start from unstable modes", "0"},
-                    {"Branches/Enabled", "true"},
-                    {"Branches/Parameter", "tau_n"},
-                    {"Branches/Direction", "up"},
-                    {"Branches/Start at", number(start_load)},
-                    {"Branches/Minimum", number(0.5 * start_load)},
-                    {"Branches/Maximum", number(load)},
-                    {"Branches/Stop at first bifurcation", "true"},
-                    {"Branches/Switch branches", "false"}});
+    std::vector<Setting> settings = {{"Model", "axisymmetric"},
+                                     {config.scene().subsection() + "/Domain", "full"},
+                                     {"Branches/Stop at first bifurcation", "true"},
+                                     {"Branches/Switch branches", "false"}};
+    append(settings, no_search());
+    append(settings, branches_up(start_load, load));
+    return sub_run("onset", settings);
   }
 
   void
   WavenumberStudy::load_from_voltage(const double voltage)
   {
-    const RunSummary s = sub_run("voltage",
-                                 {{"Model", "axisymmetric"},
-                                  {config.scene().subsection() + "/Domain", "full"},
-                                  {"Deflation/Enabled", "false"},
-                                  {"Deflation/Start from branches", "false"},
-                                  {"Deflation/Start from unstable modes", "0"},
-                                  {"Branches/Enabled", "false"},
-                                  {"Voltage/Voltages", number(voltage)}});
+    std::vector<Setting> settings = {{"Model", "axisymmetric"},
+                                     {config.scene().subsection() + "/Domain", "full"},
+                                     {"Branches/Enabled", "false"},
+                                     {"Voltage/Voltages", number(voltage)}};
+    append(settings, no_search());
+    const RunSummary s = sub_run("voltage", settings);
     AssertThrow(!s.voltage_series.empty(),
                 ExcMessage("the voltage run gave no point of the voltage law"));
     load  = s.voltage_series.back().point.tau_n;
     loads = {{"Loads/Normal traction", number(load)}};
     if (config.loads.tau_t > 0)
-      loads.insert(loads.end(),
-                   {{"Loads/Tangential traction", ""},
-                    {"Loads/Fringing strength", number(config.loads.kappa)},
-                    {"Loads/Fringe width", number(config.loads.fringe_width)}});
+      append(loads,
+             {{"Loads/Tangential traction", ""},
+              {"Loads/Fringing strength", number(config.loads.kappa)},
+              {"Loads/Fringe width", number(config.loads.fringe_width)}});
   }
 
   WavenumberRow
@@ -126,45 +143,38 @@ namespace buckle
   {
     std::ostringstream folder;
     folder << "k-" << std::setw(2) << std::setfill('0') << k;
-    const std::string scene = config.scene().subsection();
+    const std::string    scene    = config.scene().subsection();
+    std::vector<Setting> settings = {{"Model", "3d"},
+                                     {scene + "/Domain", "sector"},
+                                     {scene + "/Symmetry order", std::to_string(k)},
+                                     // The branches on the final mesh (with nested iteration they
+                                     // would be followed on the coarse one).
+                                     {"Discretisation/Nested iteration", "false"},
+                                     {"Discretisation/Start from axisymmetric", "false"},
+                                     {"Branches/Stop at first bifurcation", "false"},
+                                     {"Branches/Switch branches", "true"},
+                                     {"Branches/Switched halves", "one"},
+                                     {"Branches/Maximum branches", "2"}};
+    append(settings, no_search());
+    settings.push_back({"Deflation/Start from branches", "true"}); // after no_search()
+    append(settings, branches_up(start_load, 1.05 * load));
+    const auto not_done = [k](const std::string &why) {
+      WavenumberRow row;
+      row.k      = k;
+      row.status = why;
+      return row;
+    };
     try
       {
-        const RunSummary s = sub_run(folder.str(),
-                                     {{"Model", "3d"},
-                                      {scene + "/Domain", "sector"},
-                                      {scene + "/Symmetry order", std::to_string(k)},
-                                      // The branches on the final mesh (with nested
-                                      // iteration they would be followed on the coarse one).
-                                      {"Discretisation/Nested iteration", "false"},
-                                      {"Discretisation/Start from axisymmetric", "false"},
-                                      {"Deflation/Enabled", "false"},
-                                      {"Deflation/Start from branches", "true"},
-                                      {"Deflation/Start from unstable modes", "0"},
-                                      {"Branches/Enabled", "true"},
-                                      {"Branches/Parameter", "tau_n"},
-                                      {"Branches/Direction", "up"},
-                                      {"Branches/Start at", number(start_load)},
-                                      {"Branches/Minimum", number(0.5 * start_load)},
-                                      {"Branches/Maximum", number(1.05 * load)},
-                                      {"Branches/Stop at first bifurcation", "false"},
-                                      {"Branches/Switch branches", "true"},
-                                      {"Branches/Switched halves", "one"},
-                                      {"Branches/Maximum branches", "2"}});
-        return WavenumberSelection::read_sector_run(k, s);
+        return WavenumberSelection::read_sector_run(k, sub_run(folder.str(), settings));
       }
     catch (const InputError &e)
       {
-        WavenumberRow row;
-        row.k      = k;
-        row.status = std::string("not run: ") + e.what();
-        return row;
+        return not_done(std::string("not run: ") + e.what());
       }
     catch (const ConvergenceFailure &e)
       {
-        WavenumberRow row;
-        row.k      = k;
-        row.status = std::string("failed: ") + e.what();
-        return row;
+        return not_done(std::string("failed: ") + e.what());
       }
   }
 

@@ -38,6 +38,14 @@ namespace buckle
     RunSummary
     sub_run(const std::string &folder, const std::vector<Setting> &settings) const;
 
+    /** The entries that switch the deflation sweep and its starts off. */
+    static std::vector<Setting>
+    no_search();
+
+    /** The branch of tau_n followed up from @p start_load to @p maximum. */
+    static std::vector<Setting>
+    branches_up(double start_load, double maximum);
+
     /** The onset run: its summary, from which the critical wavenumber and load are read. */
     RunSummary
     onset_run(double start_load) const;
