@@ -34,9 +34,9 @@ namespace buckle
 
     /** Ripples are counted along r = r0 + l0/2 over the simulated sector. */
     bool
-    ripple_path(unsigned int                   samples,
-                std::vector<dealii::Point<3>> &points,
-                double                        &length) const override;
+    mounted_ripple_path(unsigned int                   samples,
+                        std::vector<dealii::Point<3>> &points,
+                        double                        &length) const override;
 
     double
     ripple_radius() const
@@ -181,9 +181,9 @@ namespace buckle
   }
 
   bool
-  AnnulusScene::ripple_path(const unsigned int     samples,
-                            std::vector<Point<3>> &points,
-                            double                &length) const
+  AnnulusScene::mounted_ripple_path(const unsigned int     samples,
+                                    std::vector<Point<3>> &points,
+                                    double                &length) const
   {
     const double radius = ripple_radius();
     const double sector = sector_angle();

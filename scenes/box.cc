@@ -19,7 +19,7 @@ namespace buckle
   /**
    * Verification scene: the block [0,Lx] x [0,Ly] x [0,Lz] on a uniform mesh,
    * each face clamped, a symmetry plane (normal displacement zero), free, or
-   * loaded by a traction given as an expression of the reference coordinates;
+   * loaded by a traction given as an expression of the (mounted) coordinates;
    * a body force expression; and optionally the exact (u, p) for error norms.
    * Boundary ids 0..5 are the faces xmin, xmax, ymin, ymax, zmin, zmax.
    */
@@ -51,19 +51,28 @@ namespace buckle
     bool
     is_loaded_boundary(dealii::types::boundary_id id) const override;
     dealii::Tensor<1, 3>
-    body_force(const dealii::Point<3> &X) const override;
+    mounted_body_force(const dealii::Point<3> &X) const override;
     dealii::Tensor<1, 3>
-    surface_traction(const dealii::Point<3> &X, dealii::types::boundary_id id) const override;
+    mounted_surface_traction(const dealii::Point<3>    &X,
+                             dealii::types::boundary_id id) const override;
     unsigned int
-    region(const dealii::Point<3> &X) const override;
+    mounted_region(const dealii::Point<3> &X) const override;
     dealii::Point<3>
-    central_point() const override;
+    mounted_central_point() const override;
     bool
-    on_midline(const dealii::Point<3> &X, double &coordinate) const override;
+    mounted_on_midline(const dealii::Point<3> &X, double &coordinate) const override;
     void
     check_resolution(unsigned int global_refinements) const override;
     const dealii::Function<3> *
     exact_solution() const override;
+
+  protected:
+    /** The corner (0, 0, 0), where the three symmetry planes a prestretched box needs meet. */
+    dealii::Point<3>
+    prestretch_fixed_point() const override
+    {
+      return dealii::Point<3>();
+    }
 
   private:
     /** A ParsedFunction with @p n_components read from subsection Box/@p name, probed. */
@@ -103,7 +112,10 @@ namespace buckle
                 size_entry,
                 "1, 1, 1",
                 Patterns::List(Patterns::Double(0.0), 3, 3),
-                "Edge lengths Lx, Ly, Lz of the block [0,Lx] x [0,Ly] x [0,Lz].");
+                "Edge lengths Lx, Ly, Lz of the block [0,Lx] x [0,Ly] x [0,Lz] as mounted (with "
+                "a prestretch the stress-free block is Lx/lambda_x x Ly/lambda_y x Lz, "
+                "held at the corner (0, 0, 0), and the expressions below are of the "
+                "mounted coordinates).");
     entries.add("Subdivisions",
                 subdivisions_entry,
                 "2, 2, 2",
@@ -284,7 +296,7 @@ namespace buckle
   }
 
   Tensor<1, 3>
-  BoxScene::body_force(const Point<3> &X) const
+  BoxScene::mounted_body_force(const Point<3> &X) const
   {
     Tensor<1, 3> b;
     for (unsigned int d = 0; d < 3; ++d)
@@ -293,7 +305,7 @@ namespace buckle
   }
 
   Tensor<1, 3>
-  BoxScene::surface_traction(const Point<3> &X, const types::boundary_id id) const
+  BoxScene::mounted_surface_traction(const Point<3> &X, const types::boundary_id id) const
   {
     Tensor<1, 3> t;
     for (unsigned int d = 0; d < 3; ++d)
@@ -302,19 +314,19 @@ namespace buckle
   }
 
   unsigned int
-  BoxScene::region(const Point<3> &) const
+  BoxScene::mounted_region(const Point<3> &) const
   {
     return 0;
   }
 
   Point<3>
-  BoxScene::central_point() const
+  BoxScene::mounted_central_point() const
   {
     return Point<3>(0.5 * size[0], 0.5 * size[1], 0.5 * size[2]);
   }
 
   bool
-  BoxScene::on_midline(const Point<3> &X, double &coordinate) const
+  BoxScene::mounted_on_midline(const Point<3> &X, double &coordinate) const
   {
     if (std::abs(X[1]) > 1e-10 * size[1] || std::abs(X[2] - 0.5 * size[2]) > 1e-10 * size[2])
       return false;

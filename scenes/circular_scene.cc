@@ -2,6 +2,8 @@
 #include <buckle/core/parameter_tools.h>
 #include <buckle/scenes/circular_scene.h>
 
+#include <deal.II/grid/grid_tools.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -102,6 +104,10 @@ namespace buckle
   CircularScene::create_meridian_mesh(Triangulation<2> &tria) const
   {
     sheet->create_meridian(tria);
+    const double lambda = prestretch().stretch(0);
+    if (lambda != 1.0)
+      GridTools::transform([lambda](const Point<2> &Y) { return Point<2>(Y[0] / lambda, Y[1]); },
+                           tria);
   }
 
   double
@@ -170,13 +176,13 @@ namespace buckle
   }
 
   Tensor<1, 3>
-  CircularScene::body_force(const Point<3> &) const
+  CircularScene::mounted_body_force(const Point<3> &) const
   {
     return loads.body_force();
   }
 
   Tensor<1, 3>
-  CircularScene::surface_traction(const Point<3> &X, const types::boundary_id id) const
+  CircularScene::mounted_surface_traction(const Point<3> &X, const types::boundary_id id) const
   {
     Tensor<1, 3> normal;
     const double d = edge_distance(X, normal);
@@ -184,7 +190,7 @@ namespace buckle
   }
 
   unsigned int
-  CircularScene::region(const Point<3> &X) const
+  CircularScene::mounted_region(const Point<3> &X) const
   {
     Tensor<1, 3> normal;
     const double d = edge_distance(X, normal);
@@ -194,13 +200,13 @@ namespace buckle
   }
 
   Point<3>
-  CircularScene::central_point() const
+  CircularScene::mounted_central_point() const
   {
     return Point<3>(0, 0, 0.5 * ElectrodeLoads::thickness);
   }
 
   bool
-  CircularScene::on_midline(const Point<3> &X, double &coordinate) const
+  CircularScene::mounted_on_midline(const Point<3> &X, double &coordinate) const
   {
     if (std::abs(X[1]) > 1e-8 * outer_radius ||
         std::abs(X[2] - 0.5 * ElectrodeLoads::thickness) > 1e-8)
@@ -210,7 +216,7 @@ namespace buckle
   }
 
   std::vector<Symmetry>
-  CircularScene::symmetries() const
+  CircularScene::mounted_symmetries() const
   {
     const Tensor<1, 3>    none;
     std::vector<Symmetry> generators;

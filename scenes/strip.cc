@@ -68,28 +68,29 @@ namespace buckle
     bool
     is_loaded_boundary(dealii::types::boundary_id id) const override;
     dealii::Tensor<1, 3>
-    body_force(const dealii::Point<3> &X) const override;
+    mounted_body_force(const dealii::Point<3> &X) const override;
     dealii::Tensor<1, 3>
-    surface_traction(const dealii::Point<3> &X, dealii::types::boundary_id id) const override;
+    mounted_surface_traction(const dealii::Point<3>    &X,
+                             dealii::types::boundary_id id) const override;
     unsigned int
-    region(const dealii::Point<3> &X) const override;
+    mounted_region(const dealii::Point<3> &X) const override;
 
     /** The mid-surface point x = 0, y = H0/2. */
     dealii::Point<3>
-    central_point() const override;
+    mounted_central_point() const override;
 
     /** The line y = H0/2 of the mid-surface, across the strip's width (x). */
     bool
-    on_midline(const dealii::Point<3> &X, double &coordinate) const override;
+    mounted_on_midline(const dealii::Point<3> &X, double &coordinate) const override;
     /** y -> H0 - y and, without gravity, the mid-plane, with their product. */
     std::vector<Symmetry>
-    symmetries() const override;
+    mounted_symmetries() const override;
 
     /** Ripples are counted along the electrode: x = 0 on the mid-surface, 0 <= y <= H0. */
     bool
-    ripple_path(unsigned int                   samples,
-                std::vector<dealii::Point<3>> &points,
-                double                        &length) const override;
+    mounted_ripple_path(unsigned int                   samples,
+                        std::vector<dealii::Point<3>> &points,
+                        double                        &length) const override;
 
   private:
     /** Signed distance of @p X to the electrode edge x = l0/2 (negative on it). */
@@ -339,7 +340,7 @@ namespace buckle
   }
 
   Tensor<1, 3>
-  StripScene::body_force(const Point<3> &) const
+  StripScene::mounted_body_force(const Point<3> &) const
   {
     return loads.body_force();
   }
@@ -351,7 +352,7 @@ namespace buckle
   }
 
   Tensor<1, 3>
-  StripScene::surface_traction(const Point<3> &X, const types::boundary_id id) const
+  StripScene::mounted_surface_traction(const Point<3> &X, const types::boundary_id id) const
   {
     Tensor<1, 3> towards_clamp;
     towards_clamp[0] = 1;
@@ -359,7 +360,7 @@ namespace buckle
   }
 
   unsigned int
-  StripScene::region(const Point<3> &X) const
+  StripScene::mounted_region(const Point<3> &X) const
   {
     const double d = edge_distance(X);
     if (loads.fringe_width > 0 && loads.in_fringe_band(d))
@@ -368,13 +369,13 @@ namespace buckle
   }
 
   Point<3>
-  StripScene::central_point() const
+  StripScene::mounted_central_point() const
   {
     return Point<3>(0, 0.5 * height, 0.5 * ElectrodeLoads::thickness);
   }
 
   bool
-  StripScene::on_midline(const Point<3> &X, double &coordinate) const
+  StripScene::mounted_on_midline(const Point<3> &X, double &coordinate) const
   {
     if (std::abs(X[1] - 0.5 * height) > 1e-8 * height ||
         std::abs(X[2] - 0.5 * ElectrodeLoads::thickness) > 1e-8)
@@ -384,9 +385,9 @@ namespace buckle
   }
 
   bool
-  StripScene::ripple_path(const unsigned int     samples,
-                          std::vector<Point<3>> &points,
-                          double                &length) const
+  StripScene::mounted_ripple_path(const unsigned int     samples,
+                                  std::vector<Point<3>> &points,
+                                  double                &length) const
   {
     points.resize(samples + 1);
     for (unsigned int k = 0; k <= samples; ++k)
@@ -395,7 +396,7 @@ namespace buckle
     return true;
   }
   std::vector<Symmetry>
-  StripScene::symmetries() const
+  StripScene::mounted_symmetries() const
   {
     std::vector<Symmetry> generators = {
       axis_mirror("y -> H0 - y", {{1, -1, 1}}, Tensor<1, 3>({0, height, 0}))};

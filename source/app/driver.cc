@@ -38,6 +38,8 @@ namespace buckle
     summary.model         = config.run.model;
     summary.linear_solver = config.model().linear_solver(config);
     summary.n_ranks       = Utilities::MPI::n_mpi_processes(comm);
+    for (unsigned int d = 0; d < 3; ++d)
+      summary.prestretch[d] = config.scene().prestretch().stretch(d);
 #ifdef BUCKLE_USE_PETSC
     summary.back_end = "PETSc";
 #else
@@ -72,8 +74,9 @@ namespace buckle
     pcout << "buckle: scene '" << config.run.scene << "' on "
           << Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s)\n"
           << "  " << config.scene().description() << "\n"
-          << "  material: c1 = " << config.material.c1 << ", c2 = " << config.material.c2
-          << " (reference pressure " << material.reference_pressure() << ")\n";
+          << "  material: c1 = " << config.material.c1 << ", c2 = " << config.material.c2 << "\n  "
+          << config.scene().prestretch().description() << " (pressure "
+          << config.scene().prestretch().pressure(material) << ")\n";
     if (const ElectrodeLoads *electrode_loads = config.scene().electrode_loads())
       pcout << "  loads: " << electrode_loads->summary() << "\n";
     pcout << "  model: " << config.run.model

@@ -56,7 +56,8 @@ namespace buckle
     double                length;
     if (!(wavenumber > 0) || !scene.ripple_path(1, path, length))
       return 0;
-    return 2 * M_PI * std::hypot(path.front()[0], path.front()[1]) / wavenumber;
+    const Point<3> start = scene.prestretch().mounted(path.front()); // the mounted circle
+    return 2 * M_PI * std::hypot(start[0], start[1]) / wavenumber;
   }
 
 } // namespace buckle

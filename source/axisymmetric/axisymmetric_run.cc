@@ -56,7 +56,7 @@ namespace buckle
       {config.discretisation.global_refinements, system.n_dofs(), system.n_cells(), {}});
 
     const LoadPath    path(config.load_path, newton, log);
-    const BlockVector reference = system.reference_state(material.reference_pressure());
+    const BlockVector reference = system.reference_state(scene.prestretch().pressure(material));
     BlockVector       state     = reference;
     double            last_load = 0;
     log << "Load path on the meridian mesh:" << std::endl;

@@ -146,13 +146,16 @@ namespace buckle
   Tensor<2, 3>
   AxisymmetricSystem::deformation_gradient(const Tensor<1, 2> &u,
                                            const Tensor<2, 2> &grad_u,
-                                           const double        R)
+                                           const double        R) const
   {
-    Tensor<2, 3> F;
+    // Meridian (r, z) and hoop: the prestretch's lambda_p, lambda_p^-2, lambda_p.
+    const Prestretch &stretch     = scene.prestretch();
+    const double      diagonal[3] = {stretch.stretch(0), stretch.stretch(2), stretch.stretch(0)};
+    Tensor<2, 3>      F;
     for (unsigned int a = 0; a < 2; ++a)
       for (unsigned int b = 0; b < 2; ++b)
-        F[a][b] = (a == b ? 1.0 : 0.0) + grad_u[a][b];
-    F[2][2] = 1.0 + u[0] / R;
+        F[a][b] = (a == b ? diagonal[a] : 0.0) + grad_u[a][b];
+    F[2][2] = diagonal[2] + u[0] / R;
     return F;
   }
 
@@ -453,7 +456,9 @@ namespace buckle
     Vector<double>       top(3), bottom(3);
     VectorTools::point_value(dof_handler, v, Point<2>(0, ElectrodeLoads::thickness), top);
     VectorTools::point_value(dof_handler, v, Point<2>(0, 0), bottom);
-    return std::hypot(top[0] - bottom[0], ElectrodeLoads::thickness + top[1] - bottom[1]);
+    // Through the prestretched thickness lambda_p^-2 D0 and the displacement from it.
+    const double D = scene.prestretch().stretch(2) * ElectrodeLoads::thickness;
+    return std::hypot(top[0] - bottom[0], D + top[1] - bottom[1]);
   }
 
   double
@@ -491,7 +496,9 @@ namespace buckle
     for (const double R : radii)
       {
         VectorTools::point_value(dof_handler, v, Point<2>(R, Z), value);
-        profile.push_back({R, Point<3>(R + value[0], 0, Z + value[1])});
+        // On the mounted sheet: the radius lambda_p R, displaced by u.
+        const double r = scene.prestretch().stretch(0) * R;
+        profile.push_back({r, Point<3>(r + value[0], 0, Z + value[1])});
       }
     return profile;
   }

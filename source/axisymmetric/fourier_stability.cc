@@ -134,7 +134,7 @@ namespace buckle
         for (unsigned int q = 0; q < n_q; ++q)
           {
             const double R = values.quadrature_point(q)[0];
-            const auto   F = AxisymmetricSystem::deformation_gradient(u[q], grad_u[q], R);
+            const auto   F = system.deformation_gradient(u[q], grad_u[q], R);
             base.push_back(
               {material.tangent(F, p[q]), determinant(F) * transpose(invert(F)), R, values.JxW(q)});
           }

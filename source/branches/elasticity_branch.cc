@@ -70,8 +70,9 @@ namespace buckle
     scaled *= 10.0 / peak;
     const double ripples = SolutionMeasures::ripple_count(
       level.problem, level.problem.make_ghosted(scaled), path, length, wavelength);
-    // A circular path: the sector it spans, from its radius.
-    const double radius = std::hypot(path.front()[0], path.front()[1]);
+    // A circular path: the sector it spans, from its radius (on the mounted sheet, as its length).
+    const Point<3> start  = scene.prestretch().mounted(path.front());
+    const double   radius = std::hypot(start[0], start[1]);
     if (!(ripples > 0) || !(radius > 0))
       return {0, 0};
     const double m = ripples * 2 * M_PI * radius / length;

@@ -5,7 +5,9 @@
 #include <buckle/core/scene.h>
 
 #include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/grid/grid_tools.h>
 
+#include <cmath>
 #include <map>
 
 namespace buckle
@@ -39,6 +41,64 @@ namespace buckle
     for (unsigned int d = 0; d < 3; ++d)
       s.reflection[d][d] = diagonal[d];
     return s;
+  }
+
+  bool
+  Scene::ripple_path(const unsigned int             samples,
+                     std::vector<dealii::Point<3>> &points,
+                     double                        &length) const
+  {
+    if (!mounted_ripple_path(samples, points, length))
+      return false;
+    for (auto &p : points)
+      p = stretch.reference(p);
+    return true;
+  }
+
+  std::vector<Symmetry>
+  Scene::symmetries() const
+  {
+    // Y -> S Y + b on the mounted sheet is X -> P^-1 (S P X + b) on the
+    // reference, P = diag(lambda_x, lambda_y, 1): S X + P^-1 b, since every
+    // mirror of a scene commutes with its prestretch (an axis mirror, or an
+    // in-plane one under an equibiaxial stretch).
+    std::vector<Symmetry> reference = mounted_symmetries();
+    for (auto &s : reference)
+      {
+        const dealii::Point<3> b(s.shift);
+        s.shift = stretch.reference(b);
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            {
+              const double lambda_i = (i < 2 ? stretch.stretch(i) : 1.0);
+              const double lambda_j = (j < 2 ? stretch.stretch(j) : 1.0);
+              AssertThrow(std::abs(s.reflection[i][j] * (lambda_j - lambda_i)) < 1e-12,
+                          dealii::ExcMessage("internal error: the mirror '" + s.name +
+                                             "' does not commute with the prestretch"));
+            }
+      }
+    return reference;
+  }
+
+  void
+  Scene::create_reference_mesh(dealii::Triangulation<3> &tria) const
+  {
+    create_coarse_mesh(tria);
+    if (!stretch.is_identity())
+      dealii::GridTools::transform(
+        [this](const dealii::Point<3> &Y) { return stretch.reference(Y); }, tria);
+  }
+
+  void
+  Scene::set_prestretch(const Prestretch::Parameters &parameters)
+  {
+    stretch = Prestretch(parameters.lambda_x(), parameters.lambda_y(), prestretch_fixed_point());
+  }
+
+  dealii::Point<3>
+  Scene::prestretch_fixed_point() const
+  {
+    return dealii::Point<3>(0, 0, 0.5 * ElectrodeLoads::thickness);
   }
 
   namespace

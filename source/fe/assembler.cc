@@ -135,6 +135,10 @@ namespace buckle
     std::vector<Tensor<2, 3>> A_grad(n_dofs);            // A : (e_c (x) grad phi_j), row by row
     std::vector<double>       pressure_coupling(n_dofs); // J F^{-T} : Grad v_i
 
+    // The unknown is the displacement from the prestretched state: F = F_p + Grad w.
+    const Tensor<2, 3> F_p =
+      unit_symmetric_tensor<3>() + problem.scene.prestretch().displacement_gradient();
+
     AssemblyReport report;
     report.min_J = std::numeric_limits<double>::max();
 
@@ -153,7 +157,7 @@ namespace buckle
 
           for (unsigned int q = 0; q < n_q; ++q)
             {
-              const Tensor<2, 3> F   = unit_symmetric_tensor<3>() + grad_u[q];
+              const Tensor<2, 3> F   = F_p + grad_u[q];
               const double       J   = determinant(F);
               report.min_J           = std::min(report.min_J, J);
               const double       p   = p_values[q];
@@ -310,6 +314,10 @@ namespace buckle
     std::vector<Tensor<1, 3>>        u(quadrature.size());
     std::vector<Tensor<1, 3>>        u_face(face_quadrature.size());
 
+    // Strain energy of the whole deformation F = F_p + Grad w; the loads'
+    // potentials count from the prestretched (mounted) state, where they act.
+    const Tensor<2, 3> F_p =
+      unit_symmetric_tensor<3>() + problem.scene.prestretch().displacement_gradient();
     EnergyParts e;
     for (const auto &cell : problem.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -319,7 +327,7 @@ namespace buckle
           fe_values[displacement].get_function_values(x, u);
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              const Tensor<2, 3> F = unit_symmetric_tensor<3>() + grad_u[q];
+              const Tensor<2, 3> F = F_p + grad_u[q];
               const Tensor<1, 3> b = load * problem.scene.body_force(fe_values.quadrature_point(q));
               e.strain += material.strain_energy(F) * fe_values.JxW(q);
               e.gravity -= b * u[q] * fe_values.JxW(q);

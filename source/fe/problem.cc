@@ -134,7 +134,7 @@ namespace buckle
   Problem::make_mesh(const unsigned int refinements)
   {
     triangulation.clear();
-    scene.create_coarse_mesh(triangulation);
+    scene.create_reference_mesh(triangulation);
     if (refinements > 0)
       triangulation.refine_global(refinements);
   }

@@ -110,7 +110,9 @@ namespace buckle
                 double s;
                 if (!problem.scene.on_midline(X, s))
                   continue;
-                std::array<double, 4> row = {{s, X[0], X[1], X[2]}};
+                // The current position: the reference point, prestretched, displaced.
+                const Point<3>        Y   = X + problem.scene.prestretch().displacement(X);
+                std::array<double, 4> row = {{s, Y[0], Y[1], Y[2]}};
                 for (unsigned int d = 0; d < 3; ++d)
                   row[1 + d] += ghosted(dof_indices[fe.component_to_system_index(d, ci.second)]);
                 local.push_back(row);

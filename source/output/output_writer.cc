@@ -21,12 +21,13 @@ namespace buckle
 
   namespace
   {
-    /** det(I + Grad u) at every output point. */
+    /** det(F_p + Grad w) at every output point (w the displacement from the prestretched state). */
     class JacobianDeterminant : public DataPostprocessorScalar<3>
     {
     public:
-      JacobianDeterminant()
+      explicit JacobianDeterminant(const Prestretch &stretch)
         : DataPostprocessorScalar<3>("J", update_gradients)
+        , F_p(unit_symmetric_tensor<3>() + stretch.displacement_gradient())
       {}
 
       void
@@ -35,12 +36,44 @@ namespace buckle
       {
         for (unsigned int q = 0; q < inputs.solution_gradients.size(); ++q)
           {
-            Tensor<2, 3> F = unit_symmetric_tensor<3>();
+            Tensor<2, 3> F = F_p;
             for (unsigned int d = 0; d < 3; ++d)
               F[d] += inputs.solution_gradients[q][d];
             computed[q](0) = determinant(F);
           }
       }
+
+    private:
+      const Tensor<2, 3> F_p;
+    };
+
+    /**
+     * u_p + w, the displacement from the stress-free reference (the mesh's
+     * coordinates) to the current shape, for a prestretched sheet: warped
+     * by it, the mesh shows the sheet as it is.
+     */
+    class TotalDisplacement : public DataPostprocessorVector<3>
+    {
+    public:
+      explicit TotalDisplacement(const Prestretch &stretch)
+        : DataPostprocessorVector<3>("total_displacement", update_values | update_quadrature_points)
+        , stretch(stretch)
+      {}
+
+      void
+      evaluate_vector_field(const DataPostprocessorInputs::Vector<3> &inputs,
+                            std::vector<Vector<double>>              &computed) const override
+      {
+        for (unsigned int q = 0; q < inputs.solution_values.size(); ++q)
+          {
+            const Tensor<1, 3> u_p = stretch.displacement(inputs.evaluation_points[q]);
+            for (unsigned int d = 0; d < 3; ++d)
+              computed[q](d) = inputs.solution_values[q](d) + u_p[d];
+          }
+      }
+
+    private:
+      const Prestretch &stretch;
     };
 
     /** @p x as CSV text; a non-finite value is left empty (a missing value). */
@@ -161,7 +194,9 @@ namespace buckle
           rank[cell->active_cell_index()]   = cell->subdomain_id();
         }
 
-    const JacobianDeterminant J;
+    const Prestretch         &stretch = problem.scene.prestretch();
+    const JacobianDeterminant J(stretch);
+    const TotalDisplacement   total(stretch);
     DataOut<3>                data_out;
     DataOutBase::VtkFlags     flags;
     flags.write_higher_order_cells = true;
@@ -169,6 +204,9 @@ namespace buckle
     data_out.attach_dof_handler(problem.dof_handler);
     data_out.add_data_vector(ghosted, names, DataOut<3>::type_dof_data, kinds);
     data_out.add_data_vector(ghosted, J);
+    // A state's shape from the stress-free mesh (an eigenmode is a direction, not a state).
+    if (!stretch.is_identity() && name.rfind("mode", 0) != 0)
+      data_out.add_data_vector(ghosted, total);
     data_out.add_data_vector(region, "region", DataOut<3>::type_cell_data);
     data_out.add_data_vector(rank, "rank", DataOut<3>::type_cell_data);
     data_out.build_patches(problem.mapping, problem.fe.degree);

@@ -333,7 +333,11 @@ namespace buckle
       .entry("scene", scene)
       .entry("model", model)
       .entry("domain", domain)
-      .entry("full_disc_factor", full_disc_factor)
+      .entry("full_disc_factor", full_disc_factor);
+    json.key("prestretch").open('[');
+    for (const double lambda : prestretch)
+      json.value(lambda);
+    json.close(']')
       .entry("back_end", back_end)
       .entry("linear_solver", linear_solver)
       .entry("ranks", n_ranks)

@@ -44,6 +44,7 @@ namespace buckle
   {
     run.add_parameters(prm);
     material.add_parameters(prm);
+    prestretch.add_parameters(prm);
     loads.add_parameters(prm);
     discretisation.add_parameters(prm);
     newton.add_parameters(prm);
@@ -65,6 +66,7 @@ namespace buckle
   {
     run.check();
     material.check();
+    prestretch.check();
     loads.check();
     newton.check();
     load_path.check();
@@ -73,6 +75,7 @@ namespace buckle
     voltage.check();
     fit.check();
     wavenumber_selection.check();
+    scene().set_prestretch(prestretch);
     scene().set_up();
     check_across_subsections();
   }

@@ -133,11 +133,30 @@ namespace buckle
                               "Enabled",
                               "not with a voltage series or a fit in the same run");
     }
+
+    void
+    check_prestretch(const Configuration &c)
+    {
+      ParameterTools::require(c.scene().circular() == nullptr ||
+                                c.scene().prestretch().is_equibiaxial(),
+                              "Prestretch",
+                              "Stretch x",
+                              "the disc and the annulus take only an equibiaxial prestretch "
+                              "(leave 'Stretch x' and 'Stretch y' empty)");
+      ParameterTools::require(!c.voltage.enabled() || c.scene().prestretch().is_identity() ||
+                                c.voltage.reference_thickness.given(),
+                              "Voltage",
+                              "Reference thickness",
+                              "a prestretched sheet's voltage law needs the unstretched "
+                              "calibration's D_ref (its first solution is thinned by the "
+                              "prestretch)");
+    }
   } // namespace
 
   void
   Configuration::check_across_subsections() const
   {
+    check_prestretch(*this);
     check_search(*this);
     check_branches(*this);
     ParameterTools::require(!voltage.enabled() ||

@@ -57,6 +57,16 @@ namespace buckle
                 Patterns::Double(0.0),
                 "V_ref, the voltage at which the normal traction of subsection 'Loads' "
                 "was calibrated (the paper's disc fit: 3 kV, 0.18).");
+    section.add("Reference thickness",
+                reference_thickness,
+                "",
+                Patterns::Anything(),
+                "D_ref of the law, in units of D0. Empty: the thickness at the centre of "
+                "the run's first solution (the reference traction, unstretched: the "
+                "calibration itself). A prestretched sheet needs the unstretched "
+                "calibration's D_ref here (the log of a run without prestretch at the "
+                "reference traction prints it), since its own first solution is thinned "
+                "by the prestretch.");
     section.add("Tolerance",
                 tolerance,
                 "1e-4",
@@ -109,6 +119,11 @@ namespace buckle
                                   text(voltages.empty() ? 0.0 : voltages.back()));
         voltages.push_back(V);
       }
+    ParameterTools::require(!reference_thickness.given() ||
+                              (reference_thickness.value() > 0 && reference_thickness.value() <= 1),
+                            "Voltage",
+                            "Reference thickness",
+                            "must lie in (0, 1] (a thickness in units of D0)");
     ParameterTools::require(voltages.empty() || reference_voltage > 0,
                             "Voltage",
                             "Reference voltage",
@@ -134,10 +149,14 @@ namespace buckle
   double
   VoltageSeries::thickness(const Problem &problem, const BlockVector &ghosted, const Scene &scene)
   {
-    const dealii::Point<3>        centre = scene.central_point();
-    const dealii::Point<3>        top(centre[0], centre[1], ElectrodeLoads::thickness);
-    const dealii::Point<3>        bottom(centre[0], centre[1], 0.0);
-    const Tensor<1, 3>            gap = top - bottom;
+    const dealii::Point<3> centre = scene.central_point();
+    const dealii::Point<3> top(centre[0], centre[1], ElectrodeLoads::thickness);
+    const dealii::Point<3> bottom(centre[0], centre[1], 0.0);
+    // The faces' distance in the current shape: through the prestretched
+    // thickness lambda_z D0 (u_p) and the displacement from it.
+    const Prestretch  &stretch = scene.prestretch();
+    const Tensor<1, 3> gap =
+      top - bottom + stretch.displacement(top) - stretch.displacement(bottom);
     std::vector<dealii::Point<3>> faces{top, bottom};
     double                        squared = 0;
     for (unsigned int c = 0; c < 3; ++c)
@@ -253,11 +272,22 @@ namespace buckle
                      const std::function<void(const Point &, const BlockVector &)> &on_point,
                      const Switch                                                  &leave_unstable)
   {
-    reference_thickness = thickness_of(reference);
-    log << "Voltage series: the reference, tau_n = " << given.tau_n
-        << " at V = " << parameters.reference_voltage
-        << ", has thickness D_ref = " << std::setprecision(8) << reference_thickness
-        << " at the centre" << std::endl;
+    const double own_thickness = thickness_of(reference);
+    if (parameters.reference_thickness.given())
+      {
+        reference_thickness = parameters.reference_thickness.value();
+        log << "Voltage series: D_ref = " << std::setprecision(8) << reference_thickness
+            << " as given at tau_n = " << given.tau_n << ", V = " << parameters.reference_voltage
+            << " (this run's first solution has thickness " << own_thickness << ")" << std::endl;
+      }
+    else
+      {
+        reference_thickness = own_thickness;
+        log << "Voltage series: the reference, tau_n = " << given.tau_n
+            << " at V = " << parameters.reference_voltage
+            << ", has thickness D_ref = " << std::setprecision(8) << reference_thickness
+            << " at the centre" << std::endl;
+      }
     std::vector<Point> points;
     BlockVector        x   = reference;
     double             tau = given.tau_n, D = reference_thickness;

@@ -138,9 +138,10 @@ namespace buckle
     summary.meshes.push_back(mesh_record(level, {}));
 
     const LoadPath    path(config.load_path, newton, pcout);
-    const BlockVector reference = level.problem.reference_state(material.reference_pressure());
-    BlockVector       state     = reference;
-    double            last_load = 0;
+    const BlockVector reference =
+      level.problem.reference_state(scene.prestretch().pressure(material));
+    BlockVector state     = reference;
+    double      last_load = 0;
     pcout << "Load path on mesh level " << config.path_level() << " ("
           << level.linear_solver().parameters.type << " solver):" << std::endl;
     NewtonResult result;

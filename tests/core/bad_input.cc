@@ -82,6 +82,15 @@ main(int argc, char **argv)
     {"axisymmetric model of a strip", base + "set Scene = strip\nset Model = axisymmetric\n"},
     {"axisymmetric model with a deflation sweep",
      base + "set Model = axisymmetric\nsubsection Deflation\n set Enabled = true\nend\n"},
+    {"pre-compressed sheet", base + "subsection Prestretch\n set Stretch = 0.9\nend\n"},
+    {"one stretch below 1",
+     base + "set Scene = strip\nsubsection Prestretch\n set Stretch y = 0.999\nend\n"},
+    {"disc with two stretches", base + "subsection Prestretch\n set Stretch x = 1.2\nend\n"},
+    {"prestretched voltage law without the unstretched D_ref",
+     base + "subsection Prestretch\n set Stretch = 1.2\nend\n"
+            "subsection Voltage\n set Voltages = 3, 4\nend\n"},
+    {"reference thickness above D0",
+     base + "subsection Voltage\n set Voltages = 3\n set Reference thickness = 1.5\nend\n"},
   };
 
   unsigned int k = 0;

@@ -74,29 +74,29 @@ namespace
       return false;
     }
     Tensor<1, 3>
-    body_force(const Point<3> &) const override
+    mounted_body_force(const Point<3> &) const override
     {
       Tensor<1, 3> b;
       b[2] = -loads.rho_g;
       return b;
     }
     Tensor<1, 3>
-    surface_traction(const Point<3> &, types::boundary_id) const override
+    mounted_surface_traction(const Point<3> &, types::boundary_id) const override
     {
       return Tensor<1, 3>();
     }
     unsigned int
-    region(const Point<3> &) const override
+    mounted_region(const Point<3> &) const override
     {
       return 0;
     }
     Point<3>
-    central_point() const override
+    mounted_central_point() const override
     {
       return Point<3>(side / 2, side / 2, 0.5);
     }
     bool
-    on_midline(const Point<3> &X, double &coordinate) const override
+    mounted_on_midline(const Point<3> &X, double &coordinate) const override
     {
       coordinate = X[0];
       return std::abs(X[1] - side / 2) < 1e-9 && std::abs(X[2] - 0.5) < 1e-9;

@@ -90,8 +90,8 @@ namespace buckle
 
     /**
      * The mid-surface Z = D0/2 at every node of the mesh's radial faces
-     * (and, for degree 2, the midpoints between them): reference R and the
-     * deformed point (R + u_r, 0, D0/2 + u_z).
+     * (and, for degree 2, the midpoints between them): the mounted radius
+     * r = lambda_p R and the deformed point (r + u_r, 0, D0/2 + u_z).
      */
     std::vector<ProfilePoint>
     midline_profile(const BlockVector &x) const;
@@ -159,12 +159,14 @@ namespace buckle
 
     /**
      * F in the (r, z, theta) x (R, Z, Theta) basis of the displacement
-     * (u_r, u_z) @p u with meridian gradient @p grad_u at radius @p R.
+     * (u_r, u_z) @p u from the prestretched state with meridian gradient
+     * @p grad_u at the reference radius @p R: diag(lambda_p, lambda_p^-2,
+     * lambda_p) plus the gradient of u, its hoop part u_r / R.
      */
-    static dealii::Tensor<2, 3>
+    dealii::Tensor<2, 3>
     deformation_gradient(const dealii::Tensor<1, 2> &u,
                          const dealii::Tensor<2, 2> &grad_u,
-                         double                      R);
+                         double                      R) const;
 
   private:
     /** Residual (and with @p jacobian the Jacobian) of the internal forces at @p x. */

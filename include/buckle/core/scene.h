@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
+#include <buckle/core/prestretch.h>
+
 #include <deal.II/base/function.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
@@ -128,28 +130,89 @@ namespace buckle
     virtual bool
     is_loaded_boundary(dealii::types::boundary_id id) const = 0;
 
+    /**
+     * The scene's loads and measuring points at points of the stress-free
+     * reference, the coordinates of the finite element meshes: those of the
+     * mounted geometry (the mounted_...() functions a scene defines) mapped
+     * back by the prestretch; without one the two are the same.
+     */
     /** Body force per unit reference volume at full load. */
-    virtual dealii::Tensor<1, 3>
-    body_force(const dealii::Point<3> &X) const = 0;
+    dealii::Tensor<1, 3>
+    body_force(const dealii::Point<3> &X) const
+    {
+      return mounted_body_force(stretch.mounted(X));
+    }
 
-    /** Reference traction at full load at point @p X of boundary part @p id. */
-    virtual dealii::Tensor<1, 3>
-    surface_traction(const dealii::Point<3> &X, dealii::types::boundary_id id) const = 0;
+    /** Traction per unit reference area at full load at point @p X of boundary part @p id. */
+    dealii::Tensor<1, 3>
+    surface_traction(const dealii::Point<3> &X, const dealii::types::boundary_id id) const
+    {
+      return mounted_surface_traction(stretch.mounted(X), id);
+    }
 
     /** Region marker for output: 0 inactive, 1 active, 2 fringe band. */
-    virtual unsigned int
-    region(const dealii::Point<3> &X) const = 0;
+    unsigned int
+    region(const dealii::Point<3> &X) const
+    {
+      return mounted_region(stretch.mounted(X));
+    }
 
-    /** The point whose u_z is the "central deflection". */
-    virtual dealii::Point<3>
-    central_point() const = 0;
+    /** The reference point whose u_z is the "central deflection". */
+    dealii::Point<3>
+    central_point() const
+    {
+      return stretch.reference(mounted_central_point());
+    }
 
     /**
-     * If @p X lies on the midline used for profiles, return true and set
-     * @p coordinate to its position along the line.
+     * If the reference point @p X lies on the midline used for profiles,
+     * return true and set @p coordinate to its position along the line on
+     * the mounted sheet.
      */
-    virtual bool
-    on_midline(const dealii::Point<3> &X, double &coordinate) const = 0;
+    bool
+    on_midline(const dealii::Point<3> &X, double &coordinate) const
+    {
+      return mounted_on_midline(stretch.mounted(X), coordinate);
+    }
+
+    /**
+     * If the scene has ripples to count along a path on the mid-surface,
+     * return true, set @p points to @p samples + 1 equally spaced reference
+     * points of it, both ends included, and @p length to its length on the
+     * mounted sheet (mounted_ripple_path()).
+     */
+    bool
+    ripple_path(unsigned int samples, std::vector<dealii::Point<3>> &points, double &length) const;
+
+    /**
+     * The mirror symmetries whose images of a solution are equivalent
+     * solutions, not new shapes (e.g. the mid-plane reflection when there is
+     * no gravity), as maps of reference points.
+     */
+    std::vector<Symmetry>
+    symmetries() const;
+
+    /**
+     * Build the coarse mesh of the stress-free reference into @p tria: the
+     * mounted one (create_coarse_mesh()) scaled back in-plane by the
+     * prestretch.
+     */
+    void
+    create_reference_mesh(dealii::Triangulation<3> &tria) const;
+
+    /** The prestretch the scene is mounted with (none unless set_prestretch() was called). */
+    const Prestretch &
+    prestretch() const
+    {
+      return stretch;
+    }
+
+    /**
+     * Mount the sheet with the in-plane stretches of @p parameters about
+     * prestretch_fixed_point(); before set_up().
+     */
+    void
+    set_prestretch(const Prestretch::Parameters &parameters);
 
     /**
      * Throw InputError if the mesh after @p global_refinements refinements
@@ -158,35 +221,6 @@ namespace buckle
      */
     virtual void
     check_resolution(unsigned int global_refinements) const = 0;
-
-    /**
-     * If the scene has ripples to count along a path on the mid-surface (the
-     * annulus: the circle r0 + l0/2 over the simulated sector; the strip: the
-     * line x = 0 along the electrode), return true, set @p points to
-     * @p samples + 1 equally spaced points of it, both ends included, and
-     * @p length to its length.
-     */
-    virtual bool
-    ripple_path(const unsigned int             samples,
-                std::vector<dealii::Point<3>> &points,
-                double                        &length) const
-    {
-      (void)samples;
-      (void)points;
-      (void)length;
-      return false;
-    }
-
-    /**
-     * The mirror symmetries whose images of a solution are equivalent
-     * solutions, not new shapes (e.g. the mid-plane reflection when there is
-     * no gravity).
-     */
-    virtual std::vector<Symmetry>
-    symmetries() const
-    {
-      return {};
-    }
 
     /** Exact (u_x, u_y, u_z, p), if the scene has one; nullptr otherwise. */
     virtual const dealii::Function<3> *
@@ -254,5 +288,65 @@ namespace buckle
      */
     static std::map<std::string, std::unique_ptr<Scene>>
     create_all(const ElectrodeLoads &loads, dealii::ParameterHandler &prm);
+
+  protected:
+    /**
+     * The point that stays put under the prestretch (u_p = (F_p - I)(X - X_0)):
+     * by default the origin on the mid-surface (the axis, or the corner of
+     * the symmetry planes).
+     */
+    virtual dealii::Point<3>
+    prestretch_fixed_point() const;
+
+    /** Body force per unit reference volume at full load at the mounted point @p Y. */
+    virtual dealii::Tensor<1, 3>
+    mounted_body_force(const dealii::Point<3> &Y) const = 0;
+
+    /** Traction per unit reference area at full load at the mounted point @p Y of part @p id. */
+    virtual dealii::Tensor<1, 3>
+    mounted_surface_traction(const dealii::Point<3> &Y, dealii::types::boundary_id id) const = 0;
+
+    /** Region marker at the mounted point @p Y: 0 inactive, 1 active, 2 fringe band. */
+    virtual unsigned int
+    mounted_region(const dealii::Point<3> &Y) const = 0;
+
+    /** The mounted point whose u_z is the "central deflection". */
+    virtual dealii::Point<3>
+    mounted_central_point() const = 0;
+
+    /**
+     * If the mounted point @p Y lies on the midline used for profiles, return
+     * true and set @p coordinate to its position along the line.
+     */
+    virtual bool
+    mounted_on_midline(const dealii::Point<3> &Y, double &coordinate) const = 0;
+
+    /**
+     * If the scene has ripples to count along a path on the mid-surface (the
+     * annulus: the circle r0 + l0/2 over the simulated sector; the strip: the
+     * line x = 0 along the electrode), return true, set @p points to
+     * @p samples + 1 equally spaced mounted points of it, both ends included,
+     * and @p length to its length.
+     */
+    virtual bool
+    mounted_ripple_path(const unsigned int             samples,
+                        std::vector<dealii::Point<3>> &points,
+                        double                        &length) const
+    {
+      (void)samples;
+      (void)points;
+      (void)length;
+      return false;
+    }
+
+    /** The mirror symmetries (see symmetries()) as maps of mounted points. */
+    virtual std::vector<Symmetry>
+    mounted_symmetries() const
+    {
+      return {};
+    }
+
+  private:
+    Prestretch stretch;
   };
 } // namespace buckle

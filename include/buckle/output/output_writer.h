@@ -44,8 +44,10 @@ namespace buckle
     write_load_path(const std::vector<LoadStep> &steps) const;
 
     /**
-     * Write a solution (displacement, pressure, region marker, J, rank) as
-     * NAME_NNNN.pvtu + NAME_NNNN.R.vtu for each rank R, and list it in
+     * Write a solution (displacement from the prestretched state, pressure,
+     * region marker, J, rank; with a prestretch also total_displacement, from
+     * the stress-free mesh to the current shape, except for a NAME "mode...")
+     * as NAME_NNNN.pvtu + NAME_NNNN.R.vtu for each rank R, and list it in
      * solutions.pvd (unless @p list_in_pvd is false, as for eigenmodes).
      */
     void

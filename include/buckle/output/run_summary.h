@@ -41,13 +41,14 @@ namespace buckle
       std::string                     fallback;      // why it gave way to the direct one, if it did
     };
 
-    std::string  scene;
-    std::string  model;                // 3d or axisymmetric (whose Pi is that of the full disc)
-    std::string  domain;               // circular scenes: quarter, half, full or 'sector pi/k'
-    double       full_disc_factor = 0; // Pi of the full disc / the reported Pi (0: not a disc)
-    std::string  back_end;             // Trilinos or PETSc
-    std::string  linear_solver;        // its description, as in the log
-    unsigned int n_ranks = 1;
+    std::string scene;
+    std::string model;                // 3d or axisymmetric (whose Pi is that of the full disc)
+    std::string domain;               // circular scenes: quarter, half, full or 'sector pi/k'
+    double      full_disc_factor = 0; // Pi of the full disc / the reported Pi (0: not a disc)
+    std::vector<double> prestretch{1, 1, 1}; // lambda_x, lambda_y, lambda_z of the mounted sheet
+    std::string         back_end;            // Trilinos or PETSc
+    std::string         linear_solver;       // its description, as in the log
+    unsigned int        n_ranks = 1;
 
     dealii::types::global_dof_index n_dofs                 = 0; // final mesh
     unsigned int                    n_cells                = 0;

@@ -6,6 +6,7 @@
 #include <buckle/core/material.h>
 #include <buckle/core/model.h>
 #include <buckle/core/parameter_tools.h>
+#include <buckle/core/prestretch.h>
 #include <buckle/core/scene.h>
 #include <buckle/fe/load_path.h>
 #include <buckle/fe/newton_solver.h>
@@ -92,6 +93,7 @@ namespace buckle
 
     RunParameters                   run;
     MooneyRivlin::Parameters        material;
+    Prestretch::Parameters          prestretch;
     ElectrodeLoads                  loads;
     Problem::Parameters             discretisation;
     NewtonSolver::Parameters        newton;

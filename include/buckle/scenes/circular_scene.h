@@ -57,15 +57,16 @@ namespace buckle
     bool
     is_loaded_boundary(dealii::types::boundary_id id) const override;
     dealii::Tensor<1, 3>
-    body_force(const dealii::Point<3> &X) const override;
+    mounted_body_force(const dealii::Point<3> &X) const override;
     dealii::Tensor<1, 3>
-    surface_traction(const dealii::Point<3> &X, dealii::types::boundary_id id) const override;
+    mounted_surface_traction(const dealii::Point<3>    &X,
+                             dealii::types::boundary_id id) const override;
     unsigned int
-    region(const dealii::Point<3> &X) const override;
+    mounted_region(const dealii::Point<3> &X) const override;
     dealii::Point<3>
-    central_point() const override;
+    mounted_central_point() const override;
     bool
-    on_midline(const dealii::Point<3> &X, double &coordinate) const override;
+    mounted_on_midline(const dealii::Point<3> &X, double &coordinate) const override;
     /**
      * The in-plane mirrors that map the simulated sector onto itself (the
      * diagonal x = y of a quarter disc, x -> -x of a half or full one, y -> -y
@@ -73,7 +74,7 @@ namespace buckle
      * all their products.
      */
     std::vector<Symmetry>
-    symmetries() const override;
+    mounted_symmetries() const override;
 
     /** The polar angle of the simulated domain: pi/2, pi, 2 pi, or pi/k for a sector. */
     double

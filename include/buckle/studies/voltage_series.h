@@ -42,10 +42,12 @@ namespace buckle
       std::vector<double> voltages;     // empty: no series
       std::string         voltage_list; // 'Voltages' as given
       double              reference_voltage;
-      double              tolerance;
-      unsigned int        max_iterations;
-      bool                leave_unstable;
-      unsigned int        max_switches;
+      /** D_ref; empty: the first solution's thickness. */
+      ParameterTools::OptionalNumber reference_thickness;
+      double                         tolerance;
+      unsigned int                   max_iterations;
+      bool                           leave_unstable;
+      unsigned int                   max_switches;
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
       void
       add_parameters(dealii::ParameterHandler &prm);
