@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #include <buckle/app/driver.h>
+#include <buckle/app/threshold_study.h>
 #include <buckle/app/wavenumber_study.h>
 #include <buckle/output/run_report.h>
 #include <buckle/run/run_context.h>
@@ -24,6 +25,14 @@ namespace buckle
     Configuration &config = configuration;
     config.check();
     Timer wall;
+    if (config.prestretch_thresholds.enabled)
+      {
+        TimerOutput none(pcout, TimerOutput::never, TimerOutput::wall_times);
+        RunSummary  summary   = ThresholdStudy(config, pcout).run();
+        summary.linear_solver = "direct (axisymmetric model)";
+        complete_summary(summary, none, wall.wall_time());
+        return summary;
+      }
     if (config.wavenumber_selection.enabled)
       {
         TimerOutput none(pcout, TimerOutput::never, TimerOutput::wall_times);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-#include <buckle/app/driver.h>
+#include <buckle/app/sub_run.h>
 #include <buckle/app/wavenumber_study.h>
 #include <buckle/core/atomic_file.h>
 #include <buckle/core/input_error.h>
@@ -19,72 +19,25 @@ namespace buckle
 {
   using namespace dealii;
 
-  namespace
-  {
-    std::string
-    number(const double x)
-    {
-      std::ostringstream s;
-      s << std::setprecision(10) << x;
-      return s.str();
-    }
-
-    template <typename T>
-    void
-    append(std::vector<T> &to, const std::vector<T> &more)
-    {
-      to.insert(to.end(), more.begin(), more.end());
-    }
-
-    /** Set "Sub/section/Entry" of @p prm to @p value. */
-    void
-    set_entry(ParameterHandler &prm, const std::string &path, const std::string &value)
-    {
-      const std::vector<std::string> parts = Utilities::split_string_list(path, '/');
-      for (unsigned int i = 0; i + 1 < parts.size(); ++i)
-        prm.enter_subsection(parts[i]);
-      prm.set(parts.back(), value);
-      for (unsigned int i = 0; i + 1 < parts.size(); ++i)
-        prm.leave_subsection();
-    }
-  } // namespace
 
   WavenumberStudy::WavenumberStudy(const Configuration &config, const ConditionalOStream &log)
     : config(config)
     , log(log)
+    , parameters(parameter_text(config))
     , load(config.loads.tau_n)
-  {
-    std::ostringstream text;
-    config.prm.print_parameters(text, ParameterHandler::ShortPRM);
-    parameters = text.str();
-  }
+  {}
 
   RunSummary
   WavenumberStudy::sub_run(const std::string &folder, const std::vector<Setting> &settings) const
   {
-    const MPI_Comm     comm = config.comm;
-    const bool         root = Utilities::MPI::this_mpi_process(comm) == 0;
-    const std::string  dir  = config.run.output_directory + "/" + folder;
-    std::ofstream      file;
-    std::ostringstream elsewhere; // the other ranks' log stays empty
-    if (root)
-      {
-        std::filesystem::create_directories(dir);
-        file.open(dir + "/log.txt");
-      }
-    ParameterHandler prm;
-    Driver           driver(comm, prm, root ? static_cast<std::ostream &>(file) : elsewhere);
-    prm.parse_input_from_string(parameters);
-    set_entry(prm, "Output directory", dir);
-    set_entry(prm, "Wavenumber selection/Enabled", "false");
-    for (const auto &[path, value] : loads)
-      set_entry(prm, path, value);
-    for (const auto &[path, value] : settings)
-      set_entry(prm, path, value);
-    return driver.run();
+    std::vector<Setting> all = {{"Wavenumber selection/Enabled", "false"},
+                                {"Prestretch thresholds/Enabled", "false"}};
+    append(all, loads);
+    append(all, settings);
+    return buckle::sub_run(config, parameters, folder, all);
   }
 
-  std::vector<WavenumberStudy::Setting>
+  std::vector<Setting>
   WavenumberStudy::no_search()
   {
     return {{"Deflation/Enabled", "false"},
@@ -92,15 +45,15 @@ namespace buckle
             {"Deflation/Start from unstable modes", "0"}};
   }
 
-  std::vector<WavenumberStudy::Setting>
+  std::vector<Setting>
   WavenumberStudy::branches_up(const double start_load, const double maximum)
   {
     return {{"Branches/Enabled", "true"},
             {"Branches/Parameter", "tau_n"},
             {"Branches/Direction", "up"},
-            {"Branches/Start at", number(start_load)},
-            {"Branches/Minimum", number(0.5 * start_load)},
-            {"Branches/Maximum", number(maximum)}};
+            {"Branches/Start at", entry_value(start_load)},
+            {"Branches/Minimum", entry_value(0.5 * start_load)},
+            {"Branches/Maximum", entry_value(maximum)}};
   }
 
   RunSummary
@@ -124,18 +77,18 @@ namespace buckle
     std::vector<Setting> settings = {{"Model", "axisymmetric"},
                                      {config.scene().subsection() + "/Domain", "full"},
                                      {"Branches/Enabled", "false"},
-                                     {"Voltage/Voltages", number(voltage)}};
+                                     {"Voltage/Voltages", entry_value(voltage)}};
     append(settings, no_search());
     const RunSummary s = sub_run("voltage", settings);
     AssertThrow(!s.voltage_series.empty(),
                 ExcMessage("the voltage run gave no point of the voltage law"));
     load  = s.voltage_series.back().point.tau_n;
-    loads = {{"Loads/Normal traction", number(load)}};
+    loads = {{"Loads/Normal traction", entry_value(load)}};
     if (config.loads.tau_t > 0)
       append(loads,
              {{"Loads/Tangential traction", ""},
-              {"Loads/Fringing strength", number(config.loads.kappa)},
-              {"Loads/Fringe width", number(config.loads.fringe_width)}});
+              {"Loads/Fringing strength", entry_value(config.loads.kappa)},
+              {"Loads/Fringe width", entry_value(config.loads.fringe_width)}});
   }
 
   WavenumberRow
@@ -193,7 +146,7 @@ namespace buckle
     ParameterTools::require(start_load < load,
                             "Wavenumber selection",
                             "Start load",
-                            "must lie below the load (" + number(load) + ")");
+                            "must lie below the load (" + entry_value(load) + ")");
     RunSummary summary;
     summary.scene   = config.run.scene;
     summary.model   = "3d";

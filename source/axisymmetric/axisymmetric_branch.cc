@@ -42,6 +42,7 @@ namespace buckle
     BranchFollower::Measures m;
     m.energy             = meridian.energy(x, load_factor()).total();
     m.central_deflection = meridian.point_value(x, 0, 0.5 * ElectrodeLoads::thickness, 1);
+    m.thickness          = meridian.thickness(x);
     std::vector<Point<3>> path;
     double                length;
     if (scene.ripple_path(1, path, length))

@@ -437,7 +437,8 @@ namespace buckle
   BranchFollower::csv_header(const std::string &parameter)
   {
     return "branch,point," + parameter +
-           ",energy,central_deflection,ripples,ripple_amplitude,index,smallest_eigenvalue,type\n";
+           ",energy,central_deflection,ripples,ripple_amplitude,index,smallest_eigenvalue,type,"
+           "thickness\n";
   }
 
   std::string
@@ -448,7 +449,7 @@ namespace buckle
         << p.measures.energy << ',' << p.measures.central_deflection << ','
         << (p.measures.ripples < 0 ? std::string() : std::to_string(p.measures.ripples)) << ','
         << p.measures.ripple_amplitude << ',' << p.index << ',' << p.smallest_eigenvalue << ','
-        << p.type << '\n';
+        << p.type << ',' << p.measures.thickness << '\n';
     return row.str();
   }
 

@@ -44,6 +44,7 @@ namespace buckle
     m.energy = level.system.assembler().energy(g, 1.0).total();
     m.central_deflection =
       SolutionMeasures::point_value(level.problem, g, scene.central_point(), 2);
+    m.thickness = SolutionMeasures::thickness(level.problem, g);
     std::vector<Point<3>> path;
     double                length, wavelength;
     if (scene.ripple_path(720, path, length))

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace buckle
@@ -131,6 +132,25 @@ namespace buckle
         if (profile.empty() || r[0] - profile.back().coordinate > 1e-9 * (1 + std::abs(r[0])))
           profile.push_back({r[0], Point<3>(r[1], r[2], r[3])});
       return profile;
+    }
+
+    double
+    thickness(const Problem &problem, const BlockVector &ghosted)
+    {
+      const Scene   &scene  = problem.scene;
+      const Point<3> centre = scene.central_point();
+      const Point<3> top(centre[0], centre[1], ElectrodeLoads::thickness);
+      const Point<3> bottom(centre[0], centre[1], 0.0);
+      const Tensor<1, 3> gap = top - bottom + scene.prestretch().displacement(top) -
+                               scene.prestretch().displacement(bottom);
+      const std::vector<Point<3>> faces{top, bottom};
+      double                      squared = 0;
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          const std::vector<double> u = path_values(problem, ghosted, faces, c);
+          squared += std::pow(gap[c] + u[0] - u[1], 2);
+        }
+      return std::sqrt(squared);
     }
 
     std::vector<double>

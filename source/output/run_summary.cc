@@ -402,6 +402,26 @@ namespace buckle
       write_fit(json, *fit);
     if (wavenumber_selection)
       write_wavenumber_selection(json, *wavenumber_selection);
+    if (!thresholds.empty())
+      {
+        json.key("prestretch_thresholds").open('[');
+        for (const auto &r : thresholds)
+          json.open('{')
+            .entry("lambda_p", r.lambda)
+            .entry("primary", r.primary)
+            .entry("tau_c", r.tau_c)
+            .entry("V_c", r.V_c)
+            .entry("D_c", r.D_c)
+            .entry("w_c", r.w_c)
+            .entry("tau_w", r.tau_w)
+            .entry("V_w", r.V_w)
+            .entry("D_w", r.D_w)
+            .entry("m_w", r.m_w)
+            .entry("status", r.status)
+            .entry("wall_time", r.wall_time)
+            .close('}');
+        json.close(']');
+      }
     json.key("timings").open('{');
     for (const auto &[section, seconds] : timings)
       json.entry(section, seconds);

@@ -57,6 +57,7 @@ namespace buckle
     voltage.add_parameters(prm);
     fit.add_parameters(prm);
     wavenumber_selection.add_parameters(prm);
+    prestretch_thresholds.add_parameters(prm);
     scenes = Scene::create_all(loads, prm);
     models = Model::create_all(prm);
   }
@@ -75,6 +76,7 @@ namespace buckle
     voltage.check();
     fit.check();
     wavenumber_selection.check();
+    prestretch_thresholds.check();
     scene().set_prestretch(prestretch);
     scene().set_up();
     check_across_subsections();

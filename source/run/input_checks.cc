@@ -151,12 +151,41 @@ namespace buckle
                               "calibration's D_ref (its first solution is thinned by the "
                               "prestretch)");
     }
+
+    void
+    check_thresholds(const Configuration &c)
+    {
+      if (!c.prestretch_thresholds.enabled)
+        return;
+      const std::string section = "Prestretch thresholds";
+      ParameterTools::require(c.run.scene == "disc",
+                              section,
+                              "Enabled",
+                              "the study is of the disc (Scene = disc)");
+      ParameterTools::require(c.loads.tau_n > 0 && c.voltage.reference_voltage > 0,
+                              section,
+                              "Enabled",
+                              "needs the voltage law's reference: Loads/Normal traction > 0 at "
+                              "Voltage/Reference voltage");
+      ParameterTools::require(c.scene().prestretch().is_identity(),
+                              section,
+                              "Enabled",
+                              "the study sets the prestretch itself ('Prestretches'): leave "
+                              "subsection 'Prestretch' at 1");
+      ParameterTools::require(!c.wavenumber_selection.enabled && !c.voltage.enabled() &&
+                                !c.fit.enabled(),
+                              section,
+                              "Enabled",
+                              "not with a wavenumber selection, a voltage series or a fit in "
+                              "the same run");
+    }
   } // namespace
 
   void
   Configuration::check_across_subsections() const
   {
     check_prestretch(*this);
+    check_thresholds(*this);
     check_search(*this);
     check_branches(*this);
     ParameterTools::require(!voltage.enabled() ||

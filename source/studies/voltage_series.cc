@@ -146,27 +146,6 @@ namespace buckle
     , log(log)
   {}
 
-  double
-  VoltageSeries::thickness(const Problem &problem, const BlockVector &ghosted, const Scene &scene)
-  {
-    const dealii::Point<3> centre = scene.central_point();
-    const dealii::Point<3> top(centre[0], centre[1], ElectrodeLoads::thickness);
-    const dealii::Point<3> bottom(centre[0], centre[1], 0.0);
-    // The faces' distance in the current shape: through the prestretched
-    // thickness lambda_z D0 (u_p) and the displacement from it.
-    const Prestretch  &stretch = scene.prestretch();
-    const Tensor<1, 3> gap =
-      top - bottom + stretch.displacement(top) - stretch.displacement(bottom);
-    std::vector<dealii::Point<3>> faces{top, bottom};
-    double                        squared = 0;
-    for (unsigned int c = 0; c < 3; ++c)
-      {
-        const std::vector<double> u = SolutionMeasures::path_values(problem, ghosted, faces, c);
-        squared += std::pow(gap[c] + u[0] - u[1], 2);
-      }
-    return std::sqrt(squared);
-  }
-
   std::string
   VoltageSeries::csv_header()
   {

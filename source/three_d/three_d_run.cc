@@ -385,7 +385,7 @@ namespace buckle
       pcout << VoltageSeries::describe(p, r) << std::endl;
     };
     const auto thickness = [&](const BlockVector &x) {
-      return VoltageSeries::thickness(level.problem, level.problem.make_ghosted(x), scene);
+      return SolutionMeasures::thickness(level.problem, level.problem.make_ghosted(x));
     };
     VoltageSeries series(
       config.voltage, level.system, thickness, scene, config.loads, newton, pcout);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
+#include <buckle/app/sub_run.h>
 #include <buckle/output/run_summary.h>
 #include <buckle/run/configuration.h>
 
@@ -30,9 +31,6 @@ namespace buckle
     run();
 
   private:
-    /** An entry ("Annulus/Domain") and the value a sub-run gives it. */
-    using Setting = std::pair<std::string, std::string>;
-
     /** One complete run in @p folder of the output directory, the file's entries with @p settings.
      */
     RunSummary

@@ -72,6 +72,14 @@ namespace buckle
     double
     max_deflection(const Problem &problem, const BlockVector &owned);
 
+    /**
+     * The deformed distance between the top and bottom faces at the scene's
+     * central point: through the prestretched thickness and the displacement
+     * from it.
+     */
+    double
+    thickness(const Problem &problem, const BlockVector &ghosted);
+
     /** Deformed mid-surface points on the scene's midline, sorted (rank 0 only). */
     std::vector<ProfilePoint>
     midline_profile(const Problem &problem, const BlockVector &ghosted);

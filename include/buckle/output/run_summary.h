@@ -8,6 +8,7 @@
 #include <buckle/records/fit_result.h>
 #include <buckle/records/search_statistics.h>
 #include <buckle/records/voltage_point.h>
+#include <buckle/records/threshold_row.h>
 #include <buckle/records/wavenumber_row.h>
 #include <buckle/stability/stability.h>
 
@@ -83,6 +84,7 @@ namespace buckle
       std::pair<unsigned int, unsigned int> band_edges = {0, 0};
     };
     std::optional<WavenumberSelection> wavenumber_selection;
+    std::vector<ThresholdRow>          thresholds; // a prestretch thresholds study, one a stretch
 
     std::map<std::string, double> timings; // wall seconds per section of the timer
     double                        wall_time       = 0;

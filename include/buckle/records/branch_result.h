@@ -16,6 +16,7 @@ namespace buckle
     double central_deflection = 0;
     double ripples            = -1; // -1: the scene does not count them
     double ripple_amplitude   = 0;
+    double thickness          = 0; // the deformed thickness at the centre (D0)
   };
 
   /** One point of a branch, as the branch table lists it. */

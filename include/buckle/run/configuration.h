@@ -15,6 +15,7 @@
 #include <buckle/search/solution_search.h>
 #include <buckle/solvers/linear_solver.h>
 #include <buckle/stability/stability.h>
+#include <buckle/studies/prestretch_thresholds.h>
 #include <buckle/studies/profile_fit.h>
 #include <buckle/studies/voltage_series.h>
 #include <buckle/studies/wavenumber_selection.h>
@@ -106,6 +107,7 @@ namespace buckle
     VoltageSeries::Parameters       voltage;
     ProfileFit::Parameters          fit;
     WavenumberSelection::Parameters wavenumber_selection;
+    PrestretchThresholds::Parameters prestretch_thresholds;
 
   private:
     /** The rules that join two subsections, one message each (input_checks.cc). */

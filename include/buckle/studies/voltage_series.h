@@ -100,10 +100,6 @@ namespace buckle
         const std::function<void(const Point &, const BlockVector &)> &on_point,
         const Switch                                                  &leave_unstable = Switch());
 
-    /** The deformed distance between the top and bottom faces at the scene's centre (3D). */
-    static double
-    thickness(const Problem &problem, const BlockVector &ghosted, const Scene &scene);
-
     /** The header line of voltage_series.csv. */
     static std::string
     csv_header();
