@@ -62,9 +62,9 @@ namespace buckle
     const PrestretchThresholds::Parameters &p = config.prestretch_thresholds;
     // The flat, prestretched sheet's thickness lambda^-2 gives the range of
     // tau_n; the branch thins the sheet, so the range ends a little beyond.
-    const double flat  = 1 / (lambda * lambda);
-    const double start = law.traction(p.start_voltage, flat);
-    const double end   = 1.5 * law.traction(p.maximum_voltage, flat);
+    const double       flat  = 1 / (lambda * lambda);
+    const double       start = law.traction(p.start_voltage, flat);
+    const double       end   = 1.5 * law.traction(p.maximum_voltage, flat);
     std::ostringstream folder;
     folder << "lambda-" << std::fixed << std::setprecision(3) << lambda;
     std::vector<Setting> settings = common(config.scene().subsection());
@@ -161,12 +161,12 @@ namespace buckle
     log << "Results (voltages in the unit of the reference voltage; 0: not found):\n"
         << "  lambda_p        V_c  primary           tau_c        V_w   m_w        tau_w\n";
     for (const auto &r : rows)
-      log << std::fixed << std::setprecision(3) << std::setw(10) << r.lambda
-          << std::setprecision(4) << std::setw(11) << r.V_c << "  " << std::left
-          << std::setw(14) << r.primary << std::right << std::setprecision(5) << std::setw(10)
-          << r.tau_c << std::setprecision(4) << std::setw(11) << r.V_w << std::setprecision(0)
-          << std::setw(6) << r.m_w << std::setprecision(5) << std::setw(13) << r.tau_w
-          << std::defaultfloat << std::setprecision(6) << "\n";
+      log << std::fixed << std::setprecision(3) << std::setw(10) << r.lambda << std::setprecision(4)
+          << std::setw(11) << r.V_c << "  " << std::left << std::setw(14) << r.primary << std::right
+          << std::setprecision(5) << std::setw(10) << r.tau_c << std::setprecision(4)
+          << std::setw(11) << r.V_w << std::setprecision(0) << std::setw(6) << r.m_w
+          << std::setprecision(5) << std::setw(13) << r.tau_w << std::defaultfloat
+          << std::setprecision(6) << "\n";
     log << std::flush;
   }
 } // namespace buckle

@@ -137,10 +137,10 @@ namespace buckle
     double
     thickness(const Problem &problem, const BlockVector &ghosted)
     {
-      const Scene   &scene  = problem.scene;
-      const Point<3> centre = scene.central_point();
-      const Point<3> top(centre[0], centre[1], ElectrodeLoads::thickness);
-      const Point<3> bottom(centre[0], centre[1], 0.0);
+      const Scene       &scene  = problem.scene;
+      const Point<3>     centre = scene.central_point();
+      const Point<3>     top(centre[0], centre[1], ElectrodeLoads::thickness);
+      const Point<3>     bottom(centre[0], centre[1], 0.0);
       const Tensor<1, 3> gap = top - bottom + scene.prestretch().displacement(top) -
                                scene.prestretch().displacement(bottom);
       const std::vector<Point<3>> faces{top, bottom};

@@ -322,6 +322,28 @@ namespace buckle
         .entry("fringe_width", fit.loads.fringe_width)
         .close('}');
     }
+    void
+    write_thresholds(Json &json, const std::vector<ThresholdRow> &rows)
+    {
+      json.key("prestretch_thresholds").open('[');
+      for (const auto &r : rows)
+        json.open('{')
+          .entry("lambda_p", r.lambda)
+          .entry("primary", r.primary)
+          .entry("tau_c", r.tau_c)
+          .entry("V_c", r.V_c)
+          .entry("D_c", r.D_c)
+          .entry("w_c", r.w_c)
+          .entry("tau_w", r.tau_w)
+          .entry("V_w", r.V_w)
+          .entry("D_w", r.D_w)
+          .entry("m_w", r.m_w)
+          .entry("status", r.status)
+          .entry("wall_time", r.wall_time)
+          .close('}');
+      json.close(']');
+    }
+
   } // namespace
 
   void
@@ -403,25 +425,7 @@ namespace buckle
     if (wavenumber_selection)
       write_wavenumber_selection(json, *wavenumber_selection);
     if (!thresholds.empty())
-      {
-        json.key("prestretch_thresholds").open('[');
-        for (const auto &r : thresholds)
-          json.open('{')
-            .entry("lambda_p", r.lambda)
-            .entry("primary", r.primary)
-            .entry("tau_c", r.tau_c)
-            .entry("V_c", r.V_c)
-            .entry("D_c", r.D_c)
-            .entry("w_c", r.w_c)
-            .entry("tau_w", r.tau_w)
-            .entry("V_w", r.V_w)
-            .entry("D_w", r.D_w)
-            .entry("m_w", r.m_w)
-            .entry("status", r.status)
-            .entry("wall_time", r.wall_time)
-            .close('}');
-        json.close(']');
-      }
+      write_thresholds(json, thresholds);
     json.key("timings").open('{');
     for (const auto &[section, seconds] : timings)
       json.entry(section, seconds);

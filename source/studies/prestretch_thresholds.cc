@@ -42,14 +42,13 @@ namespace buckle
         {
           const double t0 = points[i]->parameter, t1 = points[i + 1]->parameter;
           if ((t0 - tau) * (t1 - tau) <= 0 && t0 != t1)
-            return points[i]->measures.thickness + (tau - t0) / (t1 - t0) *
-                                                     (points[i + 1]->measures.thickness -
-                                                      points[i]->measures.thickness);
+            return points[i]->measures.thickness +
+                   (tau - t0) / (t1 - t0) *
+                     (points[i + 1]->measures.thickness - points[i]->measures.thickness);
         }
       const BranchPoint *nearest = nullptr;
       for (const auto *p : points)
-        if (nearest == nullptr ||
-            std::abs(p->parameter - tau) < std::abs(nearest->parameter - tau))
+        if (nearest == nullptr || std::abs(p->parameter - tau) < std::abs(nearest->parameter - tau))
           nearest = p;
       return nearest != nullptr ? nearest->measures.thickness : 0.0;
     }
@@ -65,15 +64,18 @@ namespace buckle
     }
 
     /**
-     * With gravity: the steepest rise of |w(0)| against V along branch 0, up
-     * to its first fold in V; sets the row's primary threshold, or says why
-     * there is none.
+     * Along branch 0 (which ends at its first bifurcation): a maximum of V,
+     * the electromechanical snap under voltage control, where |w(0)|
+     * against V rises without bound; failing that, with gravity (@p sagging),
+     * the steepest rise of |w(0)| against V. Sets the row's primary
+     * threshold if either is found, or says why not.
      */
     void
-    steepest_rise(const BranchResult                      &branches,
-                  const PrestretchThresholds::VoltageLaw &law,
-                  ThresholdRow                            &row,
-                  std::ostringstream                      &notes)
+    voltage_maximum_or_steepest_rise(const BranchResult                     &branches,
+                                     const PrestretchThresholds::VoltageLaw &law,
+                                     const bool                              sagging,
+                                     ThresholdRow                           &row,
+                                     std::ostringstream                     &notes)
     {
       const auto          points = points_of(branches, 0);
       std::vector<double> V, w, tau, D;
@@ -105,6 +107,8 @@ namespace buckle
                 << tau.back() << "); ";
           return;
         }
+      if (!sagging)
+        return;
       if (V.size() < 3)
         {
           notes << "too few points for the steepest rise; ";
@@ -135,22 +139,25 @@ namespace buckle
   PrestretchThresholds::Parameters::add_parameters(ParameterHandler &prm)
   {
     ParameterTools::Section entries(prm, section);
-    entries.add("Enabled",
-                enabled,
-                "false",
-                Patterns::Bool(),
-                "true: the run becomes the study of the disc's two thresholds against the "
-                "prestretch (the disc scene, the axisymmetric model): for each lambda_p of "
-                "'Prestretches' the branch of tau_n from 'Start voltage' up, each branch "
-                "stopped at its first bifurcation and an axisymmetric one switched onto. "
-                "The primary threshold V_c: without gravity the flat state's m = 0 "
-                "bifurcation (the bulge), with gravity the steepest rise of |w(0)| against "
-                "V; the secondary V_w and its wavenumber m_w: the first m > 0 Fourier mode "
-                "to go unstable on the buckled branch (subsection 'Fourier stability', "
-                "its 'Maximum wavenumber'). Voltages by the law of subsection 'Voltage' "
-                "with each state's thickness; D_ref is 'Voltage/Reference thickness' or, "
-                "if empty, that of an unstretched run at the reference traction. Writes "
-                "thresholds.csv, each run in lambda-X.XXX/, calibration/.");
+    entries.add(
+      "Enabled",
+      enabled,
+      "false",
+      Patterns::Bool(),
+      "true: the run becomes the study of the disc's two thresholds against the "
+      "prestretch (the disc scene, the axisymmetric model): for each lambda_p of "
+      "'Prestretches' the branch of tau_n from 'Start voltage' up, each branch "
+      "stopped at its first bifurcation and an axisymmetric one switched onto. "
+      "The primary threshold V_c: a maximum of the voltage along the first "
+      "branch (the electromechanical snap under voltage control) if there is "
+      "one before its first bifurcation; else without gravity the flat state's "
+      "m = 0 bifurcation (the bulge), with gravity the steepest rise of |w(0)| "
+      "against V. The secondary V_w and its wavenumber m_w: the first m > 0 "
+      "Fourier mode to go unstable on the buckled branch (subsection "
+      "'Stability', its 'Maximum wavenumber'). Voltages by the law of subsection 'Voltage' "
+      "with each state's thickness; D_ref is 'Voltage/Reference thickness' or, "
+      "if empty, that of an unstretched run at the reference traction. Writes "
+      "thresholds.csv, each run in lambda-X.XXX/, calibration/.");
     entries.add("Prestretches",
                 prestretch_list,
                 "1, 1.05, 1.1, 1.2, 1.3, 1.5, 2",
@@ -230,8 +237,7 @@ namespace buckle
     const BranchResult &branches = *run.branches;
     std::ostringstream  notes;
     notes << std::setprecision(5);
-    if (rho_g > 0)
-      steepest_rise(branches, law, row, notes);
+    voltage_maximum_or_steepest_rise(branches, law, rho_g > 0, row, notes);
 
     // Along branch 0, then (past an m = 0 bifurcation) along the branch
     // switched onto there: the first bifurcation with m > 0 is the wrinkling.
@@ -246,7 +252,7 @@ namespace buckle
                 << " not located; ";
         if (m == 0 && b == 0)
           {
-            if (rho_g == 0)
+            if (rho_g == 0 && row.primary == "none")
               {
                 row.primary = "bifurcation";
                 row.tau_c   = s->parameter;
@@ -254,7 +260,8 @@ namespace buckle
                 row.D_c     = D;
               }
             else
-              notes << "an axisymmetric bifurcation at " << V << " kV; ";
+              notes << "an axisymmetric bifurcation at " << V << " kV (tau_n " << s->parameter
+                    << "); ";
             b = 1;
             s = first_bifurcation(branches, 1);
             if (s == nullptr)

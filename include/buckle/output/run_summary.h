@@ -7,8 +7,8 @@
 #include <buckle/records/branch_result.h>
 #include <buckle/records/fit_result.h>
 #include <buckle/records/search_statistics.h>
-#include <buckle/records/voltage_point.h>
 #include <buckle/records/threshold_row.h>
+#include <buckle/records/voltage_point.h>
 #include <buckle/records/wavenumber_row.h>
 #include <buckle/stability/stability.h>
 

@@ -14,21 +14,23 @@ namespace buckle
    */
   struct ThresholdRow
   {
-    double      lambda = 1; // the prestretch
-    // The primary threshold: "bifurcation" (m = 0 of the flat state, no
-    // gravity), "steepest rise" (of |w(0)| against V, with gravity),
-    // "voltage maximum" (with gravity, where V(tau_n) has a maximum along
-    // the branch: |w(0)| rises without bound, a snap), or "none".
-    std::string primary   = "none";
-    double      tau_c     = 0;
-    double      V_c       = 0;
-    double      D_c       = 0; // the thickness at the centre there
-    double      w_c       = 0; // the central deflection there
-    double      tau_w     = 0;
-    double      V_w       = 0;
-    double      D_w       = 0;
-    double      m_w       = 0; // 0: no wrinkles within the voltage range
-    std::string status;       // what the branches did (and why a threshold is missing)
+    double lambda = 1; // the prestretch
+    // The primary threshold: "voltage maximum" (where V(tau_n) has a
+    // maximum along the first branch, before its first bifurcation: the
+    // electromechanical snap under voltage control, |w(0)| rising without
+    // bound against V), else "bifurcation" (m = 0 of the flat state, no
+    // gravity) or "steepest rise" (of |w(0)| against V, with gravity), or
+    // "none".
+    std::string primary = "none";
+    double      tau_c   = 0;
+    double      V_c     = 0;
+    double      D_c     = 0; // the thickness at the centre there
+    double      w_c     = 0; // the central deflection there
+    double      tau_w   = 0;
+    double      V_w     = 0;
+    double      D_w     = 0;
+    double      m_w     = 0; // 0: no wrinkles within the voltage range
+    std::string status;      // what the branches did (and why a threshold is missing)
     double      wall_time = 0;
   };
 } // namespace buckle

@@ -92,21 +92,21 @@ namespace buckle
     dealii::ParameterHandler &prm;
     MPI_Comm                  comm;
 
-    RunParameters                   run;
-    MooneyRivlin::Parameters        material;
-    Prestretch::Parameters          prestretch;
-    ElectrodeLoads                  loads;
-    Problem::Parameters             discretisation;
-    NewtonSolver::Parameters        newton;
-    LoadPath::Parameters            load_path;
-    LinearSolver::Parameters        linear_solver;
-    OutputWriter::Parameters        output;
-    SolutionSearch::Parameters      search;
-    Stability::Parameters           stability;
-    BranchFollower::Parameters      branches;
-    VoltageSeries::Parameters       voltage;
-    ProfileFit::Parameters          fit;
-    WavenumberSelection::Parameters wavenumber_selection;
+    RunParameters                    run;
+    MooneyRivlin::Parameters         material;
+    Prestretch::Parameters           prestretch;
+    ElectrodeLoads                   loads;
+    Problem::Parameters              discretisation;
+    NewtonSolver::Parameters         newton;
+    LoadPath::Parameters             load_path;
+    LinearSolver::Parameters         linear_solver;
+    OutputWriter::Parameters         output;
+    SolutionSearch::Parameters       search;
+    Stability::Parameters            stability;
+    BranchFollower::Parameters       branches;
+    VoltageSeries::Parameters        voltage;
+    ProfileFit::Parameters           fit;
+    WavenumberSelection::Parameters  wavenumber_selection;
     PrestretchThresholds::Parameters prestretch_thresholds;
 
   private:
