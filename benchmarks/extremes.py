@@ -143,6 +143,12 @@ for factor in (2, 4, 8, 16, 32, 64, 128):
     # VTU on: a failing rung writes its last converged state, which must be finite.
     CASES.append((f"load-x{factor}", "ladder", f"loads x {factor}", DISC,
                   {**scaled_loads(factor), "Output/Write VTU": "true"}))
+# Prestretch (issue 33): a stretch a round-off above 1 (the unstretched disc's numbers), and
+# large ones: the prestress stiffens the sheet, the thinned sheet feels the loads per
+# reference area as given.
+for stretch in ("1.000000000001", "2", "3", "4"):
+    CASES.append((f"prestretch-{stretch if len(stretch) < 5 else '1+1e-12'}", "prestretch",
+                  f"lambda_p = {stretch}", DISC, {"Prestretch/Stretch": stretch}))
 for alpha, q in (("1", "1"), ("1", "4"), ("1e-2", "1.5"), ("1e-4", "1"), ("1e-4", "1.5"),
                  ("1e-4", "2"), ("1e-4", "3"), ("1e-4", "4")):
     CASES.append((f"deflation-a{alpha}-q{q}", "deflation", f"alpha = {alpha}, q = {q}",

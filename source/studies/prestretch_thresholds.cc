@@ -288,6 +288,10 @@ namespace buckle
         notes << "the wrinkles' onset lies above the maximum voltage (" << row.V_w << "); ";
         row.V_w = row.tau_w = row.D_w = row.m_w = 0;
       }
+    if (const auto first = points_of(branches, 0); !first.empty())
+      notes << "branch 0 ends at tau_n " << first.back()->parameter << " ("
+            << law.voltage(first.back()->parameter, first.back()->measures.thickness) << " kV, "
+            << first.back()->type << "); ";
     for (const auto &s : branches.special_points)
       if (s.type == "fold")
         notes << "fold on branch " << s.branch << " at tau_n " << s.parameter << "; ";
