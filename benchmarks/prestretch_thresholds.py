@@ -43,7 +43,8 @@ def power_law(x, y):
 
 def fit_lines(rows, key, unit):
     """The power-law fit of @p key against lambda_p as report lines."""
-    found = [r for r in rows if r[key] > 0]
+    # A row whose steepest rise lies at the end of its branch located no threshold.
+    found = [r for r in rows if r[key] > 0 and "still steepening" not in r["status"]]
     if len(found) < 3:
         return [f"- {key}: fewer than three stretches with a value; no fit"]
     A, b, rms, residuals = power_law([r["lambda_p"] for r in found], [r[key] for r in found])
