@@ -143,6 +143,16 @@ namespace buckle
                               "Stretch x",
                               "the disc and the annulus take only an equibiaxial prestretch "
                               "(leave 'Stretch x' and 'Stretch y' empty)");
+      ParameterTools::require(!c.fit.enabled() || c.scene().prestretch().is_identity(),
+                              "Fit",
+                              "Gravity profile",
+                              "fitting profiles of a prestretched sheet is not supported yet");
+      ParameterTools::require(c.scene().exact_solution() == nullptr ||
+                                c.scene().prestretch().is_identity(),
+                              "Box",
+                              "Compare with exact solution",
+                              "not with a prestretch (the unknown is then the displacement from "
+                              "the prestretched state)");
       ParameterTools::require(!c.voltage.enabled() || c.scene().prestretch().is_identity() ||
                                 c.voltage.reference_thickness.given(),
                               "Voltage",

@@ -31,14 +31,15 @@ namespace buckle
 
     /**
      * The thickness at parameter @p tau on branch @p b: linear between the
-     * first two neighbouring points that bracket it (the nearest point's if
-     * none does).
+     * last two neighbouring points that bracket it (a branch that folds
+     * passes a parameter more than once; its bifurcation is where the
+     * branch was stopped, at its end), the nearest point's if none does.
      */
     double
     thickness_at(const BranchResult &branches, const unsigned int b, const double tau)
     {
       const auto points = points_of(branches, b);
-      for (unsigned int i = 0; i + 1 < points.size(); ++i)
+      for (unsigned int i = points.size() - 1; i-- > 0;)
         {
           const double t0 = points[i]->parameter, t1 = points[i + 1]->parameter;
           if ((t0 - tau) * (t1 - tau) <= 0 && t0 != t1)
@@ -248,8 +249,12 @@ namespace buckle
         const double D = thickness_at(branches, b, s->parameter);
         const double V = law.voltage(s->parameter, D);
         if (!s->located)
-          notes << "an index change near tau_n " << s->parameter << " on branch " << b
-                << " not located; ";
+          {
+            // No mode kept, no branch switched onto: what crossed is not known.
+            notes << "an index change near tau_n " << s->parameter << " (" << V << " kV) on branch "
+                  << b << " not located; ";
+            break;
+          }
         if (m == 0 && b == 0)
           {
             if (rho_g == 0 && row.primary == "none")
@@ -283,6 +288,12 @@ namespace buckle
       }
     if (row.primary == "none" && rho_g == 0 && row.m_w == 0)
       notes << "the flat state stays stable in the range; ";
+    if (row.V_c > maximum_voltage)
+      {
+        notes << "the primary threshold lies above the maximum voltage (" << row.V_c << "); ";
+        row.primary = "none";
+        row.V_c = row.tau_c = row.D_c = row.w_c = 0;
+      }
     if (row.V_w > maximum_voltage)
       {
         notes << "the wrinkles' onset lies above the maximum voltage (" << row.V_w << "); ";

@@ -269,7 +269,7 @@ namespace buckle
       }
     std::vector<Point> points;
     BlockVector        x   = reference;
-    double             tau = given.tau_n, D = reference_thickness;
+    double             tau = given.tau_n, D = own_thickness; // the state it starts from
     for (const double V : parameters.voltages)
       {
         Point p;

@@ -89,6 +89,8 @@ main(int argc, char **argv)
     {"prestretched voltage law without the unstretched D_ref",
      base + "subsection Prestretch\n set Stretch = 1.2\nend\n"
             "subsection Voltage\n set Voltages = 3, 4\nend\n"},
+    {"fit of a prestretched sheet",
+     fit("good.csv", "good.csv") + "subsection Prestretch\n set Stretch = 1.2\nend\n"},
     {"reference thickness above D0",
      base + "subsection Voltage\n set Voltages = 3\n set Reference thickness = 1.5\nend\n"},
   };
