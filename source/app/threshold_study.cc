@@ -79,6 +79,10 @@ namespace buckle
             // A change of 1 % of the range counts as much as one thickness of
             // displacement in the arclength.
             {"Branches/Parameter weight", entry_value(std::pow(100 / (end - start), 2))},
+            // At most 2 % of the range a step: near the voltage maximum the sag
+            // grows fast, and longer steps jump across it to another part of
+            // the branch (measured on the paper's disc at lambda_p = 1.2).
+            {"Branches/Maximum step", "2"},
             {"Branches/Stop at first bifurcation", "true"},
             {"Branches/Switch branches", "true"},
             {"Branches/Switched halves", "one"},
