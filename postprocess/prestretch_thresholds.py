@@ -34,9 +34,14 @@ def draw(runs, labels, output):
                                       gridspec_kw={"height_ratios": [2, 1]})
     for k, (rows, label) in enumerate(zip(runs, labels)):
         colour = f"C{k}"
-        found = [r for r in rows if r["V_c"] > 0]
+        # A steepest rise at the very end of a branch is where the branch ended, not a threshold.
+        ended = [r for r in rows if r["V_c"] > 0 and "still steepening" in r["status"]]
+        found = [r for r in rows if r["V_c"] > 0 and r not in ended]
         top.plot([r["lambda_p"] for r in found], [r["V_c"] for r in found], "o-", color=colour,
                  label=f"V_c, {label}")
+        if ended:
+            top.plot([r["lambda_p"] for r in ended], [r["V_c"] for r in ended], "x", color=colour,
+                     label=f"branch ended, no threshold, {label}")
         wrinkled = [r for r in rows if r["V_w"] > 0]
         top.plot([r["lambda_p"] for r in wrinkled], [r["V_w"] for r in wrinkled], "s--",
                  color=colour, mfc="none", label=f"V_w, {label}")
