@@ -6,6 +6,7 @@
 
 #include <buckle/app/driver.h>
 #include <buckle/core/electrode_loads.h>
+#include <buckle/core/input_error.h>
 #include <buckle/core/scene.h>
 #include <buckle/fe/problem.h>
 #include <buckle/run/configuration.h>
@@ -35,6 +36,21 @@ namespace buckle_test
     buckle::Driver           driver(comm, prm, log ? *log : sink);
     prm.parse_input_from_string(prm_text);
     return driver.run();
+  }
+
+  /** The InputError message a run of @p prm_text stops with, or "no error". */
+  inline std::string
+  input_error(const std::string &prm_text)
+  {
+    try
+      {
+        run(prm_text);
+      }
+    catch (const buckle::InputError &e)
+      {
+        return e.what();
+      }
+    return "no error";
   }
 
   /** @p x rounded to @p digits significant digits, as text. */

@@ -37,20 +37,6 @@ subsection Prestretch thresholds
 end
 )");
 
-  std::string
-  input_error(const std::string &prm_text)
-  {
-    try
-      {
-        buckle_test::run(prm_text);
-      }
-    catch (const buckle::InputError &e)
-      {
-        return e.what();
-      }
-    return "no error";
-  }
-
   /** The first bifurcation of the plain branch run of the flat, prestretched disc. */
   double
   plain_onset(const double lambda, const double start)
@@ -123,8 +109,10 @@ main(int argc, char **argv)
     ++lines;
   out << "thresholds.csv: a header and " << lines - 1 << " rows" << std::endl;
 
-  out << input_error(disc + "set Scene = annulus\n") << std::endl;
-  out << input_error(disc + "subsection Prestretch\n set Stretch = 1.2\nend\n") << std::endl;
-  out << input_error(disc + "subsection Prestretch thresholds\n set Prestretches = 1.2, 1.1\nend\n")
+  out << buckle_test::input_error(disc + "set Scene = annulus\n") << std::endl;
+  out << buckle_test::input_error(disc + "subsection Prestretch\n set Stretch = 1.2\nend\n")
+      << std::endl;
+  out << buckle_test::input_error(
+           disc + "subsection Prestretch thresholds\n set Prestretches = 1.2, 1.1\nend\n")
       << std::endl;
 }
