@@ -41,10 +41,10 @@ namespace buckle
                 "element layer through the sheet's thickness (there FGMRES needs "
                 "many times the iterations) or fewer DoFs than 'Automatic "
                 "crossover', the iterative one elsewhere; and if FGMRES then fails "
-                "to converge within 'Maximum iterations' (or its preconditioner "
-                "cannot be built), the direct solver from that Newton step on, for "
-                "the rest of that mesh. The log names the choice and its reason "
-                "for each mesh, and any switch.");
+                "to converge within 'Automatic iteration limit' (or its "
+                "preconditioner cannot be built), the direct solver from that "
+                "Newton step on, for the rest of that mesh. The log names the "
+                "choice and its reason for each mesh, and any switch.");
     section.add("Automatic crossover",
                 automatic_crossover,
                 "80000",
@@ -52,6 +52,17 @@ namespace buckle
                 "'Type' = automatic: meshes with fewer DoFs than this get the "
                 "direct solver (a factorisation costs less than building the AMG "
                 "there).");
+    section.add("Automatic iteration limit",
+                automatic_iteration_limit,
+                "150",
+                Patterns::Integer(1),
+                "'Type' = automatic, where it chose the iterative solver: a Newton "
+                "step's FGMRES stops after this many iterations (or 'Maximum "
+                "iterations' if fewer) and the direct solver takes over for the rest "
+                "of the mesh. On stable states of the sheets FGMRES needs 15-60; on "
+                "an unstable state (an indefinite displacement block, which the AMG "
+                "does not approximate) it can need hundreds, growing from step to "
+                "step, where a factorisation costs a few of them.");
     section.add("Direct solver",
                 direct_solver,
                 "MUMPS LDL^T",
@@ -94,6 +105,32 @@ namespace buckle
                 Patterns::Integer(1),
                 "Iterative solver: FGMRES restart length.");
     add_amg_parameters(section);
+    add_diagnostic_parameters(section);
+  }
+
+  void
+  LinearSolver::Parameters::add_diagnostic_parameters(ParameterTools::Section &section)
+  {
+    section.add("Displacement block solve",
+                displacement_block_solve,
+                "AMG cycle",
+                Patterns::Selection("AMG cycle|inner CG"),
+                "Iterative solver: how the block preconditioner applies the inverse "
+                "of the displacement block A. 'AMG cycle': one cycle of the AMG. "
+                "'inner CG': CG preconditioned by the AMG, to a relative 1e-8, i.e. "
+                "the exact inverse: many times slower, for diagnosing where FGMRES's "
+                "iterations come from (doc/findings/solver-diagnosis.md).");
+    section.add("Schur complement",
+                schur_complement,
+                "pressure mass",
+                Patterns::Selection("pressure mass|exact"),
+                "Iterative solver: how the block preconditioner applies the inverse "
+                "of the Schur complement S = -B A^-1 B^T. 'pressure mass': -mu M_p^-1 "
+                "(an inner CG on the pressure mass matrix). 'exact': S itself, by an "
+                "inner FGMRES to a relative 1e-8 (preconditioned by the pressure "
+                "mass) whose every iteration solves A by CG and the AMG to 1e-10: "
+                "the block preconditioner's ideal, for diagnosis only (one to two "
+                "orders of magnitude slower).");
   }
 
   void
@@ -227,7 +264,8 @@ namespace buckle
         choice.parameters.fall_back_to_direct = true;
         choice.reason                         = std::to_string(n_dofs) + " DoFs" +
                         (layers > 0 ? ", " + std::to_string(layers) + " element layers" : "") +
-                        "; the direct solver if FGMRES fails";
+                        "; the direct solver if FGMRES needs more than " +
+                        std::to_string(choice.parameters.iteration_limit()) + " iterations";
       }
     return choice;
   }
@@ -370,21 +408,38 @@ namespace buckle
 
   namespace
   {
+    /** A function as an operator with vmult(), for deal.II's solvers. */
+    struct OperatorFunction
+    {
+      std::function<void(LA::MPI::Vector &, const LA::MPI::Vector &)> apply;
+
+      void
+      vmult(LA::MPI::Vector &dst, const LA::MPI::Vector &src) const
+      {
+        apply(dst, src);
+      }
+    };
+
     /**
-     * Upper block-triangular preconditioner [[A, B^T], [0, S]]^{-1} with
-     * A^{-1} ~ one AMG cycle and S^{-1} ~ -mu M_p^{-1} (inner CG on M_p).
+     * Upper block-triangular preconditioner [[A, B^T], [0, S]]^{-1}: A^{-1}
+     * one AMG cycle (or, 'Displacement block solve' = inner CG, CG with it to
+     * 1e-8) and S^{-1} ~ -mu M_p^{-1} (inner CG on M_p; or, 'Schur
+     * complement' = exact, S = -B A^{-1} B^T itself by an inner FGMRES).
      */
     class BlockPreconditioner
     {
     public:
       using AMG = std::function<void(LA::MPI::Vector &, const LA::MPI::Vector &)>;
 
-      BlockPreconditioner(const LA::MPI::BlockSparseMatrix  &jacobian,
+      BlockPreconditioner(const LinearSolver::Parameters    &parameters,
+                          const LA::MPI::BlockSparseMatrix  &jacobian,
                           const LA::MPI::SparseMatrix       &mass,
                           const AMG                         &amg,
                           const LA::MPI::PreconditionJacobi &mass_jacobi,
                           const double                       shear_modulus)
-        : jacobian(jacobian)
+        : exact_displacement_block(parameters.displacement_block_solve == "inner CG")
+        , exact_schur_complement(parameters.schur_complement == "exact")
+        , jacobian(jacobian)
         , mass(mass)
         , amg(amg)
         , mass_jacobi(mass_jacobi)
@@ -394,30 +449,80 @@ namespace buckle
       void
       vmult(BlockVector &dst, const BlockVector &src) const
       {
-        // pressure: S y_p = r_p with S ~ -M_p / mu
-        {
-          SolverControl             control(200, 1e-3 * src.block(1).l2_norm());
-          SolverCG<LA::MPI::Vector> cg(control);
-          dst.block(1) = 0;
-          try
-            {
-              cg.solve(mass, dst.block(1), src.block(1), mass_jacobi);
-            }
-          catch (const SolverControl::NoConvergence &)
-            {}
-          dst.block(1) *= -shear_modulus;
-        }
+        if (exact_schur_complement)
+          solve_schur_complement(dst.block(1), src.block(1), src.block(0));
+        else
+          solve_scaled_mass(dst.block(1), src.block(1));
         // displacement: A y_u = r_u - B^T y_p
-        {
-          LA::MPI::Vector rhs(src.block(0));
-          LA::MPI::Vector tmp(src.block(0));
-          jacobian.block(0, 1).vmult(tmp, dst.block(1));
-          rhs -= tmp;
+        LA::MPI::Vector rhs(src.block(0));
+        LA::MPI::Vector tmp(src.block(0));
+        jacobian.block(0, 1).vmult(tmp, dst.block(1));
+        rhs -= tmp;
+        if (exact_displacement_block)
+          solve_displacement_block(dst.block(0), rhs, 1e-8);
+        else
           amg(dst.block(0), rhs);
-        }
       }
 
     private:
+      /** S y = r with S ~ -M_p / mu. */
+      void
+      solve_scaled_mass(LA::MPI::Vector &y, const LA::MPI::Vector &r) const
+      {
+        SolverControl             control(200, 1e-3 * r.l2_norm());
+        SolverCG<LA::MPI::Vector> cg(control);
+        y = 0;
+        try
+          {
+            cg.solve(mass, y, r, mass_jacobi);
+          }
+        catch (const SolverControl::NoConvergence &)
+          {}
+        y *= -shear_modulus;
+      }
+
+      /** A y = r by CG with the AMG, to @p relative. */
+      void
+      solve_displacement_block(LA::MPI::Vector       &y,
+                               const LA::MPI::Vector &r,
+                               const double           relative) const
+      {
+        SolverControl             control(2000, relative * r.l2_norm());
+        SolverCG<LA::MPI::Vector> cg(control);
+        const OperatorFunction    preconditioner{amg};
+        y = 0;
+        cg.solve(jacobian.block(0, 0), y, r, preconditioner);
+      }
+
+      /**
+       * S y = r with the exact S = -B A^{-1} B^T (B the Jacobian's block
+       * (1, 0)); @p displacement gives the layout of the u block.
+       */
+      void
+      solve_schur_complement(LA::MPI::Vector       &y,
+                             const LA::MPI::Vector &r,
+                             const LA::MPI::Vector &displacement) const
+      {
+        LA::MPI::Vector        u(displacement);
+        LA::MPI::Vector        z(displacement);
+        const OperatorFunction negative_schur{[&](LA::MPI::Vector &out, const LA::MPI::Vector &in) {
+          jacobian.block(0, 1).vmult(u, in);
+          solve_displacement_block(z, u, 1e-10);
+          jacobian.block(1, 0).vmult(out, z);
+        }};
+        const OperatorFunction scaled_mass{[&](LA::MPI::Vector &out, const LA::MPI::Vector &in) {
+          solve_scaled_mass(out, in);
+          out *= -1.0;
+        }};
+        SolverControl          control(500, 1e-8 * r.l2_norm());
+        SolverFGMRES<LA::MPI::Vector> fgmres(control);
+        y = 0;
+        fgmres.solve(negative_schur, y, r, scaled_mass);
+        y *= -1.0;
+      }
+
+      const bool                         exact_displacement_block;
+      const bool                         exact_schur_complement;
       const LA::MPI::BlockSparseMatrix  &jacobian;
       const LA::MPI::SparseMatrix       &mass;
       const AMG                         &amg;
@@ -440,8 +545,12 @@ namespace buckle
     const BlockPreconditioner::AMG amg = [this](LA::MPI::Vector &dst, const LA::MPI::Vector &src) {
       apply_amg(dst, src);
     };
-    const BlockPreconditioner preconditioner(
-      problem.block_jacobian, problem.pressure_mass.block(1, 1), amg, *mass_jacobi, shear_modulus);
+    const BlockPreconditioner preconditioner(parameters,
+                                             problem.block_jacobian,
+                                             problem.pressure_mass.block(1, 1),
+                                             amg,
+                                             *mass_jacobi,
+                                             shear_modulus);
     // FGMRES with at most max_iterations, from the current x; whether it
     // converged (x is then the last iterate either way).
     unsigned int iterations = 0;
@@ -475,7 +584,8 @@ namespace buckle
                                 1.0;
         const double limit =
           std::max(1.0, parameters.amg_reuse_factor * digits * std::max(fresh_iterations, 10u));
-        converged = fgmres(std::min(static_cast<unsigned int>(limit), parameters.max_iterations));
+        converged =
+          fgmres(std::min(static_cast<unsigned int>(limit), parameters.iteration_limit()));
         if (!converged)
           {
             Timer timer;
@@ -492,7 +602,7 @@ namespace buckle
         const unsigned int before = iterations;
         if (!std::isfinite(x.l2_norm()))
           x = 0;
-        converged        = fgmres(parameters.max_iterations);
+        converged        = fgmres(parameters.iteration_limit());
         fresh_iterations = std::max(iterations - before, before > 0 ? fresh_iterations : 0u);
         fresh_tolerance  = relative_tolerance;
       }

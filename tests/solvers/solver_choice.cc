@@ -5,7 +5,8 @@
 // coarse mesh of one layer, Newton on the refined one of two layers) with
 // the crossover below its DoFs, the refined mesh gets FGMRES; with FGMRES
 // allowed only 2 iterations it must give way to the direct solver at the
-// first Newton step and still reach the same solution.
+// first Newton step and still reach the same solution; likewise with its
+// 'Automatic iteration limit' at 2 (which 'Type = iterative' ignores).
 #include "test_tools.h"
 
 namespace
@@ -48,12 +49,22 @@ main(int argc, char **argv)
   direct.type                             = "direct";
   out << "Type = direct, 99162 DoFs, 2 layers: " << direct.choose(99162, 2).parameters.type
       << std::endl;
+  automatic.automatic_iteration_limit        = 2;
+  buckle::LinearSolver::Parameters iterative = automatic;
+  iterative.type                             = "iterative";
+  out << "iteration limit with 'Automatic iteration limit' = 2: automatic "
+      << automatic.choose(99162, 2).parameters.iteration_limit() << ", iterative "
+      << iterative.choose(99162, 2).parameters.iteration_limit() << std::endl;
 
-  const buckle::RunSummary plain  = run_small_disc("");
-  const buckle::RunSummary failed = run_small_disc("  set Maximum iterations = 2\n");
-  for (const auto *s : {&plain, &failed})
+  const buckle::RunSummary plain   = run_small_disc("");
+  const buckle::RunSummary failed  = run_small_disc("  set Maximum iterations = 2\n");
+  const buckle::RunSummary limited = run_small_disc("  set Automatic iteration limit = 2\n");
+  for (const auto *s : {&plain, &failed, &limited})
     {
-      out << (s == &plain ? "automatic:" : "automatic, FGMRES at most 2 iterations:") << std::endl;
+      out << (s == &plain  ? "automatic:" :
+              s == &failed ? "automatic, FGMRES at most 2 iterations:" :
+                             "automatic, 'Automatic iteration limit' 2:")
+          << std::endl;
       for (const auto &mesh : s->meshes)
         out << "  mesh level " << mesh.level << " (" << mesh.n_dofs
             << " DoFs): " << kind(mesh.linear_solver)
@@ -61,6 +72,9 @@ main(int argc, char **argv)
             << mesh.newton_steps.size() << " Newton steps" << std::endl;
     }
   const double a = plain.solution.energy.total(), b = failed.solution.energy.total();
+  const double c = limited.solution.energy.total();
   out << "Pi = " << buckle_test::round(a, 6) << "; the same after the switch to within 1e-9: "
-      << (std::abs(a - b) <= 1e-9 * std::abs(a) ? "yes" : "NO") << std::endl;
+      << (std::abs(a - b) <= 1e-9 * std::abs(a) && std::abs(a - c) <= 1e-9 * std::abs(a) ? "yes" :
+                                                                                           "NO")
+      << std::endl;
 }

@@ -6,6 +6,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <string>
@@ -32,6 +33,7 @@ namespace buckle
 
       std::string  type;
       unsigned int automatic_crossover;
+      unsigned int automatic_iteration_limit;
       /** Set by choose(): on a failed FGMRES solve, switch to the direct solver. */
       bool         fall_back_to_direct = false;
       std::string  direct_solver;
@@ -48,12 +50,29 @@ namespace buckle
       bool         column_aggregation;
       std::string  petsc_amg;
       bool         direct_on_coarse_meshes;
+      std::string  displacement_block_solve;
+      std::string  schur_complement;
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
       void
       add_parameters(dealii::ParameterHandler &prm);
       /** The entries of the iterative solver's algebraic multigrid (Trilinos ML, PETSc). */
       void
       add_amg_parameters(ParameterTools::Section &section);
+      /** The entries that replace parts of the block preconditioner by exact solves. */
+      void
+      add_diagnostic_parameters(ParameterTools::Section &section);
+
+      /**
+       * The FGMRES iteration limit of a Newton step: 'Maximum iterations',
+       * or with the direct solver to fall back to, 'Automatic iteration limit'
+       * if lower.
+       */
+      unsigned int
+      iteration_limit() const
+      {
+        return fall_back_to_direct ? std::min(max_iterations, automatic_iteration_limit) :
+                                     max_iterations;
+      }
 
       /** After choose(): whether the direct solver is the one. */
       bool
