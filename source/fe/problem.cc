@@ -124,7 +124,10 @@ namespace buckle
   Problem::Problem(MPI_Comm comm, const Scene &scene, const unsigned int degree)
     : comm(comm)
     , scene(scene)
-    , triangulation(comm)
+    // The level cells are kept for the geometric multigrid of the displacement block.
+    , triangulation(comm,
+                    Triangulation<3>::none,
+                    parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy)
     , fe(FE_Q<3>(degree), 3, FE_Q<3>(degree - 1), 1)
     , mapping(1)
     , dof_handler(triangulation)

@@ -19,48 +19,6 @@ namespace buckle
   {
     /** The degree the FEEvaluation templates are instantiated for. */
     constexpr unsigned int compiled_degree = 2;
-
-    /**
-     * The tangent as the symmetric 9 x 9 matrix M(a, b) = A[i][I][k][K] with
-     * a = 3 i + I, b = 3 k + K (A_iIkL = A_kKiI for a hyperelastic solid):
-     * its upper triangle row by row.
-     */
-    template <typename Number>
-    void
-    pack(const Tensor<4, 3> &A, const unsigned int lane, Tensor<1, 45, Number> &packed)
-    {
-      unsigned int n = 0;
-      for (unsigned int a = 0; a < 9; ++a)
-        for (unsigned int b = a; b < 9; ++b, ++n)
-          packed[n][lane] = A[a / 3][a % 3][b / 3][b % 3];
-    }
-
-    /** sum_{d,L} A[k][K][d][L] G[d][L], the packed tangent applied to a displacement gradient. */
-    template <typename Number>
-    Tensor<2, 3, Number>
-    contract(const Tensor<1, 45, Number> &packed, const Tensor<2, 3, Number> &G)
-    {
-      Number g[9], r[9];
-      for (unsigned int a = 0; a < 9; ++a)
-        {
-          g[a] = G[a / 3][a % 3];
-          r[a] = 0.0;
-        }
-      const Number *m = &packed[0];
-      for (unsigned int a = 0; a < 9; ++a)
-        {
-          r[a] += *m++ * g[a];
-          for (unsigned int b = a + 1; b < 9; ++b, ++m)
-            {
-              r[a] += *m * g[b];
-              r[b] += *m * g[a];
-            }
-        }
-      Tensor<2, 3, Number> A_G;
-      for (unsigned int a = 0; a < 9; ++a)
-        A_G[a / 3][a % 3] = r[a];
-      return A_G;
-    }
   } // namespace
 
   MatrixFreeJacobian::MatrixFreeJacobian(const Problem       &problem,
@@ -69,16 +27,12 @@ namespace buckle
     : problem(problem)
     , material(material)
     , storage(storage)
-    , stored_storage(storage)
+    , tangent(material, problem.scene.prestretch().displacement_gradient())
     , fe_u(FE_Q<3>(problem.fe.degree), 3)
     , fe_p(problem.fe.degree - 1)
     , dof_handler_u(problem.triangulation)
     , dof_handler_p(problem.triangulation)
-  {
-    // MooneyRivlin shows c1 and c2 through mu = 2 (c1 + c2) and p0 = 2 c1 + 4 c2.
-    c2 = 0.5 * (material.reference_pressure() - material.shear_modulus());
-    c1 = 0.5 * material.shear_modulus() - c2;
-  }
+  {}
 
   void
   MatrixFreeJacobian::set_tangent_storage(const TangentStorage new_storage)
@@ -93,6 +47,11 @@ namespace buckle
                 ExcMessage("MatrixFreeJacobian is compiled for polynomial degree 2 only"));
     dof_handler_u.distribute_dofs(fe_u);
     dof_handler_p.distribute_dofs(fe_p);
+    if (problem.triangulation.is_multilevel_hierarchy_constructed())
+      {
+        dof_handler_u.distribute_mg_dofs();
+        dof_handler_p.distribute_mg_dofs();
+      }
     owned_here[0] = dof_handler_u.locally_owned_dofs();
     owned_here[1] = dof_handler_p.locally_owned_dofs();
     DoFTools::extract_locally_relevant_dofs(dof_handler_u, relevant_here[0]);
@@ -119,10 +78,7 @@ namespace buckle
         data.initialize_dof_vector(v->block(1), 1);
         v->collect_sizes();
       }
-    cached_tangent.clear();
-    cached_JH.clear();
-    stored_F.clear();
-    stored_p.clear();
+    tangent.reinit(0, storage);
   }
 
   void
@@ -224,7 +180,6 @@ namespace buckle
     for (unsigned int b = 0; b < 2; ++b)
       copy_in(ghosted_state.block(b), b);
     src_here.update_ghost_values();
-    stored_storage = storage;
     evaluate_state<compiled_degree>(src_here);
     src_here.zero_out_ghost_values();
     compute_constrained_diagonal(ghosted_state);
@@ -236,97 +191,8 @@ namespace buckle
   {
     FEEvaluation<3, degree, degree + 1, 3, double>     phi_u(data, 0, 0);
     FEEvaluation<3, degree - 1, degree + 1, 1, double> phi_p(data, 1, 0);
-    const unsigned int                                 n_q = phi_u.n_q_points;
-    const std::size_t n_points = std::size_t(data.n_cell_batches()) * n_q;
-    const bool        cached   = stored_storage == TangentStorage::cached;
-    cached_tangent.resize(cached ? n_points : 0);
-    cached_JH.resize(cached ? n_points : 0);
-    stored_F.resize(cached ? 0 : n_points);
-    stored_p.resize(cached ? 0 : n_points);
-
-    // The unknown is the displacement from the prestretched state: F = F_p + Grad w.
-    const Tensor<2, 3> F_p =
-      unit_symmetric_tensor<3>() + problem.scene.prestretch().displacement_gradient();
-
-    for (unsigned int cell = 0; cell < data.n_cell_batches(); ++cell)
-      {
-        phi_u.reinit(cell);
-        phi_p.reinit(cell);
-        // The state as stored, constrained entries included (as FEValues reads it).
-        phi_u.read_dof_values_plain(state.block(0));
-        phi_u.evaluate(EvaluationFlags::gradients);
-        phi_p.read_dof_values_plain(state.block(1));
-        phi_p.evaluate(EvaluationFlags::values);
-        const unsigned int n_lanes = data.n_active_entries_per_cell_batch(cell);
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            const Tensor<2, 3, Number> grad_w = phi_u.get_gradient(q);
-            const Number               p_q    = phi_p.get_value(q);
-            Tensor<2, 3, Number>       F;
-            Number                     p = 0.0;
-            // Lanes without a cell get the prestretched, unstressed state.
-            for (unsigned int v = 0; v < Number::size(); ++v)
-              {
-                for (unsigned int i = 0; i < 3; ++i)
-                  for (unsigned int j = 0; j < 3; ++j)
-                    F[i][j][v] = F_p[i][j] + (v < n_lanes ? grad_w[i][j][v] : 0.0);
-                p[v] = v < n_lanes ? p_q[v] : 0.0;
-              }
-
-            const std::size_t index = std::size_t(cell) * n_q + q;
-            if (!cached)
-              {
-                stored_F[index] = F;
-                stored_p[index] = p;
-                continue;
-              }
-            cached_JH[index] = determinant(F) * transpose(invert(F));
-            for (unsigned int v = 0; v < Number::size(); ++v)
-              {
-                Tensor<2, 3> F_v;
-                for (unsigned int i = 0; i < 3; ++i)
-                  for (unsigned int j = 0; j < 3; ++j)
-                    F_v[i][j] = F[i][j][v];
-                pack(material.tangent(F_v, p[v]), v, cached_tangent[index]);
-              }
-          }
-      }
-  }
-
-  void
-  MatrixFreeJacobian::point_tangent(const unsigned int          index,
-                                    const bool                  with_tangent,
-                                    const Tensor<2, 3, Number> &G,
-                                    Tensor<2, 3, Number>       &A_G,
-                                    Tensor<2, 3, Number>       &JH) const
-  {
-    if (stored_storage == TangentStorage::cached)
-      {
-        JH = cached_JH[index];
-        if (with_tangent)
-          A_G = contract(cached_tangent[index], G);
-        return;
-      }
-
-    // MooneyRivlin::tangent's A applied to G, as the directional derivative of
-    //   P = 2 c1 F + 2 c2 (I1 F - F C) - p J F^-T:
-    // A : G = 2 c1 G + 2 c2 (2 (F : G) F + I1 G - G C - F G^T F - F F^T G)
-    //         - p J ((H : G) H - H G^T H),  H = F^-T.
-    const Tensor<2, 3, Number> &F = stored_F[index];
-    const Number                J = determinant(F);
-    const Tensor<2, 3, Number>  H = transpose(invert(F));
-    JH                            = J * H;
-    if (!with_tangent)
-      return;
-    const Tensor<2, 3, Number> Ft = transpose(F);
-    const Tensor<2, 3, Number> Gt = transpose(G);
-    const Tensor<2, 3, Number> C  = Ft * F;
-    const Number               I1 = trace(C);
-    const Number               FG = scalar_product(F, G);
-    const Number               HG = scalar_product(H, G);
-    A_G                           = (2.0 * c1) * G +
-          (2.0 * c2) * (2.0 * FG * F + I1 * G - G * C - F * Gt * F - F * (Ft * G)) -
-          (stored_p[index] * J) * (HG * H - H * Gt * H);
+    // The state as stored, constrained entries included (as FEValues reads it).
+    tangent.set_all(phi_u, phi_p, state.block(0), state.block(1), storage);
   }
 
   template <int degree>
@@ -362,7 +228,7 @@ namespace buckle
             Tensor<2, 3, Number> G, A_G, JH;
             if (with_u)
               G = phi_u.get_gradient(q);
-            point_tangent(cell * n_q + q, with_u, G, A_G, JH);
+            tangent.apply(std::size_t(cell) * n_q + q, with_u, G, A_G, JH);
             if (with_p)
               A_G -= phi_p.get_value(q) * JH;
             phi_u.submit_gradient(A_G, q);
@@ -478,24 +344,38 @@ namespace buckle
   }
 
   void
-  MatrixFreeJacobian::copy_in(const LA::MPI::Vector &src, const unsigned int block) const
+  MatrixFreeJacobian::to_own_numbering(const LA::MPI::Vector &src,
+                                       const unsigned int     block,
+                                       VectorType            &here) const
   {
     buffer.resize(owned_indices[block].size());
     src.extract_subvector_to(owned_indices[block], buffer);
-    VectorType &here = src_here.block(block);
     for (unsigned int k = 0; k < buffer.size(); ++k)
       here.local_element(local_positions[block][k]) = buffer[k];
   }
 
   void
-  MatrixFreeJacobian::copy_out(LA::MPI::Vector &dst, const unsigned int block) const
+  MatrixFreeJacobian::from_own_numbering(const VectorType  &here,
+                                         const unsigned int block,
+                                         LA::MPI::Vector   &dst) const
   {
     buffer.resize(owned_indices[block].size());
-    const VectorType &here = dst_here.block(block);
     for (unsigned int k = 0; k < buffer.size(); ++k)
       buffer[k] = here.local_element(local_positions[block][k]);
     dst.set(owned_indices[block], buffer);
     dst.compress(VectorOperation::insert);
+  }
+
+  void
+  MatrixFreeJacobian::copy_in(const LA::MPI::Vector &src, const unsigned int block) const
+  {
+    to_own_numbering(src, block, src_here.block(block));
+  }
+
+  void
+  MatrixFreeJacobian::copy_out(LA::MPI::Vector &dst, const unsigned int block) const
+  {
+    from_own_numbering(dst_here.block(block), block, dst);
   }
 
   void
@@ -528,7 +408,6 @@ namespace buckle
   std::size_t
   MatrixFreeJacobian::quadrature_data_memory() const
   {
-    return cached_tangent.memory_consumption() + cached_JH.memory_consumption() +
-           stored_F.memory_consumption() + stored_p.memory_consumption();
+    return tangent.memory_consumption();
   }
 } // namespace buckle

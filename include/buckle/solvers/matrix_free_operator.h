@@ -4,6 +4,7 @@
 #include <buckle/core/linear_algebra.h>
 #include <buckle/core/material.h>
 #include <buckle/fe/problem.h>
+#include <buckle/solvers/quadrature_tangent.h>
 
 #include <deal.II/base/aligned_vector.h>
 #include <deal.II/base/index_set.h>
@@ -45,17 +46,11 @@ namespace buckle
   {
   public:
     /**
-     * What set_state() keeps at each quadrature point: the tangent A (its
-     * 45 independent numbers under the major symmetry A_iIkK = A_kKiI) and
-     * J F^-T (cached), or F and p only, the tangent's action recomputed in
-     * every product from a copy of MooneyRivlin::tangent's formula
-     * (recomputed).
+     * What set_state() keeps at each quadrature point (QuadratureTangent):
+     * the tangent and J F^-T (cached), or F and p only (recomputed).
      */
-    enum class TangentStorage
-    {
-      cached,
-      recomputed
-    };
+    using TangentStorage = QuadratureTangent::Storage;
+    using VectorType     = dealii::LinearAlgebra::distributed::Vector<double>;
 
     MatrixFreeJacobian(const Problem      &problem,
                        const MooneyRivlin &material,
@@ -89,6 +84,49 @@ namespace buckle
     void
     vmult_pressure_coupling(LA::MPI::Vector &dst, const LA::MPI::Vector &src) const;
 
+    /** The displacement DoFHandler (FE_Q(2)^3, numbered rank by rank; with level DoFs if the
+     * triangulation keeps the multigrid hierarchy). */
+    const dealii::DoFHandler<3> &
+    displacement_dof_handler() const
+    {
+      return dof_handler_u;
+    }
+
+    /** The pressure DoFHandler (FE_Q(1), numbered as the displacement one). */
+    const dealii::DoFHandler<3> &
+    pressure_dof_handler() const
+    {
+      return dof_handler_p;
+    }
+
+    /**
+     * The owned entries of @p src (block @p block of a problem vector) into
+     * @p dst, a vector of this operator's numbering of that block (owned
+     * entries set, ghosts untouched).
+     */
+    void
+    to_own_numbering(const LA::MPI::Vector &src, unsigned int block, VectorType &dst) const;
+
+    /** The inverse of to_own_numbering(). */
+    void
+    from_own_numbering(const VectorType &src, unsigned int block, LA::MPI::Vector &dst) const;
+
+    /**
+     * The displacement block's locally owned constrained DoFs (local
+     * positions in the own numbering) and their diagonal entries.
+     */
+    const std::vector<unsigned int> &
+    constrained_displacement_positions() const
+    {
+      return constrained_positions[0];
+    }
+
+    const std::vector<double> &
+    constrained_displacement_diagonal() const
+    {
+      return constrained_diagonal[0];
+    }
+
     /** Bytes of the quadrature-point data set_state() keeps. */
     std::size_t
     quadrature_data_memory() const;
@@ -101,7 +139,6 @@ namespace buckle
     }
 
   private:
-    using VectorType      = dealii::LinearAlgebra::distributed::Vector<double>;
     using BlockVectorType = dealii::LinearAlgebra::distributed::BlockVector<double>;
     using Number          = dealii::VectorizedArray<double>;
     using CellRange       = std::pair<unsigned int, unsigned int>;
@@ -125,17 +162,6 @@ namespace buckle
                 const BlockVectorType &src,
                 const CellRange       &cells) const;
 
-    /**
-     * J F^-T at quadrature point @p index and, if @p with_tangent, A : @p G
-     * (cached or recomputed).
-     */
-    void
-    point_tangent(unsigned int                        index,
-                  bool                                with_tangent,
-                  const dealii::Tensor<2, 3, Number> &G,
-                  dealii::Tensor<2, 3, Number>       &A_G,
-                  dealii::Tensor<2, 3, Number>       &JH) const;
-
     void
     build_index_maps();
 
@@ -157,8 +183,7 @@ namespace buckle
     const Problem      &problem;
     const MooneyRivlin &material;
     TangentStorage      storage;
-    TangentStorage      stored_storage;
-    double              c1 = 0, c2 = 0;
+    QuadratureTangent   tangent;
 
     dealii::FESystem<3>               fe_u;
     dealii::FE_Q<3>                   fe_p;
@@ -179,11 +204,6 @@ namespace buckle
     /** Locally owned constrained DoFs (local positions, per block) and their diagonal. */
     std::vector<unsigned int> constrained_positions[2];
     std::vector<double>       constrained_diagonal[2];
-
-    dealii::AlignedVector<dealii::Tensor<1, 45, Number>> cached_tangent;
-    dealii::AlignedVector<dealii::Tensor<2, 3, Number>>  cached_JH;
-    dealii::AlignedVector<dealii::Tensor<2, 3, Number>>  stored_F;
-    dealii::AlignedVector<Number>                        stored_p;
 
     mutable BlockVectorType     src_here;
     mutable BlockVectorType     dst_here;
