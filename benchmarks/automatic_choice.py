@@ -3,10 +3,11 @@
 """'Linear solver/Type = automatic' on an unstable state: the iterative solver's worst case.
 
 The annulus of prm/paper/annulus-l0-20.prm at its common load, refined once (488,118
-DoFs) and followed by a deflation sweep with its defaults, as a user would run it
-without the wavenumber selection: the first solution there is the axisymmetric state,
-unstable with an index of about 25, whose displacement block is indefinite and which the
-AMG does not approximate. Runs, in one go from a private copy of the executable:
+DoFs), as a user would run it without the wavenumber selection: its first solution is
+the axisymmetric state, unstable with an index of about 25 (the stability analysis
+reports it), whose displacement block is indefinite and which the AMG does not
+approximate. A deflation sweep would start from it (and its deflated solves meet the
+same states); the runs stop after the first solution and its stability analysis. Runs, in one go from a private copy of the executable:
 
   automatic     today's choice (FGMRES, and the direct solver once a Newton step needs
                 more than 'Automatic iteration limit' iterations);
@@ -44,7 +45,7 @@ def run(executable, label, ranks, timeout):
         text = f.read()
     text += (buckle_runs.NO_SELECTION + f"set Output directory = {output}\n"
              "subsection Discretisation\n  set Global refinements = 1\nend\n"
-             "subsection Deflation\n  set Enabled = true\nend\n"
+             "subsection Deflation\n  set Enabled = false\nend\n"
              "subsection Linear solver\n" + VARIANTS[label] + "end\n")
     log_path = os.path.join(buckle_runs.RESULTS, f"automatic_choice-{tag}.log")
     status, log, elapsed = buckle_runs.run(text, ranks, executable, log_path, timeout=timeout,
@@ -54,13 +55,13 @@ def run(executable, label, ranks, timeout):
     first = fine.split("converged", 1)[0] if "converged" in fine else fine
     steps = [(int(its), float(sec)) for _, its, sec in STEP.findall(first)]
     fallback = re.search(r"linear solver: (FGMRES did not converge in \d+ iterations)", log)
-    first_time = re.search(r"first solution .* ([0-9.]+) s", log)
+    index = re.search(r"index (\d+)", log)
     s = buckle_runs.read_summary(output)
     return {"status": status, "elapsed": elapsed, "steps": steps,
             "fallback": fallback.group(1) if fallback else "",
             "memory": s.get("peak_memory_per_rank_mib") if s else None,
             "dofs": buckle_runs.final_mesh(s).get("dofs") if s else None,
-            "first": first_time.group(1) if first_time else ""}
+            "index": index.group(1) if index else ""}
 
 
 def main():
@@ -83,18 +84,19 @@ def main():
 
     lines = [f"Measured {buckle_runs.stamp()}, {args.ranks} rank(s), command "
              f"`{buckle_runs.command_line()}`.", "",
-             "`prm/paper/annulus-l0-20.prm` with Global refinements 1, the deflation sweep "
-             "with its defaults and no wavenumber selection: the first solution's Newton "
-             "steps on the fine mesh (the axisymmetric state, unstable).", "",
+             "`prm/paper/annulus-l0-20.prm` with Global refinements 1, no wavenumber "
+             "selection and no deflation sweep: the first solution's Newton steps on the "
+             "fine mesh (the axisymmetric state) and its index.", "",
              "| Linear solver | DoFs | Newton steps: FGMRES iterations (s) | switch to the "
-             "direct solver | run status | run wall time [s] | peak memory per rank [MiB] |",
-             "|---|---|---|---|---|---|---|"]
+             "direct solver | index | run status | run wall time [s] "
+             "| peak memory per rank [MiB] |",
+             "|---|---|---|---|---|---|---|---|"]
     for label, r in rows:
         steps = ", ".join(f"{its} ({sec:.0f})" for its, sec in r["steps"])
         status = "timed out" if r["status"] == "timeout" else str(r["status"])
         memory = f"{r['memory']:.0f}" if r["memory"] else ""
-        lines.append(f"| {label} | {r['dofs'] or ''} | {steps} | {r['fallback']} | {status} "
-                     f"| {r['elapsed']:.0f} | {memory} |")
+        lines.append(f"| {label} | {r['dofs'] or ''} | {steps} | {r['fallback']} "
+                     f"| {r['index']} | {status} | {r['elapsed']:.0f} | {memory} |")
     buckle_runs.write_report(args.output, "\n".join(lines) + "\n")
 
 
