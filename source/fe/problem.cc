@@ -215,6 +215,9 @@ namespace buckle
     if (use_block_matrix)
       {
         reinit_block_matrix(block_jacobian, coupling, true);
+      }
+    if (use_block_matrix || use_pressure_mass)
+      {
         Table<2, DoFTools::Coupling> mass_coupling(4, 4);
         for (unsigned int c = 0; c < 4; ++c)
           for (unsigned int d = 0; d < 4; ++d)

@@ -23,13 +23,14 @@ namespace buckle
   {
     if (linear_solver)
       earlier_setup_seconds += linear_solver->setup_seconds();
-    linear_solver = std::make_unique<LinearSolver>(parameters, problem, material.shear_modulus());
+    linear_solver     = std::make_unique<LinearSolver>(parameters, problem, material);
     solver_parameters = parameters;
     fallback_reason.clear();
     direct                        = parameters.is_direct();
     monolithic                    = LinearSolver::uses_monolithic_jacobian(parameters);
     problem.use_monolithic_matrix = monolithic;
-    problem.use_block_matrix      = !monolithic;
+    problem.use_block_matrix      = !monolithic && !parameters.is_matrix_free();
+    problem.use_pressure_mass     = parameters.is_matrix_free();
     solver_prepared               = false;
     jacobian_ready                = false; // the matrices it needs are yet to be assembled
   }
@@ -71,7 +72,7 @@ namespace buckle
     TimerOutput::Scope scope(timer, with_jacobian ? "assemble Jacobian" : "assemble residual");
     const BlockVector  ghosted = problem.make_ghosted(x);
     AssemblyReport     report;
-    if (!with_jacobian)
+    if (!with_jacobian || solver_parameters.is_matrix_free())
       report = assembly.assemble_internal<LA::MPI::SparseMatrix>(ghosted, nullptr, residual);
     else if (monolithic)
       report = assembly.assemble_internal(ghosted, &problem.monolithic_jacobian, residual);
@@ -80,6 +81,8 @@ namespace buckle
     residual.add(-load, external_force_vector);
     // For a switch to the direct solver and for has_jacobian_at() (a copy
     // costs a thousandth of the assembly).
+    if (with_jacobian && solver_parameters.is_matrix_free())
+      linear_solver->set_state(ghosted); // instead of the assembled Jacobian
     if (with_jacobian)
       {
         last_state = x;
@@ -152,6 +155,29 @@ namespace buckle
     fallback_reason = why;
     problem.setup_matrices();
     evaluate(state, last_load, true);
+  }
+
+  void
+  ElasticitySystem::assemble_jacobian_matrix(const BlockVector &x)
+  {
+    if (!solver_parameters.is_matrix_free())
+      {
+        if (!has_jacobian_at(x)) // as after a converged Newton solve
+          evaluate(x, 1.0, true);
+        return;
+      }
+    TimerOutput::Scope scope(timer, "assemble Jacobian");
+    if (!problem.use_block_matrix)
+      {
+        // The matrix for the rest of this mesh; the solves stay matrix-free
+        // (prepare() takes the pressure mass anew).
+        problem.use_block_matrix = true;
+        problem.setup_matrices();
+        assembly.assemble_pressure_mass(problem.pressure_mass, 1.0);
+        solver_prepared = false;
+      }
+    BlockVector scratch = problem.make_vector();
+    assembly.assemble_internal(problem.make_ghosted(x), &problem.block_jacobian, scratch);
   }
 
   bool

@@ -105,7 +105,7 @@ namespace buckle
   {
     LinearSolver::Parameters path = linear_solver;
     if (path_level() < discretisation.global_refinements && linear_solver.direct_on_coarse_meshes &&
-        linear_solver.type == "iterative")
+        (linear_solver.type == "iterative" || linear_solver.is_matrix_free()))
       path.type = "direct";
     return path;
   }

@@ -4,6 +4,7 @@
 // requires is the model's check().
 #include <buckle/fe/load_parameter.h>
 #include <buckle/run/configuration.h>
+#include <buckle/scenes/circular_scene.h>
 
 #include <sstream>
 #include <string>
@@ -134,6 +135,33 @@ namespace buckle
                               "not with a voltage series or a fit in the same run");
     }
 
+    /** Where the matrix-free solver's displacement multigrid can run. */
+    void
+    check_matrix_free(const Configuration &c)
+    {
+      if (!c.linear_solver.is_matrix_free())
+        return;
+      const auto *circular = c.scene().circular();
+      ParameterTools::require(c.discretisation.degree == 2 &&
+                                (circular == nullptr || circular->symmetry_order() == 2),
+                              "Linear solver",
+                              "Type",
+                              "'matrix-free' needs 'Discretisation/Polynomial degree' = 2 and "
+                              "coordinate-aligned mirror planes (no sector other than pi/2)");
+#ifdef BUCKLE_USE_PETSC
+      ParameterTools::require(false,
+                              "Linear solver",
+                              "Type",
+                              "'matrix-free' needs the Trilinos back end");
+#endif
+      ParameterTools::require(c.linear_solver.displacement_block_solve == "AMG cycle" &&
+                                c.linear_solver.schur_complement == "pressure mass",
+                              "Linear solver",
+                              "Type",
+                              "'matrix-free' has no 'Displacement block solve' = inner CG or "
+                              "'Schur complement' = exact");
+    }
+
     void
     check_prestretch(const Configuration &c)
     {
@@ -195,6 +223,7 @@ namespace buckle
   Configuration::check_across_subsections() const
   {
     check_prestretch(*this);
+    check_matrix_free(*this);
     check_thresholds(*this);
     check_search(*this);
     check_branches(*this);

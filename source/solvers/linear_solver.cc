@@ -32,11 +32,19 @@ namespace buckle
     section.add("Type",
                 type,
                 "automatic",
-                Patterns::Selection("automatic|direct|iterative"),
+                Patterns::Selection("automatic|direct|iterative|matrix-free"),
                 "'direct': sparse LU of the whole Jacobian (robust, memory grows "
                 "fast); 'iterative': FGMRES with a block preconditioner (AMG with "
                 "rigid-body and plate-bending modes on the displacement block, "
-                "pressure mass matrix for the Schur complement). 'automatic': "
+                "pressure mass matrix for the Schur complement). 'matrix-free': "
+                "FGMRES on the Jacobian's product without a matrix (sum "
+                "factorisation), the block preconditioner with one geometric "
+                "multigrid V-cycle for the displacement block; no Jacobian is "
+                "assembled (the memory of the matrix and its AMG saved), for "
+                "polynomial degree 2 on quarter, half or full domains or sectors "
+                "pi/2, Trilinos back end only; where FGMRES needs more than "
+                "'Automatic iteration limit' iterations, the direct solver for the "
+                "rest of the mesh. 'automatic': "
                 "chosen for each mesh, the direct solver where the mesh has one "
                 "element layer through the sheet's thickness (there FGMRES needs "
                 "many times the iterations) or fewer DoFs than 'Automatic "
@@ -56,7 +64,8 @@ namespace buckle
                 automatic_iteration_limit,
                 "150",
                 Patterns::Integer(1),
-                "'Type' = automatic, where it chose the iterative solver: a Newton "
+                "'Type' = automatic, where it chose the iterative solver, and 'Type' "
+                "= matrix-free: a Newton "
                 "step's FGMRES stops after this many iterations (or 'Maximum "
                 "iterations' if fewer) and the direct solver takes over for the rest "
                 "of the mesh. On stable states of the sheets FGMRES needs 15-60; on "
@@ -82,7 +91,8 @@ namespace buckle
                 direct_on_coarse_meshes,
                 "true",
                 Patterns::Bool(),
-                "With nested iteration and 'Type' = iterative, follow the load path "
+                "With nested iteration and 'Type' = iterative or matrix-free, follow "
+                "the load path "
                 "on the coarse mesh with the direct solver (the flat, thin sheet is "
                 "too ill-conditioned for the iterative solver there); 'Type' applies "
                 "on the finer meshes. 'automatic' chooses on every mesh itself.");
@@ -106,6 +116,29 @@ namespace buckle
                 "Iterative solver: FGMRES restart length.");
     add_amg_parameters(section);
     add_diagnostic_parameters(section);
+    add_multigrid_parameters(section);
+  }
+
+  void
+  LinearSolver::Parameters::add_multigrid_parameters(ParameterTools::Section &section)
+  {
+    section.add("Multigrid smoother degree",
+                multigrid_smoother_degree,
+                "4",
+                Patterns::Integer(1),
+                "'Type' = matrix-free: the degree of the Chebyshev polynomial (around "
+                "point Jacobi) that smooths on each level of the displacement "
+                "multigrid, before and after the coarse-grid correction: the number "
+                "of operator products per smoothing step. Higher: fewer FGMRES "
+                "iterations, each dearer.");
+    section.add("Multigrid smoothing range",
+                multigrid_smoothing_range,
+                "15",
+                Patterns::Double(1.0),
+                "'Type' = matrix-free: the Chebyshev smoother damps the eigenvalues "
+                "of the Jacobi-scaled level operator in [lambda_max / this, "
+                "lambda_max] (lambda_max estimated by CG on each level); the rest is "
+                "left to the coarser levels.");
   }
 
   void
@@ -245,6 +278,12 @@ namespace buckle
     if (type != "automatic")
       {
         choice.reason = "as 'Linear solver/Type' says";
+        if (is_matrix_free())
+          {
+            choice.parameters.fall_back_to_direct = true;
+            choice.reason += "; the direct solver if FGMRES needs more than " +
+                             std::to_string(choice.parameters.iteration_limit()) + " iterations";
+          }
         return choice;
       }
     if (layers == 1)
@@ -270,16 +309,19 @@ namespace buckle
     return choice;
   }
 
-  LinearSolver::LinearSolver(const Parameters &parameters,
-                             Problem          &problem,
-                             const double      shear_modulus)
+  LinearSolver::LinearSolver(const Parameters   &parameters,
+                             Problem            &problem,
+                             const MooneyRivlin &material)
     : parameters(parameters)
     , problem(problem)
-    , shear_modulus(shear_modulus)
+    , material(material)
+    , shear_modulus(material.shear_modulus())
     , relative_tolerance(parameters.relative_tolerance)
   {
-    AssertThrow(parameters.type == "direct" || parameters.type == "iterative",
-                ExcMessage("LinearSolver needs 'direct' or 'iterative': choose() first"));
+    AssertThrow(parameters.type == "direct" || parameters.type == "iterative" ||
+                  parameters.is_matrix_free(),
+                ExcMessage("LinearSolver needs 'direct', 'iterative' or 'matrix-free': "
+                           "choose() first"));
   }
 
   LinearSolver::~LinearSolver() = default;
@@ -289,6 +331,30 @@ namespace buckle
   {
     back_end.reset();
     mass_jacobi.reset();
+    multigrid.reset();
+    matrix_free_jacobian.reset();
+  }
+
+  void
+  LinearSolver::set_state(const BlockVector &ghosted_state)
+  {
+    if (!parameters.is_matrix_free())
+      return;
+    Timer timer;
+    if (!matrix_free_jacobian)
+      {
+        matrix_free_jacobian = std::make_unique<MatrixFreeJacobian>(problem, material);
+        matrix_free_jacobian->reinit();
+        DisplacementMultigrid::Parameters mg;
+        mg.smoother_degree = parameters.multigrid_smoother_degree;
+        mg.smoothing_range = parameters.multigrid_smoothing_range;
+        multigrid =
+          std::make_unique<DisplacementMultigrid>(problem, material, *matrix_free_jacobian, mg);
+        multigrid->reinit();
+      }
+    matrix_free_jacobian->set_state(ghosted_state);
+    multigrid->set_state(ghosted_state);
+    setup_seconds_total += timer.wall_time();
   }
 
   LinearSolver::NearNullSpace
@@ -392,14 +458,24 @@ namespace buckle
         setup_seconds_total += timer.wall_time();
         return;
       }
-    // Keep the hierarchy of an earlier Jacobian while it still works (see
-    // solve()).
-    const bool reuse = back_end && parameters.amg_reuse_factor > 0 && last_solve_converged;
-    if (!reuse)
-      prepare_amg();
-    amg_is_fresh = !reuse;
+    if (parameters.is_matrix_free())
+      {
+        AssertThrow(multigrid, ExcMessage("'matrix-free' needs set_state() before prepare()"));
+        amg_is_fresh = true; // set_state() built the multigrid for this state
+      }
+    else
+      {
+        // Keep the hierarchy of an earlier Jacobian while it still works (see
+        // solve()).
+        const bool reuse = back_end && parameters.amg_reuse_factor > 0 && last_solve_converged;
+        if (!reuse)
+          prepare_amg();
+        amg_is_fresh = !reuse;
+      }
     setup_seconds_total += timer.wall_time();
-    if (!mass_jacobi)
+    // The matrix-free solver's pressure mass can be rebuilt on the same mesh
+    // (ElasticitySystem::assemble_jacobian_matrix()).
+    if (!mass_jacobi || parameters.is_matrix_free())
       {
         mass_jacobi = std::make_unique<LA::MPI::PreconditionJacobi>();
         mass_jacobi->initialize(problem.pressure_mass.block(1, 1));
@@ -431,17 +507,25 @@ namespace buckle
     public:
       using AMG = std::function<void(LA::MPI::Vector &, const LA::MPI::Vector &)>;
 
+      /**
+       * @p amg applies A^{-1} approximately; @p coupling, B^T (empty: the
+       * Jacobian's block (0, 1)). The exact modes need the assembled @p jacobian.
+       */
       BlockPreconditioner(const LinearSolver::Parameters    &parameters,
                           const LA::MPI::BlockSparseMatrix  &jacobian,
                           const LA::MPI::SparseMatrix       &mass,
                           const AMG                         &amg,
                           const LA::MPI::PreconditionJacobi &mass_jacobi,
-                          const double                       shear_modulus)
-        : exact_displacement_block(parameters.displacement_block_solve == "inner CG")
-        , exact_schur_complement(parameters.schur_complement == "exact")
+                          const double                       shear_modulus,
+                          const AMG                         &coupling = AMG())
+        : exact_displacement_block(parameters.displacement_block_solve == "inner CG" &&
+                                   !parameters.is_matrix_free())
+        , exact_schur_complement(parameters.schur_complement == "exact" &&
+                                 !parameters.is_matrix_free())
         , jacobian(jacobian)
         , mass(mass)
         , amg(amg)
+        , coupling(coupling)
         , mass_jacobi(mass_jacobi)
         , shear_modulus(shear_modulus)
       {}
@@ -456,7 +540,10 @@ namespace buckle
         // displacement: A y_u = r_u - B^T y_p
         LA::MPI::Vector rhs(src.block(0));
         LA::MPI::Vector tmp(src.block(0));
-        jacobian.block(0, 1).vmult(tmp, dst.block(1));
+        if (coupling)
+          coupling(tmp, dst.block(1));
+        else
+          jacobian.block(0, 1).vmult(tmp, dst.block(1));
         rhs -= tmp;
         if (exact_displacement_block)
           solve_displacement_block(dst.block(0), rhs, 1e-8);
@@ -526,6 +613,7 @@ namespace buckle
       const LA::MPI::BlockSparseMatrix  &jacobian;
       const LA::MPI::SparseMatrix       &mass;
       const AMG                         &amg;
+      const AMG                          coupling;
       const LA::MPI::PreconditionJacobi &mass_jacobi;
       const double                       shear_modulus;
     };
@@ -542,15 +630,26 @@ namespace buckle
       }
 
     const double                   target = relative_tolerance * b.l2_norm();
-    const BlockPreconditioner::AMG amg = [this](LA::MPI::Vector &dst, const LA::MPI::Vector &src) {
-      apply_amg(dst, src);
+    const bool                     mf     = parameters.is_matrix_free();
+    const BlockPreconditioner::AMG amg    = [this, mf](LA::MPI::Vector       &dst,
+                                                    const LA::MPI::Vector &src) {
+      if (mf)
+        multigrid->vmult(dst, src);
+      else
+        apply_amg(dst, src);
     };
+    const BlockPreconditioner::AMG coupling =
+      mf ? BlockPreconditioner::AMG([this](LA::MPI::Vector &dst, const LA::MPI::Vector &src) {
+        matrix_free_jacobian->vmult_pressure_coupling(dst, src);
+      }) :
+           BlockPreconditioner::AMG();
     const BlockPreconditioner preconditioner(parameters,
                                              problem.block_jacobian,
                                              problem.pressure_mass.block(1, 1),
                                              amg,
                                              *mass_jacobi,
-                                             shear_modulus);
+                                             shear_modulus,
+                                             coupling);
     // FGMRES with at most max_iterations, from the current x; whether it
     // converged (x is then the last iterate either way).
     unsigned int iterations = 0;
@@ -562,7 +661,10 @@ namespace buckle
       bool converged = true;
       try
         {
-          solver.solve(problem.block_jacobian, x, b, preconditioner);
+          if (mf)
+            solver.solve(*matrix_free_jacobian, x, b, preconditioner);
+          else
+            solver.solve(problem.block_jacobian, x, b, preconditioner);
         }
       catch (const SolverControl::NoConvergence &)
         {

@@ -322,6 +322,8 @@ namespace buckle
     if (type == "automatic")
       return "automatic (PETSc: MUMPS or FGMRES + " + petsc_amg +
              " AMG/Schur, chosen for each mesh)";
+    if (is_matrix_free())
+      return type + " (FGMRES + geometric multigrid/Schur, no Jacobian assembled)";
     return is_direct() ? type + " (PETSc MUMPS)" :
                          type + " (PETSc: FGMRES + " + petsc_amg + " AMG/Schur)";
   }

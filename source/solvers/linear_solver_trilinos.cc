@@ -169,6 +169,8 @@ namespace buckle
       direct_solver == "MUMPS LDL^T" ? "MUMPS LDL^T through PETSc" : direct_solver;
     if (type == "automatic")
       return "automatic (Trilinos: " + direct + " or FGMRES + ML AMG/Schur, chosen for each mesh)";
+    if (is_matrix_free())
+      return type + " (FGMRES + geometric multigrid/Schur, no Jacobian assembled)";
     return is_direct() ? type + " (Trilinos back end, " + direct + ")" :
                          type + " (Trilinos: FGMRES + ML AMG/Schur)";
   }

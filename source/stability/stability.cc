@@ -103,8 +103,7 @@ namespace buckle
       return result;
     Timer          timer;
     const Problem &problem = level.problem;
-    if (!level.system.has_jacobian_at(x)) // as after a converged Newton solve
-      level.system.evaluate(x, 1.0, true);
+    level.system.assemble_jacobian_matrix(x);
     const ContiguousNumbering numbering(problem);
     const std::size_t         entries = problem.use_monolithic_matrix ?
                                           problem.monolithic_jacobian.n_nonzero_elements() :

@@ -144,10 +144,12 @@ namespace buckle
     /**
      * Which matrices setup_system() builds: the monolithic Jacobian (the
      * Trilinos direct solvers; not with PETSc) and/or the block Jacobian with
-     * the pressure mass matrix (block preconditioner, PETSc direct solver).
+     * the pressure mass matrix (block preconditioner, PETSc direct solver),
+     * and/or the pressure mass matrix alone (the matrix-free solver).
      */
     bool                       use_monolithic_matrix = true;
     bool                       use_block_matrix      = false;
+    bool                       use_pressure_mass     = false;
     LA::MPI::SparseMatrix      monolithic_jacobian;
     LA::MPI::BlockSparseMatrix block_jacobian;
     LA::MPI::BlockSparseMatrix pressure_mass;

@@ -78,6 +78,17 @@ namespace buckle
     bool
     has_jacobian_at(const BlockVector &x) const;
 
+    /**
+     * The Jacobian at @p x assembled into the problem's matrices, for the
+     * consumers of the matrix itself (the stability analysis). With the
+     * matrix-free solver, which assembles none for its solves, this builds
+     * the block Jacobian (kept for the rest of the mesh) and assembles it;
+     * otherwise it evaluates at @p x unless the last evaluation's Jacobian
+     * is at @p x already.
+     */
+    void
+    assemble_jacobian_matrix(const BlockVector &x);
+
     /** The external force at full load (dead loads of the scene's current loads). */
     const BlockVector &
     external_force() const

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 #pragma once
 
+#include <buckle/core/material.h>
 #include <buckle/core/parameter_tools.h>
 #include <buckle/fe/problem.h>
+#include <buckle/solvers/displacement_multigrid.h>
+#include <buckle/solvers/matrix_free_operator.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -19,7 +22,10 @@ namespace buckle
    * factorisation (MUMPS by default) of the Jacobian, or FGMRES with a block
    * upper-triangular preconditioner: one AMG V-cycle (its near-null space the
    * six rigid-body and three plate-bending modes) for the displacement block and
-   * -mu M_p^{-1} for the Schur complement. What is common to both back ends
+   * -mu M_p^{-1} for the Schur complement; or ('matrix-free') FGMRES on the
+   * MatrixFreeJacobian, linearised by set_state(), with the same block
+   * preconditioner around one DisplacementMultigrid V-cycle, no Jacobian
+   * assembled. What is common to both back ends
    * is in linear_solver.cc; the direct solver and the AMG of each back end in
    * linear_solver_trilinos.cc (Amesos, ML) and linear_solver_petsc.cc
    * (MUMPS, ML through PCML or GAMG), of which CMake compiles the one it selected.
@@ -52,6 +58,8 @@ namespace buckle
       bool         direct_on_coarse_meshes;
       std::string  displacement_block_solve;
       std::string  schur_complement;
+      unsigned int multigrid_smoother_degree;
+      double       multigrid_smoothing_range;
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
       void
       add_parameters(dealii::ParameterHandler &prm);
@@ -61,6 +69,9 @@ namespace buckle
       /** The entries that replace parts of the block preconditioner by exact solves. */
       void
       add_diagnostic_parameters(ParameterTools::Section &section);
+      /** The entries of the matrix-free solver's geometric multigrid. */
+      void
+      add_multigrid_parameters(ParameterTools::Section &section);
 
       /**
        * The FGMRES iteration limit of a Newton step: 'Maximum iterations',
@@ -81,13 +92,21 @@ namespace buckle
         return type == "direct";
       }
 
+      /** After choose(): whether the matrix-free FGMRES is the one (no Jacobian assembled). */
+      bool
+      is_matrix_free() const
+      {
+        return type == "matrix-free";
+      }
+
       /** The solver for one mesh, and why: what choose() returns. */
       struct Choice;
 
       /**
        * The solver for a mesh with @p n_dofs DoFs and @p layers element
        * layers through the sheet's thickness (0: not a sheet). 'direct' and
-       * 'iterative' are taken as they are; 'automatic' is the direct solver
+       * 'iterative' are taken as they are, 'matrix-free' with the fall-back
+       * to the direct solver; 'automatic' is the direct solver
        * on one element layer (where FGMRES with the AMG converges poorly) and
        * below 'Automatic crossover' DoFs, else the iterative solver with a
        * fall-back to the direct one.
@@ -121,8 +140,17 @@ namespace buckle
     static bool
     uses_monolithic_jacobian(const Parameters &parameters);
 
-    LinearSolver(const Parameters &parameters, Problem &problem, double shear_modulus);
+    LinearSolver(const Parameters &parameters, Problem &problem, const MooneyRivlin &material);
     ~LinearSolver();
+
+    /**
+     * 'matrix-free': linearise the Jacobian's product and the multigrid at
+     * @p ghosted_state (where the Jacobian would otherwise be assembled);
+     * builds both on the current mesh first if reset() dropped them.
+     * Other types: nothing.
+     */
+    void
+    set_state(const BlockVector &ghosted_state);
 
     /**
      * Prepare for a new matrix (after assembly). For the iterative solver,
@@ -213,13 +241,17 @@ namespace buckle
     void
     apply_amg(LA::MPI::Vector &dst, const LA::MPI::Vector &src) const;
 
-    const Parameters parameters;
-    Problem         &problem;
-    double           shear_modulus;
-    double           relative_tolerance; // of the next solves
+    const Parameters    parameters;
+    Problem            &problem;
+    const MooneyRivlin &material;
+    double              shear_modulus;
+    double              relative_tolerance; // of the next solves
 
     std::unique_ptr<BackEnd, BackEndDeleter>     back_end;
     std::unique_ptr<LA::MPI::PreconditionJacobi> mass_jacobi;
+    // 'matrix-free': the Jacobian's product and the displacement multigrid.
+    std::unique_ptr<MatrixFreeJacobian>    matrix_free_jacobian;
+    std::unique_ptr<DisplacementMultigrid> multigrid;
 
     // For 'AMG reuse factor': whether the hierarchy was built for the
     // current Jacobian, the FGMRES iterations with it when it was (and to
