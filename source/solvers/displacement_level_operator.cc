@@ -79,6 +79,16 @@ namespace buckle
       *this->data, constraints, matrix, &DisplacementLevelOperator::local_compute, this, 0, 0);
   }
 
+  void
+  DisplacementLevelOperator::compute_column_blocks(ColumnBlockJacobi &blocks,
+                                                   const Mapping<3>  &mapping,
+                                                   const IndexSet    &constrained) const
+  {
+    blocks.initialize(*this->data, mapping, constrained, [this](Integrator &phi) {
+      local_compute(phi);
+    });
+  }
+
   std::size_t
   DisplacementLevelOperator::quadrature_data_memory() const
   {

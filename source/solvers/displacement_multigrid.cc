@@ -5,6 +5,7 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/grid/manifold.h>
+#include <deal.II/lac/diagonal_matrix.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/multigrid/mg_tools.h>
@@ -245,7 +246,8 @@ namespace buckle
     for (unsigned int level = 0; level < n; ++level)
       {
         operators[level].set_state(state_u[level], state_p[level]);
-        operators[level].compute_diagonal();
+        if (parameters.relaxation == Relaxation::point_jacobi)
+          operators[level].compute_diagonal();
       }
     setup_smoothers();
     coarse    = std::make_unique<CoarseSolver>(operators[0],
@@ -264,21 +266,45 @@ namespace buckle
   void
   DisplacementMultigrid::setup_smoothers()
   {
+    const unsigned int n = n_levels();
     if (parameters.smoother_degree == 0)
+      smoother = std::make_unique<MGSmootherIdentity<VectorType>>();
+    else if (parameters.relaxation == Relaxation::point_jacobi)
       {
-        smoother = std::make_unique<MGSmootherIdentity<VectorType>>();
-        return;
+        MGLevelObject<std::shared_ptr<DiagonalMatrix<VectorType>>> diagonals(0, n - 1);
+        for (unsigned int level = 0; level < n; ++level)
+          diagonals[level] = operators[level].get_matrix_diagonal_inverse();
+        setup_chebyshev<PointSmoother>(diagonals);
       }
-    const unsigned int                               n = n_levels();
-    MGLevelObject<typename Smoother::AdditionalData> data(0, n - 1);
+    else
+      {
+        column_blocks.resize(0, n - 1);
+        for (unsigned int level = 0; level < n; ++level)
+          {
+            column_blocks[level] = std::make_shared<ColumnBlockJacobi>();
+            operators[level].compute_column_blocks(*column_blocks[level],
+                                                   problem.mapping,
+                                                   constrained_u.get_boundary_indices(level));
+          }
+        setup_chebyshev<ColumnSmoother>(column_blocks);
+      }
+  }
+
+  template <typename SmootherType, typename PreconditionerType>
+  void
+  DisplacementMultigrid::setup_chebyshev(
+    const MGLevelObject<std::shared_ptr<PreconditionerType>> &preconditioners)
+  {
+    const unsigned int                                   n = n_levels();
+    MGLevelObject<typename SmootherType::AdditionalData> data(0, n - 1);
     for (unsigned int level = 0; level < n; ++level)
       {
         data[level].smoothing_range     = parameters.smoothing_range;
         data[level].degree              = parameters.smoother_degree;
         data[level].eig_cg_n_iterations = parameters.eigenvalue_iterations;
-        data[level].preconditioner      = operators[level].get_matrix_diagonal_inverse();
+        data[level].preconditioner      = preconditioners[level];
       }
-    auto relaxation = std::make_unique<mg::SmootherRelaxation<Smoother, VectorType>>();
+    auto relaxation = std::make_unique<mg::SmootherRelaxation<SmootherType, VectorType>>();
     relaxation->initialize(operators, data);
     smoother = std::move(relaxation);
   }
@@ -306,6 +332,17 @@ namespace buckle
     std::size_t bytes = 0;
     for (unsigned int level = operators.min_level(); level <= operators.max_level(); ++level)
       bytes += operators[level].quadrature_data_memory();
+    return bytes;
+  }
+
+  std::size_t
+  DisplacementMultigrid::smoother_memory() const
+  {
+    std::size_t bytes = 0;
+    if (column_blocks.n_levels() > 0)
+      for (unsigned int level = column_blocks.min_level(); level <= column_blocks.max_level();
+           ++level)
+        bytes += column_blocks[level] ? column_blocks[level]->memory_consumption() : 0;
     return bytes;
   }
 } // namespace buckle

@@ -122,21 +122,33 @@ namespace buckle
   void
   LinearSolver::Parameters::add_multigrid_parameters(ParameterTools::Section &section)
   {
-    section.add("Multigrid smoother degree",
-                multigrid_smoother_degree,
-                "4",
-                Patterns::Integer(1),
-                "'Type' = matrix-free: the degree of the Chebyshev polynomial (around "
-                "point Jacobi) that smooths on each level of the displacement "
-                "multigrid, before and after the coarse-grid correction: the number "
-                "of operator products per smoothing step. Higher: fewer FGMRES "
-                "iterations, each dearer.");
+    section.add("Multigrid smoother",
+                multigrid_smoother,
+                "column Jacobi",
+                Patterns::Selection("column Jacobi|point Jacobi"),
+                "'Type' = matrix-free: what the Chebyshev smoother on each level of "
+                "the displacement multigrid is built around. 'column Jacobi': the "
+                "level operator's blocks of the DoFs that share a point of the "
+                "mid-plane (every node through the thickness, all three "
+                "components), inverted exactly: the strong couplings through a thin "
+                "sheet's flat elements solved in one step. 'point Jacobi': its "
+                "diagonal (no blocks to store, about three times the iterations on "
+                "flat elements).");
+    section.add(
+      "Multigrid smoother degree",
+      multigrid_smoother_degree,
+      "4",
+      Patterns::Integer(1),
+      "'Type' = matrix-free: the degree of the Chebyshev polynomial that smooths on each level of the displacement "
+      "multigrid, before and after the coarse-grid correction: the number "
+      "of operator products per smoothing step. Higher: fewer FGMRES "
+      "iterations, each dearer.");
     section.add("Multigrid smoothing range",
                 multigrid_smoothing_range,
                 "15",
                 Patterns::Double(1.0),
                 "'Type' = matrix-free: the Chebyshev smoother damps the eigenvalues "
-                "of the Jacobi-scaled level operator in [lambda_max / this, "
+                "of the preconditioned level operator in [lambda_max / this, "
                 "lambda_max] (lambda_max estimated by CG on each level); the rest is "
                 "left to the coarser levels.");
   }
@@ -346,6 +358,9 @@ namespace buckle
         matrix_free_jacobian = std::make_unique<MatrixFreeJacobian>(problem, material);
         matrix_free_jacobian->reinit();
         DisplacementMultigrid::Parameters mg;
+        mg.relaxation      = parameters.multigrid_smoother == "point Jacobi" ?
+                               DisplacementMultigrid::Relaxation::point_jacobi :
+                               DisplacementMultigrid::Relaxation::column_jacobi;
         mg.smoother_degree = parameters.multigrid_smoother_degree;
         mg.smoothing_range = parameters.multigrid_smoothing_range;
         multigrid =

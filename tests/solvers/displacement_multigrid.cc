@@ -4,10 +4,12 @@
 // vmult_displacement, equal to the assembled block), on the small
 // disc (quarter: two mirror planes, one element layer) refined once and
 // twice, at a small smooth displacement with the stress-free pressure p0: CG
-// reaches 1e-8 within the bound (about 60 iterations measured: the thin
-// sheet's elements are flat, which point smoothers handle slowly) and the
-// count hardly grows under refinement; with the smoother switched off (the
-// coarse correction alone) CG fails or needs more than the bound. A sector
+// reaches 1e-8 within the bound with the column smoother (20 and 21
+// iterations measured) and the count hardly grows under refinement; point
+// Jacobi takes three times as many (60, 62: the thin sheet's elements are
+// flat, and a point smoother leaves the strong couplings through the
+// thickness to its iterations); with the smoother switched off (the coarse
+// correction alone) CG fails or needs more than the bound. A sector
 // of angle pi/3 (mirror planes not coordinate planes) is refused. Run on two
 // ranks (the iteration counts depend on the partition, so only the bounds are
 // printed).
@@ -24,6 +26,8 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 
 namespace
 {
@@ -92,8 +96,12 @@ namespace
   /** The iterations CG may take. */
   constexpr unsigned int max_iterations = 100;
 
+  using Relaxation = buckle::DisplacementMultigrid::Relaxation;
+
   unsigned int
-  cg_iterations(const unsigned int refinements, const unsigned int smoother_degree)
+  cg_iterations(const unsigned int refinements,
+                const unsigned int smoother_degree,
+                const Relaxation   relaxation)
   {
     buckle_test::SmallDiscProblem disc;
     buckle::Problem              &problem = *disc.problem;
@@ -115,6 +123,7 @@ namespace
     jacobian.set_state(ghosted);
     buckle::DisplacementMultigrid::Parameters parameters;
     parameters.smoother_degree = smoother_degree;
+    parameters.relaxation      = relaxation;
     buckle::DisplacementMultigrid multigrid(problem, material, jacobian, parameters);
     multigrid.reinit();
     multigrid.set_state(ghosted);
@@ -133,6 +142,10 @@ namespace
       {
         return 0;
       }
+    if (getenv("BUCKLE_TEST_VERBOSE"))
+      std::cerr << "refinement " << refinements << " degree " << smoother_degree << " "
+                << (relaxation == Relaxation::column_jacobi ? "column" : "point") << ": "
+                << control.last_step() << " CG iterations" << std::endl;
     return control.last_step();
   }
 
@@ -169,17 +182,23 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ostream                            &out   = buckle_test::output();
-  const unsigned int                       bound = 80;
-  const unsigned int                       once  = cg_iterations(1, 4);
-  const unsigned int                       twice = cg_iterations(2, 4);
-  const unsigned int                       off   = cg_iterations(1, 0);
-  out << "refinement 1: CG + multigrid at most " << bound
+  std::ostream                            &out    = buckle_test::output();
+  const unsigned int                       bound  = 30;
+  const unsigned int                       once   = cg_iterations(1, 4, Relaxation::column_jacobi);
+  const unsigned int                       twice  = cg_iterations(2, 4, Relaxation::column_jacobi);
+  const unsigned int                       off    = cg_iterations(1, 0, Relaxation::column_jacobi);
+  const unsigned int                       point1 = cg_iterations(1, 4, Relaxation::point_jacobi);
+  const unsigned int                       point2 = cg_iterations(2, 4, Relaxation::point_jacobi);
+  out << "refinement 1: CG + multigrid (column smoother) at most " << bound
       << " iterations: " << yes_no(once > 0 && once <= bound) << std::endl;
-  out << "refinement 2: CG + multigrid at most " << bound
+  out << "refinement 2: CG + multigrid (column smoother) at most " << bound
       << " iterations: " << yes_no(twice > 0 && twice <= bound) << std::endl;
-  out << "refinement 2 at most 1.3 x refinement 1: " << yes_no(twice <= 1.3 * once) << std::endl;
+  out << "refinement 2 at most 1.15 x refinement 1: " << yes_no(twice <= 1.15 * once) << std::endl;
   out << "refinement 1 without smoothing not within " << bound << ": "
       << yes_no(off == 0 || off > bound) << std::endl;
+  out << "point Jacobi converges within " << 80 << " at refinements 1, 2: "
+      << yes_no(point1 > 0 && point1 <= 80 && point2 > 0 && point2 <= 80) << std::endl;
+  out << "the column smoother takes at most half point Jacobi's iterations: "
+      << yes_no(2 * once <= point1 && 2 * twice <= point2) << std::endl;
   out << "sector pi/3 refused: " << yes_no(sector_refused()) << std::endl;
 }

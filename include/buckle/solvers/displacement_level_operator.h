@@ -3,9 +3,12 @@
 
 #include <buckle/core/linear_algebra.h>
 #include <buckle/core/material.h>
+#include <buckle/solvers/column_block_jacobi.h>
 #include <buckle/solvers/quadrature_tangent.h>
 
+#include <deal.II/base/index_set.h>
 #include <deal.II/base/tensor.h>
+#include <deal.II/fe/mapping.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/matrix_free/fe_evaluation.h>
@@ -24,7 +27,7 @@ namespace buckle
    * 0) and pressure (FE_Q(1), index 1) DoFs, the tangent is cached from the
    * level's state (QuadratureTangent). Rows of DoFs constrained on the level
    * act as the identity (MatrixFreeOperators::Base). Besides the products it
-   * gives the diagonal (for a Jacobi-type smoother) and the assembled matrix
+   * gives the diagonal and the column blocks (for Jacobi-type smoothers) and the assembled matrix
    * (for the coarse solve); it does not smooth, transfer or solve.
    */
   class DisplacementLevelOperator
@@ -60,6 +63,15 @@ namespace buckle
     void
     compute_matrix(LA::MPI::SparseMatrix                   &matrix,
                    const dealii::AffineConstraints<double> &constraints) const;
+
+    /**
+     * The operator's column blocks into @p blocks (ColumnBlockJacobi;
+     * @p constrained: the level's constrained DoFs).
+     */
+    void
+    compute_column_blocks(ColumnBlockJacobi        &blocks,
+                          const dealii::Mapping<3> &mapping,
+                          const dealii::IndexSet   &constrained) const;
 
     /** Bytes of the quadrature-point data. */
     std::size_t

@@ -29,7 +29,8 @@ namespace buckle
    * Jacobian (the (u, u) block, at the state set_state() was given), on the
    * levels of the problem's globally refined mesh: matrix-free level
    * operators (DisplacementLevelOperator) with the state interpolated to
-   * each level, Chebyshev smoothing around point Jacobi, and a direct solve
+   * each level, Chebyshev smoothing around column block Jacobi (the DoFs through
+   * the thickness together) or point Jacobi, and a direct solve
    * of the assembled operator on the coarse mesh. The level hierarchy lives on
    * the DoFHandlers of a MatrixFreeJacobian (so the triangulation must keep
    * the multigrid hierarchy, as Problem's does), whose numbering vmult()
@@ -40,8 +41,18 @@ namespace buckle
   class DisplacementMultigrid
   {
   public:
+    /** What the Chebyshev polynomial is built around. */
+    enum class Relaxation
+    {
+      /** The level operator's diagonal. */
+      point_jacobi,
+      /** Its blocks of the DoFs through the thickness (ColumnBlockJacobi). */
+      column_jacobi
+    };
+
     struct Parameters
     {
+      Relaxation relaxation = Relaxation::column_jacobi;
       /** The Chebyshev polynomial's degree (0: no smoothing, the coarse correction only). */
       unsigned int smoother_degree = 4;
       /** The range [lambda_max / smoothing_range, lambda_max] the smoother damps. */
@@ -88,15 +99,27 @@ namespace buckle
     std::size_t
     quadrature_data_memory() const;
 
+    /** Bytes of the column smoother's inverted blocks (0 for point Jacobi). */
+    std::size_t
+    smoother_memory() const;
+
   private:
     using LevelOperator = DisplacementLevelOperator;
-    using Smoother      = dealii::PreconditionChebyshev<LevelOperator, VectorType>;
+    using PointSmoother = dealii::PreconditionChebyshev<LevelOperator, VectorType>;
+    using ColumnSmoother =
+      dealii::PreconditionChebyshev<LevelOperator, VectorType, ColumnBlockJacobi>;
 
     void
     make_level_constraints();
 
     void
     setup_smoothers();
+
+    /** Chebyshev around @p preconditioners (one a level) on every level. */
+    template <typename SmootherType, typename PreconditionerType>
+    void
+    setup_chebyshev(
+      const dealii::MGLevelObject<std::shared_ptr<PreconditionerType>> &preconditioners);
 
     class CoarseSolver;
 
@@ -105,18 +128,19 @@ namespace buckle
     const MatrixFreeJacobian &jacobian;
     Parameters                parameters;
 
-    dealii::MGConstrainedDoFs                                constrained_u;
-    dealii::MGConstrainedDoFs                                constrained_p;
-    dealii::MGLevelObject<dealii::AffineConstraints<double>> level_constraints;
-    dealii::MGLevelObject<LevelOperator>                     operators;
-    dealii::MGLevelObject<VectorType>                        state_u;
-    dealii::MGLevelObject<VectorType>                        state_p;
-    dealii::MGTransferMatrixFree<3, double>                  transfer_u;
-    dealii::MGTransferMatrixFree<3, double>                  transfer_p;
-    std::unique_ptr<dealii::MGSmootherBase<VectorType>>      smoother;
-    std::unique_ptr<dealii::mg::Matrix<VectorType>>          level_matrices;
-    std::unique_ptr<CoarseSolver>                            coarse;
-    std::unique_ptr<dealii::Multigrid<VectorType>>           multigrid;
+    dealii::MGConstrainedDoFs                                 constrained_u;
+    dealii::MGConstrainedDoFs                                 constrained_p;
+    dealii::MGLevelObject<dealii::AffineConstraints<double>>  level_constraints;
+    dealii::MGLevelObject<LevelOperator>                      operators;
+    dealii::MGLevelObject<VectorType>                         state_u;
+    dealii::MGLevelObject<VectorType>                         state_p;
+    dealii::MGTransferMatrixFree<3, double>                   transfer_u;
+    dealii::MGTransferMatrixFree<3, double>                   transfer_p;
+    std::unique_ptr<dealii::MGSmootherBase<VectorType>>       smoother;
+    dealii::MGLevelObject<std::shared_ptr<ColumnBlockJacobi>> column_blocks;
+    std::unique_ptr<dealii::mg::Matrix<VectorType>>           level_matrices;
+    std::unique_ptr<CoarseSolver>                             coarse;
+    std::unique_ptr<dealii::Multigrid<VectorType>>            multigrid;
     std::unique_ptr<dealii::PreconditionMG<3, VectorType, dealii::MGTransferMatrixFree<3, double>>>
       preconditioner;
 

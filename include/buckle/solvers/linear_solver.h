@@ -58,6 +58,7 @@ namespace buckle
       bool         direct_on_coarse_meshes;
       std::string  displacement_block_solve;
       std::string  schur_complement;
+      std::string  multigrid_smoother;
       unsigned int multigrid_smoother_degree;
       double       multigrid_smoothing_range;
       /** Declare this component's entries, each bound to its member (ParameterTools::Section). */
