@@ -253,10 +253,15 @@ namespace buckle
           members.emplace_back();
         members[found.first->second].push_back(i);
       }
+    std::size_t n_entries = 0;
+    for (const auto &dofs : members)
+      n_entries += dofs.size() * dofs.size();
     block_dofs.clear();
+    block_dofs.reserve(entries.owned_key.size());
     block_start.assign(1, 0);
     inverse_start.assign(1, 0);
     inverses.clear();
+    inverses.reserve(n_entries);
     for (const auto &dofs : members)
       {
         const unsigned int n = dofs.size();

@@ -223,6 +223,12 @@ namespace buckle
   void
   DisplacementMultigrid::set_state(const BlockVector &ghosted_state)
   {
+    // the last state's smoothers, blocks and coarse factorisation go first
+    preconditioner.reset();
+    multigrid.reset();
+    smoother.reset();
+    column_blocks.resize(0, 0);
+    coarse.reset();
     const DoFHandler<3>                   *dof[2]      = {&jacobian.displacement_dof_handler(),
                                                           &jacobian.pressure_dof_handler()};
     MGLevelObject<VectorType>             *levels[2]   = {&state_u, &state_p};
@@ -279,6 +285,8 @@ namespace buckle
     else
       {
         column_blocks.resize(0, n - 1);
+        for (unsigned int level = 0; level < n; ++level)
+          column_blocks[level].reset();
         for (unsigned int level = 0; level < n; ++level)
           {
             column_blocks[level] = std::make_shared<ColumnBlockJacobi>();

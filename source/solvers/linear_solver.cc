@@ -345,17 +345,27 @@ namespace buckle
     mass_jacobi.reset();
     multigrid.reset();
     matrix_free_jacobian.reset();
+    linearisation_state = BlockVector();
   }
 
   void
   LinearSolver::set_state(const BlockVector &ghosted_state)
   {
-    if (!parameters.is_matrix_free())
-      return;
-    Timer timer;
+    if (parameters.is_matrix_free())
+      linearisation_state = ghosted_state;
+  }
+
+  void
+  LinearSolver::prepare_matrix_free()
+  {
+    AssertThrow(linearisation_state.n_blocks() > 0,
+                ExcMessage("'matrix-free' needs set_state() before prepare()"));
     if (!matrix_free_jacobian)
       {
-        matrix_free_jacobian = std::make_unique<MatrixFreeJacobian>(problem, material);
+        matrix_free_jacobian =
+          std::make_unique<MatrixFreeJacobian>(problem,
+                                               material,
+                                               MatrixFreeJacobian::TangentStorage::recomputed);
         matrix_free_jacobian->reinit();
         DisplacementMultigrid::Parameters mg;
         mg.relaxation      = parameters.multigrid_smoother == "point Jacobi" ?
@@ -367,9 +377,8 @@ namespace buckle
           std::make_unique<DisplacementMultigrid>(problem, material, *matrix_free_jacobian, mg);
         multigrid->reinit();
       }
-    matrix_free_jacobian->set_state(ghosted_state);
-    multigrid->set_state(ghosted_state);
-    setup_seconds_total += timer.wall_time();
+    matrix_free_jacobian->set_state(linearisation_state);
+    multigrid->set_state(linearisation_state);
   }
 
   LinearSolver::NearNullSpace
@@ -475,8 +484,8 @@ namespace buckle
       }
     if (parameters.is_matrix_free())
       {
-        AssertThrow(multigrid, ExcMessage("'matrix-free' needs set_state() before prepare()"));
-        amg_is_fresh = true; // set_state() built the multigrid for this state
+        prepare_matrix_free();
+        amg_is_fresh = true; // the multigrid is for this state
       }
     else
       {

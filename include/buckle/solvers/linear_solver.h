@@ -145,10 +145,11 @@ namespace buckle
     ~LinearSolver();
 
     /**
-     * 'matrix-free': linearise the Jacobian's product and the multigrid at
-     * @p ghosted_state (where the Jacobian would otherwise be assembled);
-     * builds both on the current mesh first if reset() dropped them.
-     * Other types: nothing.
+     * 'matrix-free': the state at which prepare() linearises the Jacobian's
+     * product and the multigrid (where the Jacobian would otherwise be
+     * assembled: an evaluation no solve follows costs nothing); prepare()
+     * builds both on the current mesh first if reset() dropped them. Other
+     * types: nothing.
      */
     void
     set_state(const BlockVector &ghosted_state);
@@ -235,6 +236,9 @@ namespace buckle
     };
     void
     prepare_direct();
+    /** 'matrix-free': build (if reset) and linearise operator and multigrid at the set state. */
+    void
+    prepare_matrix_free();
     void
     solve_direct(const BlockVector &b, BlockVector &x);
     void
@@ -253,6 +257,8 @@ namespace buckle
     // 'matrix-free': the Jacobian's product and the displacement multigrid.
     std::unique_ptr<MatrixFreeJacobian>    matrix_free_jacobian;
     std::unique_ptr<DisplacementMultigrid> multigrid;
+    /** 'matrix-free': the state of the last set_state(), for prepare(). */
+    BlockVector linearisation_state;
 
     // For 'AMG reuse factor': whether the hierarchy was built for the
     // current Jacobian, the FGMRES iterations with it when it was (and to
