@@ -23,9 +23,11 @@ monotonically, otherwise the finest run.
     python3 benchmarks/accuracy_cost.py [--ranks 2] [--large] [--cases NAME ...]
                                         [--from-logs]
 
---large adds Q2 with two global refinements (~1e6 DoFs, iterative solver: the
-8x larger problem) and Q3 with one (direct): many minutes each and 10-20 GiB
-on this machine.
+--large adds Q2 with two global refinements (~7e5 DoFs, iterative solver: the
+8x larger problem), Q3 with one (direct) and Q2 with three (5.3e6 DoFs,
+matrix-free, no stability analysis): many minutes each and 10-20 GiB on this
+machine. With refinements 1-3 the report adds the Richardson estimate of that
+global-refinement ladder against the reference.
 """
 import argparse
 import math
@@ -74,7 +76,10 @@ CASES = [
     case("q2-r2-h14", "Q2, 2 refinements, h 14.1 (iterative)", refinements=2, size=H14,
          solver="iterative", large=True),
     case("q3-r1-h14", "Q3, 1 refinement, h 14.1", degree=3, size=H14, large=True),
+    case("q2-r3-h14", "Q2, 3 refinements, h 14.1 (matrix-free, no stability analysis)",
+         refinements=3, size=H14, solver="matrix-free", large=True),
 ]
+GLOBAL_LADDER = ("q2-r1-h14", "q2-r2-h14", "q2-r3-h14")
 LADDER = ("q2-r1-h20", "q2-r1-h14", "q2-r1-h10")
 COARSE_LADDER = ("q2-r0-h14", "q2-r0-h10", "q2-r0-h7")
 
@@ -89,6 +94,8 @@ def run(c, ranks, executable):
     text = (f"include {os.path.join(buckle_runs.ROOT, 'prm', 'disc.prm')}\n"
             f"set Output directory = {output}\n"
             f"subsection Output\n  set Write VTU = false\nend\n" + c["overrides"])
+    if c["refinements"] >= 3:  # the stability analysis factorises the Jacobian: no room
+        text += "subsection Stability\n  set Enabled = false\nend\n"
     status, _, elapsed = buckle_runs.run(text, ranks, executable, log_path(c),
                                            output_directory=output)
     if status != 0:
@@ -120,6 +127,25 @@ def richardson(coarse, medium, fine, ratio):
         return None, None
     order = math.log(abs(d1 / d2)) / math.log(ratio)
     return fine + d2 / (ratio ** order - 1), order
+
+
+def global_ladder(done, reference):
+    """The Richardson estimate of the global-refinement ladder (refinements 1-3, h 14.1: the
+    element size and the layers halved together) against @p reference, as report lines."""
+    ladder = [done.get(n) for n in GLOBAL_LADDER]
+    if not all(ladder):
+        return []
+    lines = []
+    for key in ("energy", "deflection"):
+        value, order = richardson(*(r[key] for r in ladder), 2.0)
+        if value is None:
+            lines.append(f"- {key}, global-refinement ladder (refinements 1-3): not monotone")
+            continue
+        lines.append(f"- {key}, Richardson on the global-refinement ladder (refinements 1-3, h "
+                     f"14.1): {value:.6f}, observed order {order:.2f}; relative difference "
+                     f"from the reference above "
+                     f"{abs(value - reference[key]) / abs(reference[key]):.1e}")
+    return lines
 
 
 def main():
@@ -209,6 +235,7 @@ def main():
     for key, order in orders.items():
         lines.append(f"- observed order, {key}: "
                      + ("not monotone" if order is None else f"{order:.2f}"))
+    lines += global_ladder(done, reference)
     buckle_runs.write_report(os.path.join(RESULTS, "accuracy_cost.md"), "\n".join(lines) + "\n")
     plot(rows, reference)
 

@@ -13,14 +13,16 @@ same states); the runs stop after the first solution and its stability analysis.
                 more than 'Automatic iteration limit' iterations);
   no limit      the same with the limit at 'Maximum iterations' (1000), i.e. the choice as
                 it was before the limit (given --no-limit-timeout seconds);
-  direct        'Type = direct' throughout.
+  direct        'Type = direct' throughout;
+  matrix-free   'Type = matrix-free' (FGMRES + geometric multigrid; the direct solver
+                past the same limit).
 
 Reports each run's FGMRES iterations and seconds per Newton step on the fine mesh, where
 the direct solver took over, the time to the first solution, the whole run and the peak
 memory per rank. Table to benchmarks/results/automatic_choice.md, logs beside it.
 
     python3 benchmarks/automatic_choice.py [--ranks 2] [--no-limit-timeout 600]
-        [--skip-no-limit]
+        [--skip-no-limit] [--variants automatic direct matrix-free ...]
 """
 import argparse
 import os
@@ -33,6 +35,7 @@ VARIANTS = {
     "automatic": "  set Type = automatic\n",
     "no limit": "  set Type = automatic\n  set Automatic iteration limit = 1000\n",
     "direct": "  set Type = direct\n",
+    "matrix-free": "  set Type = matrix-free\n",
 }
 STEP = re.compile(r"^\s+Newton\s+(\d+) .*linear its\s+(\d+).* ([0-9.]+) s \(set-up",
                   re.MULTILINE)
@@ -70,12 +73,13 @@ def main():
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--no-limit-timeout", type=float, default=600)
     parser.add_argument("--skip-no-limit", action="store_true")
+    parser.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=list(VARIANTS))
     parser.add_argument("--output", default=os.path.join(buckle_runs.RESULTS,
                                                          "automatic_choice.md"))
     args = parser.parse_args()
     executable = buckle_runs.private_copy()
     rows = []
-    for label in VARIANTS:
+    for label in args.variants:
         if label == "no limit" and args.skip_no_limit:
             continue
         print(f"running {label} ...", flush=True)

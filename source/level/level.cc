@@ -2,6 +2,7 @@
 #include <buckle/core/material.h>
 #include <buckle/core/scene.h>
 #include <buckle/level/level.h>
+#include <buckle/solvers/displacement_multigrid.h>
 
 #include <sstream>
 
@@ -41,7 +42,8 @@ namespace buckle
   Level::choose_solver(const LinearSolver::Parameters &solver)
   {
     const unsigned int layers = problem.scene.coarse_layers() << n_refinements;
-    solver_choice             = solver.choose(problem.n_dofs(), layers);
+    solver_choice =
+      solver.choose(problem.n_dofs(), layers, DisplacementMultigrid::supports(problem));
     system.use_linear_solver(solver_choice.parameters);
   }
 

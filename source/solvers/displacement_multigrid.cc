@@ -27,13 +27,14 @@ namespace buckle
   namespace
   {
     /**
-     * Throw unless every face of each mirror boundary in @p mirrors is
-     * normal to one coordinate axis, the same for the whole boundary
-     * (MGConstrainedDoFs' no-normal-flux constraints need that).
+     * Whether every face of each mirror boundary in @p mirrors is normal to
+     * one coordinate axis, the same for the whole boundary (MGConstrainedDoFs'
+     * no-normal-flux constraints need that); on all ranks.
      */
-    void
-    check_mirror_planes(const Triangulation<3>                &triangulation,
-                        const std::vector<types::boundary_id> &mirrors)
+    bool
+    mirror_planes_aligned(const Triangulation<3>                &triangulation,
+                          const std::vector<types::boundary_id> &mirrors,
+                          types::boundary_id                    &offending)
     {
       for (const types::boundary_id id : mirrors)
         {
@@ -50,12 +51,25 @@ namespace buckle
                 aligned = aligned && face_axis >= 0 && (axis < 0 || axis == face_axis);
                 axis    = face_axis;
               }
-          AssertThrow(Utilities::MPI::min(aligned ? 1 : 0, triangulation.get_communicator()) == 1,
-                      ExcMessage(
-                        "the displacement multigrid needs coordinate-aligned mirror planes "
-                        "(quarter and half domains); mirror boundary " +
-                        std::to_string(id) + " is not normal to a coordinate axis"));
+          if (Utilities::MPI::min(aligned ? 1 : 0, triangulation.get_communicator()) == 0)
+            {
+              offending = id;
+              return false;
+            }
         }
+      return true;
+    }
+
+    /** Throw unless mirror_planes_aligned(). */
+    void
+    check_mirror_planes(const Triangulation<3>                &triangulation,
+                        const std::vector<types::boundary_id> &mirrors)
+    {
+      types::boundary_id id = 0;
+      AssertThrow(mirror_planes_aligned(triangulation, mirrors, id),
+                  ExcMessage("the displacement multigrid needs coordinate-aligned mirror planes "
+                             "(quarter and half domains); mirror boundary " +
+                             std::to_string(id) + " is not normal to a coordinate axis"));
     }
   } // namespace
 
@@ -133,6 +147,19 @@ namespace buckle
   {}
 
   DisplacementMultigrid::~DisplacementMultigrid() = default;
+
+  bool
+  DisplacementMultigrid::supports(const Problem &problem)
+  {
+#ifdef BUCKLE_USE_PETSC
+    (void)problem;
+    return false;
+#else
+    types::boundary_id                     id = 0;
+    return problem.fe.degree == 2 && problem.triangulation.n_global_levels() > 1 &&
+           mirror_planes_aligned(problem.triangulation, problem.scene.mirror_boundaries(), id);
+#endif
+  }
 
   unsigned int
   DisplacementMultigrid::n_levels() const

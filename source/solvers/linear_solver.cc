@@ -48,7 +48,8 @@ namespace buckle
                 "chosen for each mesh, the direct solver where the mesh has one "
                 "element layer through the sheet's thickness (there FGMRES needs "
                 "many times the iterations) or fewer DoFs than 'Automatic "
-                "crossover', the iterative one elsewhere; and if FGMRES then fails "
+                "crossover', elsewhere the matrix-free one where it can run (else "
+                "the iterative one); and if FGMRES then fails "
                 "to converge within 'Automatic iteration limit' (or its "
                 "preconditioner cannot be built), the direct solver from that "
                 "Newton step on, for the rest of that mesh. The log names the "
@@ -59,12 +60,12 @@ namespace buckle
                 Patterns::Integer(0),
                 "'Type' = automatic: meshes with fewer DoFs than this get the "
                 "direct solver (a factorisation costs less than building the AMG "
-                "there).");
+                "or the multigrid there).");
     section.add("Automatic iteration limit",
                 automatic_iteration_limit,
                 "150",
                 Patterns::Integer(1),
-                "'Type' = automatic, where it chose the iterative solver, and 'Type' "
+                "'Type' = automatic, where it chose FGMRES, and 'Type' "
                 "= matrix-free: a Newton "
                 "step's FGMRES stops after this many iterations (or 'Maximum "
                 "iterations' if fewer) and the direct solver takes over for the rest "
@@ -122,6 +123,15 @@ namespace buckle
   void
   LinearSolver::Parameters::add_multigrid_parameters(ParameterTools::Section &section)
   {
+    section.add("Automatic matrix-free",
+                automatic_matrix_free,
+                "true",
+                Patterns::Bool(),
+                "'Type' = automatic, above 'Automatic crossover' on meshes of two "
+                "or more element layers: true takes the matrix-free solver where it "
+                "can run (polynomial degree 2, a refined mesh, coordinate-aligned "
+                "mirror planes, Trilinos) and the iterative one elsewhere; false "
+                "always the iterative one.");
     section.add("Multigrid smoother",
                 multigrid_smoother,
                 "column Jacobi",
@@ -284,7 +294,8 @@ namespace buckle
 
   LinearSolver::Parameters::Choice
   LinearSolver::Parameters::choose(const types::global_dof_index n_dofs,
-                                   const unsigned int            layers) const
+                                   const unsigned int            layers,
+                                   const bool                    matrix_free_possible) const
   {
     Choice choice{*this, ""};
     if (type != "automatic")
@@ -311,7 +322,11 @@ namespace buckle
       }
     else
       {
-        choice.parameters.type                = "iterative";
+        // The diagnostic entries are the iterative solver's.
+        const bool matrix_free = automatic_matrix_free && matrix_free_possible &&
+                                 displacement_block_solve == "AMG cycle" &&
+                                 schur_complement == "pressure mass";
+        choice.parameters.type                = matrix_free ? "matrix-free" : "iterative";
         choice.parameters.fall_back_to_direct = true;
         choice.reason                         = std::to_string(n_dofs) + " DoFs" +
                         (layers > 0 ? ", " + std::to_string(layers) + " element layers" : "") +

@@ -1,17 +1,19 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // 'Linear solver/Type = automatic': the choice for a mesh (one element layer
-// or few DoFs: direct; else iterative), and the switch to the direct solver
-// when FGMRES fails. On the small disc refined once (the load path on the
-// coarse mesh of one layer, Newton on the refined one of two layers) with
-// the crossover below its DoFs, the refined mesh gets FGMRES; with FGMRES
-// allowed only 2 iterations it must give way to the direct solver at the
-// first Newton step and still reach the same solution; likewise with its
-// 'Automatic iteration limit' at 2 (which 'Type = iterative' ignores).
+// or few DoFs: direct; else matrix-free where it can run, iterative
+// elsewhere or with 'Automatic matrix-free' false), and the switch to the
+// direct solver when FGMRES fails. On the small disc refined once (the load
+// path on the coarse mesh of one layer, Newton on the refined one of two
+// layers) with the crossover below its DoFs, the refined mesh gets the
+// matrix-free FGMRES; with FGMRES allowed only 2 iterations it must give way
+// to the direct solver at the first Newton step and still reach the same
+// solution; likewise with its 'Automatic iteration limit' at 2 (which 'Type =
+// iterative' ignores), and so must the iterative FGMRES.
 #include "test_tools.h"
 
 namespace
 {
-  /** The first word of a solver's description: 'direct' or 'iterative'. */
+  /** The first word of a solver's description: 'direct', 'iterative' or 'matrix-free'. */
   std::string
   kind(const std::string &description)
   {
@@ -39,12 +41,18 @@ main(int argc, char **argv)
   automatic.automatic_crossover = 30000;
   for (const auto &[dofs, layers] : std::vector<std::pair<unsigned int, unsigned int>>{
          {99162, 2}, {99162, 1}, {15323, 2}, {40000, 0}})
-    {
-      const auto choice = automatic.choose(dofs, layers);
-      out << dofs << " DoFs, " << layers << " layers: " << choice.parameters.type
-          << (choice.parameters.fall_back_to_direct ? " (falls back)" : "") << ": " << choice.reason
-          << std::endl;
-    }
+    for (const bool possible : {false, true})
+      {
+        const auto choice = automatic.choose(dofs, layers, possible);
+        out << dofs << " DoFs, " << layers << " layers, matrix-free "
+            << (possible ? "possible" : "not possible") << ": " << choice.parameters.type
+            << (choice.parameters.fall_back_to_direct ? " (falls back)" : "") << ": "
+            << choice.reason << std::endl;
+      }
+  automatic.automatic_matrix_free = false;
+  out << "'Automatic matrix-free' false, 99162 DoFs, 2 layers, possible: "
+      << automatic.choose(99162, 2, true).parameters.type << std::endl;
+  automatic.automatic_matrix_free         = true;
   buckle::LinearSolver::Parameters direct = automatic;
   direct.type                             = "direct";
   out << "Type = direct, 99162 DoFs, 2 layers: " << direct.choose(99162, 2).parameters.type
@@ -59,11 +67,15 @@ main(int argc, char **argv)
   const buckle::RunSummary plain   = run_small_disc("");
   const buckle::RunSummary failed  = run_small_disc("  set Maximum iterations = 2\n");
   const buckle::RunSummary limited = run_small_disc("  set Automatic iteration limit = 2\n");
-  for (const auto *s : {&plain, &failed, &limited})
+  const buckle::RunSummary amg =
+    run_small_disc("  set Automatic iteration limit = 2\n  set Automatic matrix-free = false\n");
+  for (const auto *s : {&plain, &failed, &limited, &amg})
     {
-      out << (s == &plain  ? "automatic:" :
-              s == &failed ? "automatic, FGMRES at most 2 iterations:" :
-                             "automatic, 'Automatic iteration limit' 2:")
+      out << (s == &plain   ? "automatic:" :
+              s == &failed  ? "automatic, FGMRES at most 2 iterations:" :
+              s == &limited ? "automatic, 'Automatic iteration limit' 2:" :
+                              "automatic, 'Automatic matrix-free' false, 'Automatic iteration "
+                              "limit' 2:")
           << std::endl;
       for (const auto &mesh : s->meshes)
         out << "  mesh level " << mesh.level << " (" << mesh.n_dofs
@@ -72,9 +84,8 @@ main(int argc, char **argv)
             << mesh.newton_steps.size() << " Newton steps" << std::endl;
     }
   const double a = plain.solution.energy.total(), b = failed.solution.energy.total();
-  const double c = limited.solution.energy.total();
+  const double c = limited.solution.energy.total(), d = amg.solution.energy.total();
+  const auto   same = [a](const double x) { return std::abs(a - x) <= 1e-9 * std::abs(a); };
   out << "Pi = " << buckle_test::round(a, 6) << "; the same after the switch to within 1e-9: "
-      << (std::abs(a - b) <= 1e-9 * std::abs(a) && std::abs(a - c) <= 1e-9 * std::abs(a) ? "yes" :
-                                                                                           "NO")
-      << std::endl;
+      << (same(b) && same(c) && same(d) ? "yes" : "NO") << std::endl;
 }

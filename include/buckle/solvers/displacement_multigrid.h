@@ -72,6 +72,14 @@ namespace buckle
     ~DisplacementMultigrid();
 
     /**
+     * Whether it can run on @p problem's current mesh: polynomial degree 2,
+     * at least one level above the coarse mesh, coordinate-aligned mirror
+     * planes, the Trilinos back end. Collective.
+     */
+    static bool
+    supports(const Problem &problem);
+
+    /**
      * The level DoFs, constraints and MatrixFree objects on the current mesh
      * (after the jacobian's reinit()). Throws ExcMessage for mirror planes
      * that are not coordinate planes.

@@ -40,6 +40,7 @@ namespace buckle
       std::string  type;
       unsigned int automatic_crossover;
       unsigned int automatic_iteration_limit;
+      bool         automatic_matrix_free;
       /** Set by choose(): on a failed FGMRES solve, switch to the direct solver. */
       bool         fall_back_to_direct = false;
       std::string  direct_solver;
@@ -109,11 +110,14 @@ namespace buckle
        * 'iterative' are taken as they are, 'matrix-free' with the fall-back
        * to the direct solver; 'automatic' is the direct solver
        * on one element layer (where FGMRES with the AMG converges poorly) and
-       * below 'Automatic crossover' DoFs, else the iterative solver with a
-       * fall-back to the direct one.
+       * below 'Automatic crossover' DoFs, else the matrix-free solver where
+       * @p matrix_free_possible (DisplacementMultigrid::supports()) and the
+       * iterative one elsewhere, either with a fall-back to the direct one.
        */
       Choice
-      choose(dealii::types::global_dof_index n_dofs, unsigned int layers) const;
+      choose(dealii::types::global_dof_index n_dofs,
+             unsigned int                    layers,
+             bool                            matrix_free_possible = false) const;
 
       /** MUMPS's ICNTL(7) for the 'MUMPS ordering'. */
       int
