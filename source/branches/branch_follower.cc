@@ -197,15 +197,30 @@ namespace buckle
       {
         problem.set_parameter(lambda);
         const NonlinearSystem::Evaluation e = problem.evaluate(u, true);
+        std::ostringstream                why;
+        why << std::setprecision(3);
         if (!e.admissible)
-          return false;
+          {
+            why << "an inadmissible state at iteration " << iterations << " (min det F " << e.min_J
+                << ", |F| " << e.residual_norm << ") at " << parameters.parameter << " = "
+                << std::setprecision(6) << lambda;
+            corrector_failure = why.str();
+            return false;
+          }
         d = u;
         d -= u0;
         const double N = problem.inner(tu, d) + w * tlambda * (lambda - lambda0) - ds;
         if (e.residual_norm <= problem.tolerance() && std::abs(N) <= 1e-8 * std::max(ds, 1.0))
           return true;
         if (iterations == parameters.max_corrector_iterations)
-          return false;
+          {
+            why << "|F| " << e.residual_norm << " (tolerance " << problem.tolerance()
+                << ") and the arclength condition " << N << " after " << iterations
+                << " iterations, min det F " << e.min_J << ", at " << parameters.parameter << " = "
+                << std::setprecision(6) << lambda;
+            corrector_failure = why.str();
+            return false;
+          }
         // Keller's bordering: J a = -F, J b = -dF/dlambda, then the constraint.
         a = 0;
         system.solve_for_update(a);
@@ -216,7 +231,10 @@ namespace buckle
         system.solve_linear(rhs, b);
         const double dlambda = (-N - problem.inner(tu, a)) / (problem.inner(tu, b) + w * tlambda);
         if (!std::isfinite(dlambda))
-          return false;
+          {
+            corrector_failure = "a singular bordered system (the parameter update is not finite)";
+            return false;
+          }
         u += a;
         u.add(dlambda, b);
         lambda += dlambda;
@@ -683,13 +701,14 @@ namespace buckle
     halve_step(const ConditionalOStream &log,
                const unsigned int        id,
                const double              minimum_step,
+               const std::string        &why,
                double                   &ds)
     {
       ds *= 0.5;
       if (ds < minimum_step)
         {
           log << "    branch " << id << " ends: the corrector fails down to step " << minimum_step
-              << std::endl;
+              << " (last failure: " << why << ")" << std::endl;
           return true;
         }
       return false;
@@ -792,10 +811,11 @@ namespace buckle
                 if (distance > 2 * ds && ds > parameters.switch_amplitude / 10)
                   {
                     log_first_step_halved(log, id, distance, ds);
-                    converged = false;
+                    corrector_failure = "the first step off the bifurcation left the new branch";
+                    converged         = false;
                   }
               }
-            if (!converged && halve_step(log, id, parameters.minimum_step, ds))
+            if (!converged && halve_step(log, id, parameters.minimum_step, corrector_failure, ds))
               return;
           }
         const Stability::Result now = problem.stability(u);

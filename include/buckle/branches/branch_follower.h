@@ -166,7 +166,9 @@ namespace buckle
      * Pseudo-arclength corrector from (@p u0, @p lambda0) along the tangent
      * (@p tu, @p tlambda) by arclength @p ds: on return (u, lambda) solve
      * F = 0 and <tu, u - u0> + w tlambda (lambda - lambda0) = ds. False if
-     * Newton does not converge in 'Maximum corrector iterations'.
+     * Newton does not converge in 'Maximum corrector iterations' (or meets an
+     * inadmissible state or a singular bordered system); why, in words, is
+     * then last_corrector_failure().
      */
     bool
     correct(Problem           &problem,
@@ -179,7 +181,16 @@ namespace buckle
             double            &lambda,
             unsigned int      &iterations) const;
 
+    /** Why the last correct() that failed did, e.g. for the log line ending a branch. */
+    const std::string &
+    last_corrector_failure() const
+    {
+      return corrector_failure;
+    }
+
   private:
+    mutable std::string corrector_failure;
+
     struct Start
     {
       BlockVector  x, tangent;
