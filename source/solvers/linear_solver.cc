@@ -144,15 +144,15 @@ namespace buckle
                 "sheet's flat elements solved in one step. 'point Jacobi': its "
                 "diagonal (no blocks to store, about three times the iterations on "
                 "flat elements).");
-    section.add(
-      "Multigrid smoother degree",
-      multigrid_smoother_degree,
-      "4",
-      Patterns::Integer(1),
-      "'Type' = matrix-free: the degree of the Chebyshev polynomial that smooths on each level of the displacement "
-      "multigrid, before and after the coarse-grid correction: the number "
-      "of operator products per smoothing step. Higher: fewer FGMRES "
-      "iterations, each dearer.");
+    section.add("Multigrid smoother degree",
+                multigrid_smoother_degree,
+                "4",
+                Patterns::Integer(1),
+                "'Type' = matrix-free: the degree of the Chebyshev polynomial that "
+                "smooths on each level of the displacement multigrid, before and "
+                "after the coarse-grid correction: the number "
+                "of operator products per smoothing step. Higher: fewer FGMRES "
+                "iterations, each dearer.");
     section.add("Multigrid smoothing range",
                 multigrid_smoothing_range,
                 "15",
