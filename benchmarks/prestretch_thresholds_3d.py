@@ -35,19 +35,23 @@ def voltage(tau, D):
     return V_REF * (tau / TAU_REF) ** 0.5 * (D / D_REF) ** 1.5
 
 
-def prm(gravity, start, maximum, output):
+def disc_prm(gravity, stretch, load, output, eigenvalues=2, domain=None):
+    """The paper's disc on prm/disc.prm's 3D mesh at @p stretch and the loads (tau_n @p load,
+    kappa 0.6, s0 of the study), direct solver, the index with @p eigenvalues eigenvalues;
+    @p domain (e.g. half) instead of the quarter."""
     disc = os.path.join(buckle_runs.ROOT, "prm", "disc.prm")
-    return f"""include {disc}
-set Output directory = {output}
-subsection Loads
+    text = f"include {disc}\nset Output directory = {output}\n"
+    if domain:
+        text += f"subsection Disc\n  set Domain = {domain}\nend\n"
+    return text + f"""subsection Loads
   set Gravity             = {gravity}
-  set Normal traction     = {start}
+  set Normal traction     = {load}
   set Tangential traction =
   set Fringing strength   = 0.6
   set Fringe width        = 13.333333333333334
 end
 subsection Prestretch
-  set Stretch = 1.2
+  set Stretch = {stretch}
 end
 subsection Discretisation
   set Start from axisymmetric = false
@@ -58,9 +62,15 @@ subsection Linear solver
 end
 subsection Stability
   set Enabled     = true
-  set Eigenvalues = 2
+  set Eigenvalues = {eigenvalues}
 end
-subsection Branches
+"""
+
+
+def branches_prm(start, maximum, switch, extra=""):
+    """Subsection Branches: tau_n from @p start up to @p maximum, each branch stopped at its
+    first bifurcation, switched there if @p switch; @p extra: more entries."""
+    return f"""subsection Branches
   set Enabled                   = true
   set Parameter                 = tau_n
   set Start at                  = {start}
@@ -68,9 +78,13 @@ subsection Branches
   set Maximum                   = {maximum}
   set Parameter weight          = 1000
   set Stop at first bifurcation = true
-  set Switch branches           = false
-end
+  set Switch branches           = {'true' if switch else 'false'}
+{extra}end
 """
+
+
+def prm(gravity, start, maximum, output):
+    return disc_prm(gravity, 1.2, start, output) + branches_prm(start, maximum, False)
 
 
 def branch(path):

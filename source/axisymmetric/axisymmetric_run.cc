@@ -52,8 +52,11 @@ namespace buckle
         << config.discretisation.global_refinements << "), " << system.n_dofs() << " DoFs (Q"
         << config.discretisation.degree << "-Q" << config.discretisation.degree - 1
         << "), direct solver (UMFPACK) on every rank; Pi is that of the full disc" << std::endl;
-    summary.meshes.push_back(
-      {config.discretisation.global_refinements, system.n_dofs(), system.n_cells(), {}});
+    RunSummary::Mesh mesh;
+    mesh.level   = config.discretisation.global_refinements;
+    mesh.n_dofs  = system.n_dofs();
+    mesh.n_cells = system.n_cells();
+    summary.meshes.push_back(mesh);
 
     const LoadPath    path(config.load_path, newton, log);
     const BlockVector reference = system.reference_state(scene.prestretch().pressure(material));
