@@ -96,26 +96,28 @@ def fmt(v, spec):
     return "-" if v is None else format(v, spec)
 
 
-def distinct(rows, tolerance=1e-5):
-    """The distinct states of the whole strip among @p rows: one per (ripples, Pi) to
-    @p tolerance relative, above the gaps between the cells' meshes (a state of cell H0/k is
-    also one of H0/(k/j) for j dividing k, on a different mesh; mirror images and the
+def same_state(x, y, tolerance=1e-5):
+    """Whether @p x and @p y are one state of the whole strip: the same ripple count and Pi to
+    @p tolerance relative, above the gaps between the cells' meshes (mirror images and the
     shifted copies of one ripple pattern have the same energy and count once)."""
+    return (x["ripples"] == y["ripples"]
+            and abs(x["energy"] - y["energy"]) <= tolerance * abs(y["energy"]))
+
+
+def distinct(rows):
+    """The distinct states of the whole strip among @p rows (a state of cell H0/k is also one
+    of H0/(k/j) for j dividing k, on a different mesh)."""
     kept = []
     for r in sorted(rows, key=lambda r: r["energy"]):
-        if not any(abs(r["energy"] - q["energy"]) <= tolerance * abs(q["energy"])
-                   and r["ripples"] == q["ripples"] for q in kept):
+        if not any(same_state(r, q) for q in kept):
             kept.append(r)
     return kept
 
 
-def same_sets(a, b, tolerance=1e-5):
-    """Whether the distinct states @p a and @p b agree one for one (energy to @p tolerance
-    relative, the same ripple count)."""
-    def matched(x, ys):
-        return any(abs(x["energy"] - y["energy"]) <= tolerance * abs(y["energy"])
-                   and x["ripples"] == y["ripples"] for y in ys)
-    return len(a) == len(b) and all(matched(x, b) for x in a) and all(matched(y, a) for y in b)
+def same_sets(a, b):
+    """Whether the distinct states @p a and @p b agree one for one."""
+    return (len(a) == len(b) and all(any(same_state(x, y) for y in b) for x in a)
+            and all(any(same_state(y, x) for x in a) for y in b))
 
 
 def figure(rows, path):
